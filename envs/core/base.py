@@ -1,0 +1,235 @@
+"""Base class of every gaitgym MuJoCo environment (Gymnasium ``MujocoEnv``).
+
+The base owns what all robots share (DESIGN.md, "The shared core"):
+
+* the MJCF, compiled from an ``MjSpec`` so configs may edit the design before compilation;
+* ``frame_skip = control_dt / timestep`` (non-integer ratios are refused);
+* actions normalized to [-1, 1] and mapped affinely to the actuators' ``ctrlrange``
+  (:attr:`action_scale`, :attr:`action_structure`);
+* the flat observation with its named layout (:attr:`observation_structure`);
+* the gait phase clock ``phase = phase0 + stride_frequency * time (mod 1)``;
+* reward composition: the env returns unweighted terms, the base weights, sums and reports them
+  as ``info["reward/<term>"]`` (the reward equals the sum of the reported terms);
+* divergence: a step whose physics reset itself or turned non-finite ends the episode with
+  ``truncated=True`` and ``info["sim_unstable"]=True`` and returns the last finite observation;
+* episode length (``episode_duration``) and pickling (rebuild from the config + physics state).
+
+Subclasses set ``config_class``, ``model_asset``, ``reward_terms`` and implement
+``_setup``, ``_observation_layout``, ``_get_obs``, ``_reward_terms`` and ``_metrics``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import mujoco
+import numpy as np
+from gymnasium import spaces
+from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
+
+from assets import asset_path
+from envs.core.config import configure
+from envs.core.layout import ActionScale, Layout
+
+__all__ = ["GaitEnv"]
+
+_BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
+
+
+class GaitEnv(MujocoEnv):
+    metadata: ClassVar[dict] = {"render_modes": ["human", "rgb_array", "depth_array"]}
+    config_class: ClassVar[type]
+    model_asset: ClassVar[tuple[str, ...]]
+    reward_terms: ClassVar[tuple[str, ...]]
+    default_camera: ClassVar[str | None] = None
+    # evaluation: per-episode physical metrics and plot signals (envs/core/metrics.py)
+    episode_metrics: ClassVar[tuple] = ()
+    tracked_signals: ClassVar[tuple] = ()
+    effort_signals: ClassVar[tuple[tuple[str, str], ...]] = ()
+    actuator_units: ClassVar[tuple[str, ...]] = ()
+    # attributes that make up the episode state besides MuJoCo's physics (for pickling)
+    episode_attributes: ClassVar[tuple[str, ...]] = ("_prev_action", "_phase0", "_last_obs", "_last_metrics")
+
+    def __init__(self, render_mode: str | None = None, width: int = 480, height: int = 480,
+                 camera_name: str | None = None, config=None, **overrides):  # fmt: skip
+        self._init_args = dict(render_mode=render_mode, width=width, height=height, camera_name=camera_name)
+        self.config = configure(self.config_class, config, overrides)
+        self._init_args["config"] = self.config
+        weights = self.config.reward_weights.as_dict()
+        if set(weights) != set(self.reward_terms):
+            raise ValueError(
+                f"{type(self.config.reward_weights).__name__} has weights {sorted(weights)} "
+                f"but {type(self).__name__} computes terms {sorted(self.reward_terms)}"
+            )
+        self._weights = np.array([weights[k] for k in self.reward_terms])
+        self._reward_keys = tuple(f"reward/{k}" for k in self.reward_terms)
+        self._spec = self.build_spec(self.config)
+        timestep = self._spec.option.timestep
+        ratio = self.config.control_dt / timestep
+        if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
+            raise ValueError(
+                f"control_dt = {self.config.control_dt} s must be a positive integer multiple of the "
+                f"model timestep {timestep} s (got ratio {ratio:.6g})"
+            )
+        self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.config.control_dt))}
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        super().__init__(
+            str(asset_path(*self.model_asset)), int(round(ratio)), None, render_mode=render_mode, width=width,
+            height=height, camera_name=camera_name or self.default_camera,
+        )  # fmt: skip
+        names = tuple(self.model.actuator(i).name for i in range(self.model.nu))
+        units = self.actuator_units or ("",) * self.model.nu
+        low, high = self.model.actuator_ctrlrange.T
+        self.action_scale = ActionScale(names, units, low.copy(), high.copy())
+        self.action_space = spaces.Box(-1.0, 1.0, (self.model.nu,), dtype=np.float32)
+        self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(names)}
+        self._prev_action = np.zeros(self.model.nu)
+        self._phase0 = 0.0
+        self._setup()
+        self.observation_layout: Layout = self._observation_layout()
+        self.observation_structure = self.observation_layout.slices
+        self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
+        self._last_obs = np.zeros(self.observation_layout.size)
+        self._half_dt = 0.5 * self.dt
+        self._end_time = self.episode_duration - self._half_dt
+        self._last_metrics: dict[str, float] = {}
+
+    # -- model ------------------------------------------------------------------------------
+    def build_spec(self, config) -> mujoco.MjSpec:
+        """The MJCF as an editable spec; override to apply design parameters of the config."""
+        return mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))
+
+    def _initialize_simulation(self):
+        model = self._spec.compile()
+        model.vis.global_.offwidth = max(model.vis.global_.offwidth, self.width)
+        model.vis.global_.offheight = max(model.vis.global_.offheight, self.height)
+        return model, mujoco.MjData(model)
+
+    # -- subclass interface -----------------------------------------------------------------
+    stride_frequency: float = 1.0  # Hz, set by subclasses in _setup
+    episode_duration: float = math.inf  # s
+
+    def _setup(self) -> None:
+        """Indices, analytic models and references (after the model is compiled)."""
+
+    def _observation_layout(self) -> Layout:
+        raise NotImplementedError
+
+    def _get_obs(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def _reward_terms(self, action: np.ndarray) -> np.ndarray:
+        """Unweighted reward terms, in the order of ``reward_terms``."""
+        raise NotImplementedError
+
+    def _metrics(self) -> dict[str, float]:
+        return {}
+
+    def _terminated(self) -> bool:
+        return False
+
+    def _apply_action(self, action: np.ndarray) -> None:
+        """Write the physical command of a normalized action (and any external loads)."""
+        self.data.ctrl[:] = self.action_scale.to_physical(action)
+
+    def nominal_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """(qpos, qvel) of a noise-free reset; default: the model's ``home`` keyframe."""
+        key = self.model.keyframe("home")
+        return key.qpos.copy(), key.qvel.copy()
+
+    def _sample_initial_state(self, noise_scale: float) -> tuple[np.ndarray, np.ndarray]:
+        qpos, qvel = self.nominal_state()
+        if noise_scale > 0:
+            qpos = qpos + self.np_random.uniform(-noise_scale, noise_scale, qpos.shape)
+            qvel = qvel + self.np_random.uniform(-noise_scale, noise_scale, qvel.shape)
+        return qpos, qvel
+
+    def _start_phase(self) -> float:
+        return 0.0
+
+    # -- gait clock -------------------------------------------------------------------------
+    @property
+    def phase(self) -> float:
+        """Gait phase in [0, 1) (0 = heel strike of the reference leg)."""
+        return (self._phase0 + self.data.time * self.stride_frequency) % 1.0
+
+    # -- Gymnasium API ----------------------------------------------------------------------
+    def reset_model(self):
+        self._phase0 = self._start_phase()
+        qpos, qvel = self._sample_initial_state(self.config.reset_noise_scale)
+        self.set_state(qpos, qvel)
+        self._prev_action = np.zeros(self.model.nu)
+        self._last_obs = self._get_obs()
+        self._last_metrics = self._metrics()
+        return self._last_obs
+
+    def _get_reset_info(self) -> dict[str, Any]:
+        return {"sim_unstable": False, **self._last_metrics}
+
+    def _check_action(self, action) -> np.ndarray:
+        try:
+            a = np.asarray(action, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"action must be an array of {self.model.nu} numbers, got {action!r}") from None
+        if a.shape != self.action_space.shape:
+            raise ValueError(
+                f"action must have shape {self.action_space.shape} "
+                f"({', '.join(self.action_scale.names)}, normalized to [-1, 1]), got shape {a.shape}"
+            )
+        if not math.isfinite(a.sum()):
+            raise ValueError(f"action must be finite, got {a.tolist()} for {list(self.action_scale.names)}")
+        return a.clip(-1.0, 1.0)
+
+    def step(self, action):
+        a = self._check_action(action)
+        data = self.data
+        t_min = data.time + self._half_dt
+        # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
+        # time running backwards, except in a first step, where the warning counters are read
+        warnings = self._bad_state_warnings() if t_min < self.dt else None
+        self._apply_action(a)
+        mujoco.mj_step(self.model, data, nstep=self.frame_skip)
+        if (
+            data.time < t_min
+            or not math.isfinite(data.qpos.sum() + data.qvel.sum())
+            or (warnings is not None and self._bad_state_warnings() != warnings)
+        ):
+            return self._unstable_step()
+        obs = self._get_obs()
+        weighted = self._weights * self._reward_terms(a)
+        info = dict(zip(self._reward_keys, weighted.tolist()))
+        self._last_metrics = self._metrics()
+        info.update(self._last_metrics)
+        info["sim_unstable"] = False
+        self._prev_action = a
+        self._last_obs = obs
+        truncated = self.data.time >= self._end_time
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(weighted.sum()), self._terminated(), bool(truncated), info
+
+    def _bad_state_warnings(self) -> int:
+        return int(self.data.warning.number[_BAD_STATE].sum())
+
+    def _unstable_step(self):
+        info = {f"reward/{k}": 0.0 for k in self.reward_terms}
+        info.update(self._last_metrics)
+        info["sim_unstable"] = True
+        return self._last_obs.copy(), 0.0, False, True, info
+
+    # -- pickling: rebuild from the config, then restore the physics and episode state ------
+    def __getstate__(self):
+        physics = np.empty(mujoco.mj_stateSize(self.model, mujoco.mjtState.mjSTATE_INTEGRATION))
+        mujoco.mj_getState(self.model, self.data, physics, mujoco.mjtState.mjSTATE_INTEGRATION)
+        episode = {k: getattr(self, k) for k in self.episode_attributes}
+        return {"init": self._init_args, "physics": physics, "episode": episode, "np_random": self._np_random}
+
+    def __setstate__(self, state):
+        type(self).__init__(self, **state["init"])
+        mujoco.mj_setState(self.model, self.data, state["physics"], mujoco.mjtState.mjSTATE_INTEGRATION)
+        mujoco.mj_forward(self.model, self.data)
+        for k, v in state["episode"].items():
+            setattr(self, k, v)
+        self._np_random = state["np_random"]

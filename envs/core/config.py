@@ -1,0 +1,161 @@
+"""Frozen, validated environment configurations.
+
+Every env has one frozen dataclass of parameters (SI units, stated per field).  Fields are
+declared with :func:`param`, whose metadata carries the unit, the allowed range or choices and a
+one-line description; :class:`Config` validates every field in ``__post_init__``, so
+``dataclasses.replace`` and :func:`configure` can never produce an invalid configuration.
+Nested dataclasses (reward weights) accept a mapping of overrides.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import types
+import typing
+from collections.abc import Mapping
+from typing import Any
+
+__all__ = ["Config", "RewardWeights", "as_dict", "configure", "describe", "param"]
+
+
+def param(default, *, unit: str = "", low: float | None = None, high: float | None = None, choices=None,
+          doc: str = "", optional: bool = False):  # fmt: skip
+    """A config field with unit, closed range [low, high] or a set of choices, and a description."""
+    meta = dict(unit=unit, low=low, high=high, choices=None if choices is None else tuple(choices), doc=doc, optional=optional)
+    if isinstance(default, (list, dict, set)):
+        raise TypeError("use an immutable default (tuple or frozen dataclass)")
+    if dataclasses.is_dataclass(default):
+        return dataclasses.field(default_factory=lambda: default, metadata=meta)
+    return dataclasses.field(default=default, metadata=meta)
+
+
+def _allowed(meta) -> str:
+    if meta.get("choices") is not None:
+        return f"one of {list(meta['choices'])}"
+    lo, hi = meta.get("low"), meta.get("high")
+    unit = f" {meta['unit']}" if meta.get("unit") else ""
+    text = f"a number in [{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}]{unit}"
+    return text + (" or None" if meta.get("optional") else "")
+
+
+def _check_number(owner: str, f: dataclasses.Field, value, want_int: bool):
+    meta = f.metadata
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{owner}.{f.name} must be {_allowed(meta)}, got {value!r}")
+    if want_int and not float(value).is_integer():
+        raise ValueError(f"{owner}.{f.name} must be an integer, got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"{owner}.{f.name} must be finite, got {value!r}")
+    lo, hi = meta.get("low"), meta.get("high")
+    if (lo is not None and value < lo) or (hi is not None and value > hi):
+        raise ValueError(f"{owner}.{f.name} = {value!r} is out of range: allowed {_allowed(meta)}")
+    return int(value) if want_int else float(value)
+
+
+def _field_types(cls) -> dict:
+    return typing.get_type_hints(cls)
+
+
+class Config:
+    """Mixin for frozen config dataclasses: validates fields on construction."""
+
+    def __post_init__(self):
+        owner = type(self).__name__
+        hints = _field_types(type(self))
+        for f in dataclasses.fields(self):
+            if not f.init:
+                continue
+            value = getattr(self, f.name)
+            hint = hints.get(f.name)
+            meta = f.metadata
+            if value is None:
+                if meta.get("optional"):
+                    continue
+                raise ValueError(f"{owner}.{f.name} must not be None; allowed {_allowed(meta)}")
+            base = _base_type(hint)
+            if dataclasses.is_dataclass(base):
+                if not isinstance(value, base):
+                    raise ValueError(f"{owner}.{f.name} must be a {base.__name__} or a mapping of its fields")
+                continue
+            if meta.get("choices") is not None:
+                if value not in meta["choices"]:
+                    raise ValueError(f"{owner}.{f.name} = {value!r} is not allowed: expected {_allowed(meta)}")
+                continue
+            if base is bool:
+                if not isinstance(value, bool):
+                    raise ValueError(f"{owner}.{f.name} must be True or False, got {value!r}")
+            elif base in (int, float):
+                object.__setattr__(self, f.name, _check_number(owner, f, value, base is int))
+            elif base is tuple:
+                if not isinstance(value, (tuple, list)):
+                    raise ValueError(f"{owner}.{f.name} must be a sequence of numbers, got {value!r}")
+                checked = tuple(_check_number(owner, f, v, False) for v in value)
+                object.__setattr__(self, f.name, checked)
+            elif base is str and not isinstance(value, str):
+                raise ValueError(f"{owner}.{f.name} must be a string, got {value!r}")
+        self.validate()
+
+    def validate(self) -> None:
+        """Cross-field checks; subclasses raise ValueError naming the fields."""
+
+
+def _base_type(hint):
+    origin = typing.get_origin(hint)
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        return _base_type(args[0]) if len(args) == 1 else object
+    if origin is tuple:
+        return tuple
+    return hint
+
+
+@dataclasses.dataclass(frozen=True)
+class RewardWeights(Config):
+    """Base class of per-env reward weights: one float field per reward term (cost terms < 0)."""
+
+    def as_dict(self) -> dict[str, float]:
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+
+def configure(cls, base=None, overrides: Mapping[str, Any] | None = None):
+    """``base`` (default ``cls()``) with ``overrides`` applied; unknown names raise ValueError."""
+    cfg = cls() if base is None else base
+    if not isinstance(cfg, cls):
+        raise ValueError(f"config must be a {cls.__name__}, got {type(cfg).__name__}")
+    if not overrides:
+        return cfg
+    fields = {f.name: f for f in dataclasses.fields(cfg) if f.init}
+    changes = {}
+    for name, value in overrides.items():
+        if name not in fields:
+            raise ValueError(f"{cls.__name__} has no parameter {name!r}; allowed: {sorted(fields)}")
+        current = getattr(cfg, name)
+        if dataclasses.is_dataclass(current) and isinstance(value, Mapping):
+            value = configure(type(current), current, value)
+        changes[name] = value
+    return dataclasses.replace(cfg, **changes)
+
+
+def as_dict(cfg) -> dict[str, Any]:
+    """Plain nested dict of a config (for YAML/JSON run records)."""
+    out = {}
+    for f in dataclasses.fields(cfg):
+        value = getattr(cfg, f.name)
+        if dataclasses.is_dataclass(value):
+            value = as_dict(value)
+        elif isinstance(value, tuple):
+            value = list(value)
+        out[f.name] = value
+    return out
+
+
+def describe(cls) -> list[tuple[str, str, str, str]]:
+    """(name, default, unit, description) rows of a config class, for documentation."""
+    rows = []
+    for f in dataclasses.fields(cls):
+        if not f.init:
+            continue
+        default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+        rows.append((f.name, repr(default), f.metadata.get("unit", ""), f.metadata.get("doc", "")))
+    return rows

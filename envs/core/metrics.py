@@ -1,0 +1,58 @@
+"""Episode-level physical metrics and plot descriptions that an env publishes for evaluation.
+
+An env lists ``episode_metrics`` (how to reduce a per-step ``info`` value over an episode, and
+the unit it is reported in) and ``tracked_signals`` / ``effort_signals`` for plots.  The
+evaluation loop (``training/evaluate.py``) is generic over these, so every env is scored and
+plotted the same way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["EpisodeMetric", "TrackedSignal"]
+
+_REDUCTIONS = {
+    "rms": lambda x: float(np.sqrt(np.mean(np.square(x)))),
+    "max_abs": lambda x: float(np.max(np.abs(x))),
+    "mean": lambda x: float(np.mean(x)),
+    "mean_abs": lambda x: float(np.mean(np.abs(x))),
+    "max": lambda x: float(np.max(x)),
+    "min": lambda x: float(np.min(x)),
+    "final": lambda x: float(x[-1]),
+    "sum": lambda x: float(np.sum(x)),
+}
+
+
+@dataclass(frozen=True)
+class EpisodeMetric:
+    """``reduce`` of ``info[key]`` over an episode, times ``scale`` (SI -> ``unit``)."""
+
+    name: str
+    key: str
+    reduce: str
+    unit: str
+    scale: float = 1.0
+
+    def __post_init__(self):
+        if self.reduce not in _REDUCTIONS:
+            raise ValueError(f"unknown reduction {self.reduce!r}; allowed: {sorted(_REDUCTIONS)}")
+
+    def __call__(self, values) -> float:
+        values = np.asarray(values, dtype=float)
+        if values.size == 0:
+            return float("nan")
+        return _REDUCTIONS[self.reduce](values) * self.scale
+
+
+@dataclass(frozen=True)
+class TrackedSignal:
+    """A signal and its reference, both read from the observation by name and index."""
+
+    label: str
+    actual: tuple[str, int]
+    reference: tuple[str, int]
+    unit: str
+    scale: float = 1.0

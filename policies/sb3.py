@@ -1,0 +1,76 @@
+"""Stable-Baselines3 models behind the policy interface, with frozen VecNormalize statistics."""
+
+from __future__ import annotations
+
+import json
+import pickle
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["ALGORITHMS", "SB3Policy", "algorithm_of"]
+
+
+def _algorithms():
+    import stable_baselines3 as sb3
+
+    algos = {"ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3, "a2c": sb3.A2C, "ddpg": sb3.DDPG}
+    try:
+        import sb3_contrib
+
+        algos["tqc"] = sb3_contrib.TQC
+    except ImportError:
+        pass
+    return algos
+
+
+ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg")
+
+
+def algorithm_of(path: Path) -> str:
+    """The algorithm that saved an SB3 ``.zip`` (from its stored policy class)."""
+    try:
+        with zipfile.ZipFile(path) as z:
+            data = json.loads(z.read("data"))
+    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path} is not a Stable-Baselines3 model zip: {exc}") from None
+    module = data.get("policy_class", {}).get("__module__", "")
+    for name in ALGORITHMS:
+        if f".{name}." in f".{module}.":
+            return name
+    raise ValueError(f"cannot tell which algorithm saved {path} (policy module {module!r}); known: {list(ALGORITHMS)}")
+
+
+class SB3Policy:
+    """An SB3 model; observations are normalized with saved VecNormalize statistics (not updated)."""
+
+    def __init__(self, model, normalizer=None, name: str = "sb3"):
+        self.model = model
+        self.normalizer = normalizer
+        self.name = name
+
+    @classmethod
+    def load(cls, path, name: str | None = None, device: str = "cpu") -> SB3Policy:
+        """Load ``model.zip``; ``vecnormalize.pkl`` beside it (if present) supplies the statistics."""
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"no model file {path}")
+        algo = algorithm_of(path)
+        model = _algorithms()[algo].load(path, device=device)
+        normalizer = None
+        stats = path.with_name("vecnormalize.pkl")
+        if stats.is_file():
+            with stats.open("rb") as f:
+                normalizer = pickle.load(f)
+            normalizer.training = False
+        return cls(model, normalizer, name or path.parent.name)
+
+    def reset(self, seed: int | None = None) -> None:
+        pass
+
+    def predict(self, obs, state=None, episode_start=None, deterministic: bool = True):
+        obs = np.asarray(obs, dtype=np.float32)
+        if self.normalizer is not None and self.normalizer.norm_obs:
+            obs = self.normalizer.normalize_obs(obs).astype(np.float32)
+        return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)

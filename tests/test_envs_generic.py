@@ -1,0 +1,174 @@
+"""Contract tests every registered env must pass (DESIGN.md, "Tests")."""
+
+import pickle
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+from envs import ALL_ENV_IDS
+
+IDS = pytest.mark.parametrize("env_id", ALL_ENV_IDS)
+
+
+def rollout(env, seed, steps=60, actions_seed=123):
+    rng = np.random.default_rng(actions_seed)
+    obs, _ = env.reset(seed=seed)
+    out = [obs]
+    rewards = []
+    for _ in range(steps):
+        obs, r, term, trunc, _ = env.step(rng.uniform(-1, 1, env.action_space.shape))
+        out.append(obs)
+        rewards.append(r)
+        if term or trunc:
+            obs, _ = env.reset()
+    return np.array(out), np.array(rewards)
+
+
+@IDS
+def test_gymnasium_env_checker(env_id):
+    env = gym.make(env_id)
+    gym_check_env(env.unwrapped, skip_render_check=True)
+
+
+@IDS
+def test_sb3_env_checker(env_id):
+    sb3_check_env(gym.make(env_id), warn=True)
+
+
+@IDS
+def test_registered_both_ways(env_id):
+    assert gym.make(f"envs:{env_id}").unwrapped.__class__ is gym.make(env_id).unwrapped.__class__
+
+
+@IDS
+def test_seeded_rollouts_are_identical(env_id):
+    a, ra = rollout(gym.make(env_id), seed=7)
+    b, rb = rollout(gym.make(env_id), seed=7)
+    c, _ = rollout(gym.make(env_id), seed=8)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+    assert not np.array_equal(a, c), "a different seed must give a different start"
+
+
+@IDS
+def test_pickle_round_trip_continues_identically(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=3)
+    for _ in range(5):
+        env.step(env.action_space.sample())
+    clone = pickle.loads(pickle.dumps(env))
+    action = np.full(env.action_space.shape, 0.3)
+    for _ in range(10):
+        o1, r1, *_ = env.step(action)
+        o2, r2, *_ = clone.step(action)
+        np.testing.assert_array_equal(o1, o2)
+        assert r1 == r2
+
+
+@IDS
+def test_reward_is_sum_of_reported_terms(env_id):
+    env = gym.make(env_id)
+    u = env.unwrapped
+    env.reset(seed=0)
+    for _ in range(30):
+        _, reward, _, _, info = env.step(env.action_space.sample())
+        terms = {k: v for k, v in info.items() if k.startswith("reward/")}
+        assert set(terms) == {f"reward/{t}" for t in u.reward_terms}
+        assert reward == pytest.approx(sum(terms.values()), abs=1e-12)
+
+
+@IDS
+def test_noise_free_reset_gives_nominal_state(env_id):
+    env = gym.make(env_id, reset_noise_scale=0.0)
+    u = env.unwrapped
+    env.reset(seed=0)
+    qpos, qvel = u.nominal_state()
+    np.testing.assert_array_equal(u.data.qpos, qpos)
+    np.testing.assert_array_equal(u.data.qvel, qvel)
+    env.reset(seed=99)
+    np.testing.assert_array_equal(u.data.qpos, qpos)
+
+
+@IDS
+def test_observations_finite_and_varying(env_id):
+    obs, _ = rollout(gym.make(env_id), seed=0, steps=80)
+    assert np.all(np.isfinite(obs))
+    assert np.all(obs.std(axis=0) > 0) or _constant_columns_are_documented(gym.make(env_id), obs)
+
+
+def _constant_columns_are_documented(env, obs):
+    constant = np.flatnonzero(obs.std(axis=0) == 0)
+    names = {i: n for n, s in env.unwrapped.observation_structure.items() for i in range(*s.indices(obs.shape[1]))}
+    pytest.fail(f"observation entries never change over 80 random steps: {[names[i] for i in constant]}")
+
+
+@IDS
+def test_structures_cover_the_vectors(env_id):
+    u = gym.make(env_id).unwrapped
+    covered = sorted(i for s in u.observation_structure.values() for i in range(*s.indices(u.observation_space.shape[0])))
+    assert covered == list(range(u.observation_space.shape[0]))
+    covered = sorted(i for s in u.action_structure.values() for i in range(*s.indices(u.action_space.shape[0])))
+    assert covered == list(range(u.action_space.shape[0]))
+    assert np.all(u.action_space.low == -1) and np.all(u.action_space.high == 1)
+    np.testing.assert_allclose(u.action_scale.to_physical(u.action_space.high), u.model.actuator_ctrlrange[:, 1])
+
+
+@IDS
+def test_every_model_element_is_named(env_id):
+    m = gym.make(env_id).unwrapped.model
+    for kind, count in (("body", m.nbody), ("joint", m.njnt), ("geom", m.ngeom), ("actuator", m.nu),
+                        ("site", m.nsite), ("sensor", m.nsensor), ("equality", m.neq)):  # fmt: skip
+        for i in range(1 if kind == "body" else 0, count):
+            assert getattr(m, kind)(i).name, f"{kind} {i} has no name"
+
+
+@IDS
+def test_bad_kwargs_are_refused_clearly(env_id):
+    with pytest.raises(ValueError, match="no parameter 'not_a_parameter'.*allowed"):
+        gym.make(env_id, not_a_parameter=1)
+    with pytest.raises(ValueError, match="control_dt.*out of range|control_dt.*multiple"):
+        gym.make(env_id, control_dt=-1.0)
+    with pytest.raises(ValueError, match="control_dt.*integer multiple"):
+        gym.make(env_id, control_dt=0.0012345)
+    with pytest.raises(ValueError, match="reset_noise_scale must be"):
+        gym.make(env_id, reset_noise_scale="big")
+    with pytest.raises(ValueError, match="no parameter 'bogus'"):
+        gym.make(env_id, reward_weights={"bogus": 1.0})
+
+
+@IDS
+def test_bad_actions_are_refused_clearly(env_id):
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    n = env.action_space.shape[0]
+    with pytest.raises(ValueError, match=r"action must have shape"):
+        env.step(np.zeros(n + 1))
+    with pytest.raises(ValueError, match="action must be finite"):
+        env.step(np.full(n, np.nan))
+    with pytest.raises(ValueError, match="action must be finite"):
+        env.step(np.full(n, np.inf))
+
+
+@IDS
+def test_divergence_ends_episode_cleanly(env_id):
+    env = gym.make(env_id)
+    u = env.unwrapped
+    obs, _ = env.reset(seed=0)
+    u.data.qvel[:] = 1e12  # MuJoCo flags this as a bad state and resets the data
+    obs2, reward, terminated, truncated, info = env.step(np.zeros(env.action_space.shape))
+    assert info["sim_unstable"] is True and truncated and not terminated
+    assert np.all(np.isfinite(obs2)) and np.isfinite(reward)
+    assert u.data.warning[mujoco.mjtWarning.mjWARN_BADQVEL].number > 0
+
+
+@IDS
+def test_config_is_frozen_and_pickles(env_id):
+    u = gym.make(env_id).unwrapped
+    cfg = pickle.loads(pickle.dumps(u.config))
+    assert cfg == u.config
+    with pytest.raises(AttributeError):
+        u.config.control_dt = 1.0

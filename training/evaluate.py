@@ -1,0 +1,176 @@
+"""Evaluation and comparison: one loop scores baselines and learned policies alike.
+
+Each policy runs ``episodes`` episodes for every seed in ``seeds`` (the first reset of a seed is
+seeded, later ones continue its random stream), with deterministic actions.  Per episode the
+env's published ``episode_metrics`` are computed from ``info``; the summary gives the mean and a
+95 % bootstrap confidence interval over episodes.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+import envs  # noqa: F401  (registers the ids)
+from policies import canonical_id, make_policy
+
+__all__ = ["EpisodeResult", "Summary", "evaluate", "policy_label", "summarize", "write_csv", "write_markdown"]
+
+
+@dataclass
+class EpisodeResult:
+    policy: str
+    seed: int
+    episode: int
+    metrics: dict[str, float]
+    trace: dict[str, np.ndarray] | None = field(default=None, repr=False)
+
+
+@dataclass(frozen=True)
+class Summary:
+    policy: str
+    metric: str
+    unit: str
+    mean: float
+    ci_low: float
+    ci_high: float
+    n: int
+
+
+def _units(env) -> dict[str, str]:
+    units = {m.name: m.unit for m in env.unwrapped.episode_metrics}
+    units.update({"return": "1", "steps": "1", "unstable": "1"})
+    return units
+
+
+def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[dict[str, float], dict | None]:
+    """One episode; returns the episode metrics and (optionally) the per-step trace."""
+    u = env.unwrapped
+    policy.reset(seed)
+    obs, info = env.reset(seed=seed)
+    keys = {m.key for m in u.episode_metrics} | {k for k, _ in u.effort_signals}
+    values = {k: [] for k in keys}
+    observations, rewards, unstable = [obs], [], False
+    done = False
+    while not done:
+        action, _ = policy.predict(obs, deterministic=True)
+        obs, reward, terminated, truncated, info = env.step(action)
+        done = terminated or truncated
+        rewards.append(reward)
+        unstable |= bool(info.get("sim_unstable", False))
+        for k in keys:
+            values[k].append(info[k])
+        if record:
+            observations.append(obs)
+    metrics = {m.name: m(values[m.key]) for m in u.episode_metrics}
+    metrics.update({"return": float(np.sum(rewards)), "steps": float(len(rewards)), "unstable": float(unstable)})
+    trace = None
+    if record:
+        trace = {"time": np.arange(len(observations)) * u.dt, "obs": np.array(observations)}
+        trace.update({k: np.array(v) for k, v in values.items()})
+    return metrics, trace
+
+
+def policy_label(spec) -> str:
+    """Short name of a policy spec: the baseline name, or the run / model name of a path."""
+    path = Path(str(spec))
+    if path.suffix == ".zip":
+        return path.parent.name if path.stem in ("best_model", "final_model", "model") else path.stem
+    return path.name if path.is_dir() else str(spec)
+
+
+def evaluate(env_id: str, policies, seeds=(0,), episodes: int = 1, env_kwargs: dict | None = None,
+             record: bool = True, progress=None) -> list[EpisodeResult]:  # fmt: skip
+    """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds."""
+    results = []
+    for spec in policies:
+        env = gym.make(env_id, **(env_kwargs or {}))
+        policy = make_policy(spec, env, env_id)
+        name = policy_label(spec)
+        for i, seed in enumerate(seeds):
+            for episode in range(episodes):
+                first = i == 0 and episode == 0  # the trace of the first episode is kept for plots
+                metrics, trace = run_episode(env, policy, seed if episode == 0 else None, record and first)
+                results.append(EpisodeResult(str(name), int(seed), episode, metrics, trace))
+                if progress is not None:
+                    progress(name, seed, episode)
+        env.close()
+    return results
+
+
+def bootstrap_ci(values, level: float = 0.95, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """Percentile bootstrap interval of the mean of ``values``."""
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    if len(values) == 0:
+        return math.nan, math.nan
+    if len(values) == 1:
+        return float(values[0]), float(values[0])
+    rng = np.random.default_rng(seed)
+    means = rng.choice(values, (resamples, len(values)), replace=True).mean(axis=1)
+    alpha = (1.0 - level) / 2.0
+    return float(np.quantile(means, alpha)), float(np.quantile(means, 1.0 - alpha))
+
+
+def summarize(results: list[EpisodeResult], units: dict[str, str]) -> list[Summary]:
+    rows = []
+    for policy in dict.fromkeys(r.policy for r in results):
+        mine = [r for r in results if r.policy == policy]
+        for metric in mine[0].metrics:
+            values = [r.metrics[metric] for r in mine]
+            low, high = bootstrap_ci(values)
+            rows.append(Summary(policy, metric, units.get(metric, ""), float(np.nanmean(values)), low, high, len(values)))
+    return rows
+
+
+def _fmt(x: float) -> str:
+    if not math.isfinite(x):
+        return "nan"
+    a = abs(x)
+    return f"{x:.3g}" if a < 1e3 else f"{x:.0f}"
+
+
+def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str:
+    """Policies as rows, metrics as columns: ``mean [95 % CI]``."""
+    metrics = metrics or list(dict.fromkeys(r.metric for r in rows if r.metric not in ("steps", "unstable")))
+    units = {r.metric: r.unit for r in rows}
+    header = "| policy | " + " | ".join(f"{m} ({units[m]})" for m in metrics) + " |"
+    lines = [header, "|" + "---|" * (len(metrics) + 1)]
+    by = {(r.policy, r.metric): r for r in rows}
+    for policy in dict.fromkeys(r.policy for r in rows):
+        cells = []
+        for m in metrics:
+            r = by.get((policy, m))
+            cells.append("" if r is None else f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]")
+        lines.append(f"| {policy} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_markdown(path: Path, env_id: str, rows: list[Summary], seeds, episodes: int, env_kwargs=None) -> str:
+    n = len(seeds) * episodes
+    text = (
+        f"# {canonical_id(env_id)}: policy comparison\n\n"
+        f"{n} episodes per policy (seeds {list(seeds)}, {episodes} per seed), deterministic actions; "
+        f"mean [95 % bootstrap CI over episodes].\n"
+        + (f"Env arguments: {env_kwargs}\n" if env_kwargs else "")
+        + "\n"
+        + markdown_table(rows)
+        + "\n"
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return text
+
+
+def write_csv(path: Path, rows: list[Summary]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["policy", "metric", "unit", "mean", "ci_low", "ci_high", "n"])
+        for r in rows:
+            w.writerow([r.policy, r.metric, r.unit, r.mean, r.ci_low, r.ci_high, r.n])
