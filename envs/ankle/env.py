@@ -61,10 +61,6 @@ class AnkleConfig(Config):
     rod_length: float | None = param(None, unit="m", low=0.10, high=0.12, optional=True, doc="rod length L (None: MJCF's 0.11)")
     reward_weights: AnkleRewardWeights = param(AnkleRewardWeights(), doc="weights of the reward terms")
 
-    def validate(self):
-        if self.platform_radius is not None and self.rod_length is not None and self.platform_radius >= self.rod_length:
-            raise ValueError("platform_radius must be shorter than rod_length")
-
 
 def reward_terms(theta_error, action, previous_action, tracking_scale):
     """Unweighted (tracking, effort, action_rate), batch-ready: (..., 2) inputs -> (..., 3)."""

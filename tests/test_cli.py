@@ -1,0 +1,65 @@
+"""The gaitgym CLI: eval/compare write tables and plots with every policy and metric."""
+
+import csv
+import subprocess
+import sys
+
+import pytest
+
+from training.cli import main, parse_env_kwargs
+
+ID = "gaitgym/BionicAnkle-v0"
+BASELINES = ["zero", "ik_playback", "pd", "smc", "computed_torque"]
+METRICS = ["rmse_theta_x", "rmse_theta_y", "peak_arc_torque", "rms_arc_torque", "peak_slider_force", "rms_slider_force", "return"]
+
+
+def test_compare_writes_markdown_csv_and_plots(tmp_path, capsys):
+    assert main(["compare", "--env", ID, "--seeds", "0", "1", "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)]) == 0
+    folder = tmp_path / "BionicAnkle-v0"
+    text = (folder / "compare.md").read_text()
+    for name in BASELINES:
+        assert f"| {name} |" in text
+        assert (folder / "plots" / f"{name}.png").stat().st_size > 10_000
+    header = text.splitlines()[[i for i, line in enumerate(text.splitlines()) if line.startswith("| policy")][0]]
+    for metric in METRICS:
+        assert metric in header
+    rows = list(csv.DictReader((folder / "compare.csv").open()))
+    assert {(r["policy"], r["metric"]) for r in rows} >= {(p, m) for p in BASELINES for m in METRICS}
+    smc = {r["metric"]: r for r in rows if r["policy"] == "smc"}
+    assert float(smc["rmse_theta_y"]["ci_low"]) <= float(smc["rmse_theta_y"]["mean"]) <= float(smc["rmse_theta_y"]["ci_high"])
+    assert int(smc["return"]["n"]) == 2
+    assert "compare.md" not in capsys.readouterr().err
+
+
+def test_eval_one_baseline(tmp_path, capsys):
+    assert main(["eval", "--env", ID, "--policy", "pd", "--seeds", "3", "--no-plots", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "| pd |" in out
+    assert (tmp_path / "BionicAnkle-v0" / "eval_pd.md").is_file()
+
+
+def test_unknown_policy_is_a_clear_error(tmp_path, capsys):
+    assert main(["eval", "--env", ID, "--policy", "nonsense", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "unknown policy 'nonsense'" in err and "smc" in err
+
+
+def test_missing_checkpoint_is_a_clear_error(tmp_path, capsys):
+    assert main(["eval", "--env", ID, "--policy", str(tmp_path / "missing.zip"), "--out", str(tmp_path)]) == 2
+    assert "no model file" in capsys.readouterr().err
+
+
+def test_env_kwargs_parse_yaml_values_and_nesting():
+    assert parse_env_kwargs(["robot_mass=70", "walking_speed=null", "reward_weights.effort=-0.2", "preview_times=[0.1, 0.2]"]) == {
+        "robot_mass": 70,
+        "walking_speed": None,
+        "reward_weights": {"effort": -0.2},
+        "preview_times": [0.1, 0.2],
+    }
+    with pytest.raises(SystemExit, match="name=value"):
+        parse_env_kwargs(["robot_mass"])
+
+
+def test_list_runs_as_a_module():
+    out = subprocess.run([sys.executable, "-m", "training.cli", "list"], capture_output=True, text=True, check=True).stdout
+    assert ID in out and "smc" in out

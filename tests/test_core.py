@@ -1,0 +1,86 @@
+"""Shared core: configs, layouts, action scaling, reward primitives, base-env contracts."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from envs.ankle.env import AnkleConfig, AnkleRewardWeights, BionicAnkleEnv
+from envs.core import rewards
+from envs.core.config import as_dict, configure, describe
+from envs.core.layout import ActionScale, Layout
+from envs.core.metrics import EpisodeMetric
+
+
+def test_configure_applies_nested_overrides_and_validates():
+    cfg = configure(AnkleConfig, None, {"robot_mass": 70, "reward_weights": {"effort": -0.5}})
+    assert cfg.robot_mass == 70.0 and isinstance(cfg.robot_mass, float)
+    assert cfg.reward_weights == AnkleRewardWeights(effort=-0.5)
+    assert as_dict(cfg)["reward_weights"]["effort"] == -0.5
+    with pytest.raises(ValueError, match=r"robot_mass = -1.0 is out of range: allowed a number in \[0.0, 300.0\] kg"):
+        configure(AnkleConfig, None, {"robot_mass": -1.0})
+    with pytest.raises(ValueError, match="n_cycles must be an integer"):
+        configure(AnkleConfig, None, {"n_cycles": 2.5})
+    with pytest.raises(ValueError, match="random_start_phase must be True or False"):
+        configure(AnkleConfig, None, {"random_start_phase": 1})
+    with pytest.raises(ValueError, match="effort = 1.0 is out of range"):
+        configure(AnkleConfig, None, {"reward_weights": {"effort": 1.0}})
+    with pytest.raises(ValueError, match="must be finite"):
+        configure(AnkleConfig, None, {"control_dt": float("nan")})
+
+
+def test_config_replace_revalidates():
+    with pytest.raises(ValueError, match="tracking_scale"):
+        dataclasses.replace(AnkleConfig(), tracking_scale=0.0)
+    assert dataclasses.replace(AnkleConfig(), walking_speed=None).walking_speed is None
+
+
+def test_describe_lists_units_and_docs():
+    rows = {name: (default, unit, doc) for name, default, unit, doc in describe(AnkleConfig)}
+    assert rows["robot_mass"][1] == "kg" and rows["robot_mass"][2]
+    assert rows["control_dt"][0] == "0.005"
+
+
+def test_layout_and_action_scale():
+    layout = Layout((("a", 2, "rad"), ("b", 1, "m")))
+    assert layout.size == 3 and layout.slices == {"a": slice(0, 2), "b": slice(2, 3)}
+    parts = layout.split(np.arange(6.0).reshape(2, 3))
+    np.testing.assert_array_equal(parts["b"], [[2.0], [5.0]])
+    with pytest.raises(ValueError, match="duplicate"):
+        Layout((("a", 1, ""), ("a", 1, "")))
+    scale = ActionScale(("u", "v"), ("N", "N m"), [-2.0, 0.0], [2.0, 10.0])
+    np.testing.assert_allclose(scale.to_physical([1.0, -1.0]), [2.0, 0.0])
+    np.testing.assert_allclose(scale.to_normalized(scale.to_physical([0.3, -0.7])), [0.3, -0.7])
+    np.testing.assert_allclose(scale.to_normalized([10.0, 20.0]), [1.0, 1.0])
+
+
+def test_reward_primitives_values_and_batch_shapes():
+    assert rewards.exp_tracking(np.zeros(2), 0.1) == 1.0
+    assert rewards.exp_tracking(np.array([0.1, 0.0]), 0.1) == pytest.approx(np.exp(-1))
+    assert rewards.normalized_effort(np.array([1.0, -1.0]), 1.0) == 1.0
+    assert rewards.normalized_effort(np.array([2.0, 0.0]), np.array([4.0, 1.0])) == pytest.approx(0.125)
+    assert rewards.mechanical_power(np.array([2.0, -3.0]), np.array([1.0, 1.0])) == 5.0
+    assert rewards.action_rate(np.ones(4), np.zeros(4)) == 1.0
+    assert rewards.bound_violation(np.array([1.5, -0.5, 0.2]), -0.2, 1.0) == pytest.approx(0.25 + 0.09)
+    batch = np.random.default_rng(0).normal(size=(5, 3, 2))
+    for f in (lambda x: rewards.exp_tracking(x, 0.3), lambda x: rewards.normalized_effort(x, 1.0), lambda x: rewards.action_rate(x, 0 * x)):
+        out = f(batch)
+        assert out.shape == (5, 3)
+        np.testing.assert_allclose(out[2, 1], f(batch[2, 1]))
+    stacked = rewards.stack_terms(np.ones((5, 3)), np.zeros((5, 3)))
+    assert stacked.shape == (5, 3, 2)
+
+
+def test_episode_metric_reductions():
+    assert EpisodeMetric("x", "k", "rms", "deg", 2.0)([3.0, -4.0]) == pytest.approx(2 * np.sqrt(12.5))
+    assert EpisodeMetric("x", "k", "max_abs", "N")([1.0, -5.0]) == 5.0
+    with pytest.raises(ValueError, match="unknown reduction"):
+        EpisodeMetric("x", "k", "median", "N")
+
+
+def test_env_refuses_weights_that_do_not_match_its_terms():
+    class Broken(BionicAnkleEnv):
+        reward_terms = ("tracking", "effort")
+
+    with pytest.raises(ValueError, match="has weights .* but Broken computes terms"):
+        Broken()
