@@ -92,7 +92,8 @@ class GaitEnv(MujocoEnv):
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
         self._last_obs = np.zeros(self.observation_layout.size)
-        self._half_dt = 0.5 * self.dt
+        self._dt = self.dt
+        self._half_dt = 0.5 * self._dt
         self._end_time = self.episode_duration - self._half_dt
         self._last_metrics: dict[str, float] = {}
 
@@ -188,16 +189,14 @@ class GaitEnv(MujocoEnv):
         t_min = data.time + self._half_dt
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
         # time running backwards, except in a first step, where the warning counters are read
-        warnings = self._bad_state_warnings() if t_min < self.dt else None
+        warnings = self._bad_state_warnings() if t_min < self._dt else None
         self._apply_action(a)
         mujoco.mj_step(self.model, data, nstep=self.frame_skip)
-        if (
-            data.time < t_min
-            or not math.isfinite(data.qpos.sum() + data.qvel.sum())
-            or (warnings is not None and self._bad_state_warnings() != warnings)
-        ):
+        if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
         obs = self._get_obs()
+        if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
+            return self._unstable_step()
         weighted = self._weights * self._reward_terms(a)
         info = dict(zip(self._reward_keys, weighted.tolist()))
         self._last_metrics = self._metrics()

@@ -1,0 +1,72 @@
+"""Env-step cost as a ratio to the raw MuJoCo physics it runs, same process, same run.
+
+For each env id: time ``env.step`` (through ``gymnasium.make``'s wrappers and unwrapped) over
+whole episodes with random actions, then replay the same states through bare
+``mujoco.mj_step(model, data, nstep=frame_skip)`` with the same controls and applied forces.
+The ratio is what the Python env layer costs on top of the physics.
+
+    python benchmarks/env_step.py [--env ID ...] [--steps N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+from envs import ALL_ENV_IDS
+
+
+def measure(env_id: str, steps: int, seed: int = 0) -> dict[str, float]:
+    wrapped = gym.make(env_id)
+    env = wrapped.unwrapped
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1, 1, (steps,) + env.action_space.shape).astype(np.float32)
+    size = mujoco.mj_stateSize(env.model, mujoco.mjtState.mjSTATE_INTEGRATION)
+    states = np.empty((steps, size))
+
+    def run(target):
+        wrapped.reset(seed=seed)
+        t = 0.0
+        for k in range(steps):
+            mujoco.mj_getState(env.model, env.data, states[k], mujoco.mjtState.mjSTATE_INTEGRATION)
+            start = time.perf_counter()
+            _, _, terminated, truncated, _ = target.step(actions[k])
+            t += time.perf_counter() - start
+            if terminated or truncated:
+                wrapped.reset()
+        return t / steps
+
+    t_wrapped = run(wrapped)
+    t_env = run(env)
+    data = mujoco.MjData(env.model)
+    t = 0.0
+    for k in range(steps):  # same states, controls and loads: the physics alone
+        mujoco.mj_setState(env.model, data, states[k], mujoco.mjtState.mjSTATE_INTEGRATION)
+        data.ctrl[:] = env.action_scale.to_physical(actions[k])
+        start = time.perf_counter()
+        mujoco.mj_step(env.model, data, nstep=env.frame_skip)
+        t += time.perf_counter() - start
+    t_raw = t / steps
+    return {"raw_us": t_raw * 1e6, "env_us": t_env * 1e6, "wrapped_us": t_wrapped * 1e6}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--env", nargs="+", default=list(ALL_ENV_IDS))
+    parser.add_argument("--steps", type=int, default=3000)
+    args = parser.parse_args(argv)
+    print("| env | frame_skip | physics (us/step) | env.step (us) | ratio | gym.make env (us) | ratio |")
+    print("|---|---|---|---|---|---|---|")
+    for env_id in args.env:
+        r = measure(env_id, args.steps)
+        fs = gym.make(env_id).unwrapped.frame_skip
+        print(f"| {env_id} | {fs} | {r['raw_us']:.1f} | {r['env_us']:.1f} | {r['env_us'] / r['raw_us']:.2f} "
+              f"| {r['wrapped_us']:.1f} | {r['wrapped_us'] / r['raw_us']:.2f} |")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
