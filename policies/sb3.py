@@ -28,18 +28,46 @@ def _algorithms():
 ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg")
 
 
+_SIGNATURES = (  # parameters stored in the zip's "data" that only one algorithm has
+    ("tqc", "top_quantiles_to_drop_per_net"),
+    ("td3", "policy_delay"),
+    ("sac", "target_entropy"),
+    ("ppo", "clip_range"),
+    ("a2c", "normalize_advantage"),
+)
+
+
 def algorithm_of(path: Path) -> str:
-    """The algorithm that saved an SB3 ``.zip`` (from its stored policy class)."""
+    """The algorithm that saved an SB3 ``.zip``: from its run's ``config.yaml`` or its stored parameters."""
+    path = Path(path)
+    for folder in (path.parent, path.parent.parent):
+        config = folder / "config.yaml"
+        if config.is_file():
+            import yaml
+
+            algo = (yaml.safe_load(config.read_text()) or {}).get("algo")
+            if algo in ALGORITHMS:
+                return algo
     try:
         with zipfile.ZipFile(path) as z:
             data = json.loads(z.read("data"))
     except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
         raise ValueError(f"{path} is not a Stable-Baselines3 model zip: {exc}") from None
-    module = data.get("policy_class", {}).get("__module__", "")
-    for name in ALGORITHMS:
-        if f".{name}." in f".{module}.":
+    for name, key in _SIGNATURES:
+        if key in data:
             return name
-    raise ValueError(f"cannot tell which algorithm saved {path} (policy module {module!r}); known: {list(ALGORITHMS)}")
+    raise ValueError(f"cannot tell which algorithm saved {path}; known: {list(ALGORITHMS)}")
+
+
+def _statistics_for(path: Path) -> Path | None:
+    """VecNormalize statistics saved with a model: ``<stem>_vecnormalize.pkl``, the checkpoint
+    naming ``model_vecnormalize_<n>_steps.pkl``, or ``vecnormalize.pkl`` in the same folder."""
+    candidates = [
+        path.with_name(f"{path.stem}_vecnormalize.pkl"),
+        path.with_name(path.name.replace("model_", "model_vecnormalize_", 1)).with_suffix(".pkl"),
+        path.with_name("vecnormalize.pkl"),
+    ]
+    return next((c for c in candidates if c.is_file()), None)
 
 
 class SB3Policy:
@@ -59,8 +87,8 @@ class SB3Policy:
         algo = algorithm_of(path)
         model = _algorithms()[algo].load(path, device=device)
         normalizer = None
-        stats = path.with_name("vecnormalize.pkl")
-        if stats.is_file():
+        stats = _statistics_for(path)
+        if stats is not None:
             with stats.open("rb") as f:
                 normalizer = pickle.load(f)
             normalizer.training = False

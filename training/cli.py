@@ -1,10 +1,13 @@
-"""The ``gaitgym`` command line: list, eval, compare, demo (and training commands).
+"""The ``gaitgym`` command line: train, sweep, eval, compare, demo, list.
 
 Examples::
 
-    gaitgym list
-    gaitgym eval --env gaitgym/BionicAnkle-v0 --policy smc
-    gaitgym compare --env gaitgym/BionicAnkle-v0 --seeds 0 1 2
+    gaitgym train --env gaitgym/BionicAnkle-v0 --algo sac
+    gaitgym train --env gaitgym/BionicAnkle-v0 --algo ppo --seeds 0 1 2
+    gaitgym train --resume runs/BionicAnkle-v0__sac__0__20261214T120000Z
+    gaitgym sweep --env gaitgym/BionicAnkle-v0 --algo sac --trials 20
+    gaitgym eval --env gaitgym/BionicAnkle-v0 --policy smc --video results/smc.mp4
+    gaitgym compare --env gaitgym/BionicAnkle-v0 --policies smc pd "runs/BionicAnkle-v0__sac__*"
     gaitgym demo
 """
 
@@ -15,6 +18,8 @@ import sys
 from pathlib import Path
 
 import yaml
+
+from training.evaluate import policy_label
 
 __all__ = ["main", "parse_env_kwargs"]
 
@@ -42,13 +47,11 @@ def _env_name(env_id: str) -> str:
 def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str) -> str:
     import gymnasium as gym
 
-    from training.evaluate import evaluate, summarize, write_csv, write_markdown
+    from training.evaluate import evaluate, metric_units, summarize, write_csv, write_markdown
 
     results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots)
     env = gym.make(env_id, **env_kwargs)
-    units = {m.name: m.unit for m in env.unwrapped.episode_metrics}
-    units.update({"return": "1", "steps": "1", "unstable": "1"})
-    rows = summarize(results, units)
+    rows = summarize(results, metric_units(env))
     folder = out / _env_name(env_id)
     text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, env_kwargs)
     write_csv(folder / f"{stem}.csv", rows)
@@ -73,9 +76,15 @@ def _cmd_list(args) -> int:
 
 
 def _cmd_eval(args) -> int:
-    text = _compare(args.env, [args.policy], args.seeds, args.episodes, parse_env_kwargs(args.env_kwargs),
-                    Path(args.out), not args.no_plots, f"eval_{Path(args.policy).stem}")  # fmt: skip
+    kwargs = parse_env_kwargs(args.env_kwargs)
+    text = _compare(
+        args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, f"eval_{policy_label(args.policy)}"
+    )
     print(text)
+    if args.video:
+        from training.video import record_video
+
+        print(f"video: {record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=kwargs)}")
     return 0
 
 
@@ -85,8 +94,9 @@ def _cmd_compare(args) -> int:
     policies = args.policies or baseline_names(args.env) + (["pretrained"] if pretrained_path(args.env) else [])
     if not policies:
         raise SystemExit(f"error: no baselines are registered for {args.env}; pass --policies")
-    text = _compare(args.env, policies, args.seeds, args.episodes, parse_env_kwargs(args.env_kwargs),
-                    Path(args.out), not args.no_plots, "compare")  # fmt: skip
+    text = _compare(
+        args.env, policies, args.seeds, args.episodes, parse_env_kwargs(args.env_kwargs), Path(args.out), not args.no_plots, "compare"
+    )
     print(text)
     print(f"written under {Path(args.out) / _env_name(args.env)}/")
     return 0
@@ -102,6 +112,120 @@ def _cmd_demo(args) -> int:
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
     print(f"tables and plots written under {args.out}/")
     return 0
+
+
+def _cmd_train(args) -> int:
+    from training.train import resume, train
+
+    if args.resume:
+        _torch_threads(args.torch_threads)
+        result = resume(args.resume, quiet=args.quiet, progress=not args.quiet, timesteps=args.timesteps)
+        return _report(result)
+    if not args.env or not args.algo:
+        raise SystemExit("error: train needs --env and --algo (or --resume RUN_DIR)")
+    seeds = args.seeds or [args.seed]
+    if len(seeds) > 1:
+        return _train_seeds(args, seeds)
+    from training.run_config import resolve
+
+    _torch_threads(args.torch_threads)
+    cfg = resolve(
+        args.env,
+        args.algo,
+        seed=seeds[0],
+        timesteps=args.timesteps,
+        n_envs=args.n_envs,
+        vec_env=args.vec_env,
+        env_kwargs=parse_env_kwargs(args.env_kwargs),
+        device=args.device,
+        hyperparams=args.hyperparams,
+        **_settings(args),
+    )
+    return _report(train(cfg, root=args.runs, quiet=args.quiet, progress=not args.quiet))
+
+
+def _settings(args) -> dict:
+    keys = ("eval_freq", "n_eval_episodes", "checkpoint_freq")
+    return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+
+
+def _torch_threads(n):
+    if n:
+        import torch
+
+        torch.set_num_threads(n)
+
+
+def _report(result) -> int:
+    print(f"{result.status}: {result.timesteps} steps in {result.run_dir}")
+    return 0 if result.status == "completed" else 130
+
+
+def _train_seeds(args, seeds) -> int:
+    """One process per seed, at most one per core at a time; each writes its own run directory."""
+    import os
+    import subprocess
+    import time
+
+    base = _strip_option(args.argv, "--seeds")
+    running, failures, pending = [], 0, list(seeds)
+    parallel = max(1, min(len(seeds), os.cpu_count() or 1))
+    while pending or running:
+        while pending and len(running) < parallel:
+            seed = pending.pop(0)
+            cmd = [sys.executable, "-m", "training.cli", *base, "--seed", str(seed), "--quiet", "--torch-threads", "1"]
+            running.append(subprocess.Popen(cmd))
+        time.sleep(0.5)
+        for proc in [p for p in running if p.poll() is not None]:
+            running.remove(proc)
+            failures += proc.returncode != 0
+    return 1 if failures else 0
+
+
+def _strip_option(argv, option):
+    """argv without ``option`` and its values (up to the next ``--flag``)."""
+    out, skipping = [], False
+    for a in argv:
+        if a == option:
+            skipping = True
+            continue
+        if skipping and a.startswith("--"):
+            skipping = False
+        if not skipping:
+            out.append(a)
+    return out
+
+
+def _cmd_sweep(args) -> int:
+    from training.sweep import sweep
+
+    study = sweep(
+        args.env,
+        args.algo,
+        args.trials,
+        storage=args.storage,
+        study_name=args.study_name,
+        timesteps=args.timesteps,
+        root=args.runs,
+        seed=args.seed,
+        space=args.space,
+        hyperparams=args.hyperparams,
+        env_kwargs=parse_env_kwargs(args.env_kwargs),
+        **_settings(args),
+    )
+    done = [t for t in study.trials if t.value is not None]
+    print(f"study {study.study_name}: {len(study.trials)} trials ({len(done)} completed)")
+    if done:
+        print(f"best value {study.best_value:.4g} with {study.best_params}")
+    return 0
+
+
+def _add_train_settings(p):
+    p.add_argument("--timesteps", type=int, help="total environment steps (default: from the hyperparameter YAML)")
+    p.add_argument("--eval-freq", type=int, help="environment steps between evaluations")
+    p.add_argument("--n-eval-episodes", type=int, help="episodes per evaluation")
+    p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env config overrides")
+    p.add_argument("--runs", default="runs", help="root folder of run directories (default runs/)")
 
 
 def _add_eval_args(p, multi: bool):
@@ -124,10 +248,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_list)
     p = sub.add_parser("eval", help="evaluate one policy")
     _add_eval_args(p, multi=False)
+    p.add_argument("--video", type=Path, metavar="FILE", help="also render the first episode to FILE (.mp4 or .gif), headless")
     p.set_defaults(func=_cmd_eval)
     p = sub.add_parser("compare", help="compare policies on the same seeds (Markdown + CSV + PNG)")
     _add_eval_args(p, multi=True)
     p.set_defaults(func=_cmd_compare)
+    p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
+    p.add_argument("--env", help="registered env id")
+    p.add_argument("--algo", choices=["ppo", "sac", "td3", "tqc"])
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seeds", nargs="+", type=int, help="several seeds, in parallel processes up to the core count")
+    p.add_argument("--n-envs", type=int, help="parallel envs (default: from the YAML)")
+    p.add_argument("--vec-env", choices=["dummy", "subproc"], help="vector env class (default dummy)")
+    p.add_argument("--device", default=None, help="torch device (default cpu)")
+    p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
+    p.add_argument("--checkpoint-freq", type=int, help="environment steps between checkpoints")
+    p.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest checkpoint")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or console logging")
+    p.add_argument("--torch-threads", type=int, help="torch intra-op threads")
+    _add_train_settings(p)
+    p.set_defaults(func=_cmd_train)
+    p = sub.add_parser("sweep", help="Optuna hyperparameter sweep (SQLite under runs/ or --storage)")
+    p.add_argument("--env", required=True)
+    p.add_argument("--algo", required=True, choices=["ppo", "sac", "td3", "tqc"])
+    p.add_argument("--trials", type=int, default=10, help="trials this process runs")
+    p.add_argument("--storage", help="Optuna storage URL, e.g. postgresql://user:pw@host/db (default: SQLite in runs/sweeps/)")
+    p.add_argument("--study-name", help="study to create or join (default <EnvName>__<algo>)")
+    p.add_argument("--space", type=Path, help="search-space YAML (default training/hyperparams/sweep.yml)")
+    p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
+    p.add_argument("--seed", type=int, default=0)
+    _add_train_settings(p)
+    p.set_defaults(func=_cmd_sweep)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     p.add_argument("--episodes", type=int, default=1)
@@ -137,7 +288,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
+    args.argv = argv
     try:
         return args.func(args)
     except (ValueError, FileNotFoundError) as exc:

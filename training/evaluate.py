@@ -9,6 +9,7 @@ env's published ``episode_metrics`` are computed from ``info``; the summary give
 from __future__ import annotations
 
 import csv
+import glob
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,7 +20,7 @@ import numpy as np
 import envs  # noqa: F401  (registers the ids)
 from policies import canonical_id, make_policy
 
-__all__ = ["EpisodeResult", "Summary", "evaluate", "policy_label", "summarize", "write_csv", "write_markdown"]
+__all__ = ["EpisodeResult", "Summary", "evaluate", "metric_units", "policy_label", "summarize", "write_csv", "write_markdown"]
 
 
 @dataclass
@@ -42,7 +43,8 @@ class Summary:
     n: int
 
 
-def _units(env) -> dict[str, str]:
+def metric_units(env) -> dict[str, str]:
+    """Unit of every reported metric of an env (its episode metrics plus return/steps/unstable)."""
     units = {m.name: m.unit for m in env.unwrapped.episode_metrics}
     units.update({"return": "1", "steps": "1", "unstable": "1"})
     return units
@@ -77,30 +79,53 @@ def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[di
 
 
 def policy_label(spec) -> str:
-    """Short name of a policy spec: the baseline name, or the run / model name of a path."""
+    """Short name of a policy spec: the baseline name, or the run / model name of a path.
+
+    A glob (``runs/X__sac__*``) names a group of runs, e.g. several seeds, pooled as one policy.
+    """
+    if _is_glob(spec):
+        part = next(p for p in Path(str(spec)).parts if _is_glob(p))
+        return part.replace("*", "").replace("?", "").strip("_-") or str(spec)
     path = Path(str(spec))
     if path.suffix == ".zip":
         return path.parent.name if path.stem in ("best_model", "final_model", "model") else path.stem
     return path.name if path.is_dir() else str(spec)
 
 
-def evaluate(env_id: str, policies, seeds=(0,), episodes: int = 1, env_kwargs: dict | None = None,
-             record: bool = True, progress=None) -> list[EpisodeResult]:  # fmt: skip
+def evaluate(
+    env_id: str, policies, seeds=(0,), episodes: int = 1, env_kwargs: dict | None = None, record: bool = True, progress=None
+) -> list[EpisodeResult]:
     """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds."""
     results = []
     for spec in policies:
-        env = gym.make(env_id, **(env_kwargs or {}))
-        policy = make_policy(spec, env, env_id)
         name = policy_label(spec)
-        for i, seed in enumerate(seeds):
-            for episode in range(episodes):
-                first = i == 0 and episode == 0  # the trace of the first episode is kept for plots
-                metrics, trace = run_episode(env, policy, seed if episode == 0 else None, record and first)
-                results.append(EpisodeResult(str(name), int(seed), episode, metrics, trace))
-                if progress is not None:
-                    progress(name, seed, episode)
+        members = _expand(spec)
+        env = gym.make(env_id, **(env_kwargs or {}))
+        for m, member in enumerate(members):
+            policy = make_policy(member, env, env_id)
+            for i, seed in enumerate(seeds):
+                for episode in range(episodes):
+                    first = m == 0 and i == 0 and episode == 0  # the trace of the first episode is kept for plots
+                    metrics, trace = run_episode(env, policy, seed if episode == 0 else None, record and first)
+                    results.append(EpisodeResult(name, int(seed), episode, metrics, trace))
+                    if progress is not None:
+                        progress(name, seed, episode)
         env.close()
     return results
+
+
+def _is_glob(spec) -> bool:
+    return any(c in str(spec) for c in "*?[")
+
+
+def _expand(spec) -> list[str]:
+    """A glob becomes its sorted matches (it must match something); anything else stays itself."""
+    if not _is_glob(spec):
+        return [str(spec)]
+    matches = sorted(glob.glob(str(spec)))
+    if not matches:
+        raise FileNotFoundError(f"no run directory or model matches {spec!r}")
+    return matches
 
 
 def bootstrap_ci(values, level: float = 0.95, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:

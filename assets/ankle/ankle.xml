@@ -36,27 +36,29 @@
 
   <default>
     <geom density="7800" contype="0" conaffinity="0" rgba="0.62 0.64 0.68 1"/>
-    <joint damping="1e-4" armature="1e-6" limited="true"/>
+    <joint damping="1e-4" armature="1e-6" limited="true" solreflimit="0.004 1"/>
     <equality solref="0.002 1" solimp="0.99 0.999 0.0001 0.5 2"/>
     <site size="0.004" rgba="0.9 0.2 0.2 1" group="4"/>
     <default class="frame">
-      <geom density="0" rgba="0.25 0.27 0.3 1"/>
+      <geom density="0" rgba="0.45 0.47 0.52 1"/>
     </default>
   </default>
 
   <visual>
     <global offwidth="640" offheight="480"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
+    <quality shadowsize="1024"/>
   </visual>
 
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.15 0.2 0.25" width="256" height="256"/>
-    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
+    <material name="grid" texture="grid" texrepeat="8 8"/>
   </asset>
 
   <worldbody>
     <light pos="0.3 -0.5 0.8" dir="-0.3 0.5 -0.8"/>
     <geom name="floor" type="plane" size="0.5 0.5 0.01" pos="0 0 -0.075" material="grid" class="frame"/>
-    <camera name="side" pos="0.05 0.55 0.05" xyaxes="-1 0 0 0 -0.15 1" fovy="45"/>
+    <camera name="side" pos="0.28 0.42 0.16" xyaxes="-0.805 0.594 0 -0.174 -0.236 0.956" fovy="45"/>
     <site name="ankle_centre" pos="0 0 0"/>
 
     <!-- fixed platform: leg rod with ball housing, slider guide and arc gear motor -->

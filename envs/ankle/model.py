@@ -10,6 +10,14 @@ arc's input axis, Z up; foot-plate orientation ``R = Rot(x, theta_x) Rot(y, thet
 upper universal-joint centre S = (r2, 0, l) on the slider line.  The rod's lower joint centre is
 P = R (r, 0, 0); the rod keeps |S - P| = L.
 
+MJCF representation: the tree ``world -> arc (hinge X) -> foot plate (hinge Y)`` is the arc branch;
+the sliding rod is ``world -> slider -> upper cross (u1) -> upper rod (u2) -> lower rod (u3) ->
+lower cross half (w2)``, closed by a weld to the other cross half ``plate -> (w1)``: 8 joints minus
+6 independent weld rows = 2 DOF.  The central ball joint has no element of its own: the arc chain
+already fixes the plate at O, so its three translational constraints are exactly the source's
+three redundant ones (modified Kutzbach-Grubler count M = 2); repeating them would make the
+constraint Jacobian rank deficient.
+
 Kinematics (derived here; the source's printed IK/FK are garbled, its FK is not even
 dimensionally consistent -- the structure is kept):
 

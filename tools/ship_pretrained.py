@@ -1,0 +1,97 @@
+"""Ship a trained run as the env's pretrained policy, with a model card.
+
+    python tools/ship_pretrained.py RUN_DIR [--model best|final] [--seeds 0 1 2 3 4]
+
+Copies the run's model and VecNormalize statistics to ``policies/pretrained/<EnvName>/``
+(``model.zip``, ``vecnormalize.pkl``), evaluates it with ``gaitgym compare`` against the env's
+baselines on fixed seeds and writes ``card.yaml`` (machine-readable: command, timesteps,
+wall-clock time, machine, evaluation metrics with 95 % CIs -- the test suite re-evaluates the
+shipped model against it) and ``README.md`` (the same, for people).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import shutil
+import sys
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from policies import PRETRAINED_DIR, baseline_names  # noqa: E402
+from training.evaluate import evaluate, markdown_table, metric_units, summarize  # noqa: E402
+from training.run_config import RunConfig  # noqa: E402
+
+
+def wall_clock(run: Path) -> float:
+    """Seconds of training summed over the run's (re)start segments."""
+    total = 0.0
+    for log in sorted((run / "logs").glob("from_*/progress.csv")):
+        rows = list(csv.DictReader(log.open()))
+        times = [float(r["time/time_elapsed"]) for r in rows if r.get("time/time_elapsed")]
+        total += max(times, default=0.0)
+    return total
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run", type=Path)
+    parser.add_argument("--model", choices=["best", "final"], default="best")
+    parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
+    parser.add_argument("--episodes", type=int, default=1)
+    args = parser.parse_args(argv)
+
+    cfg = RunConfig.load(args.run / "config.yaml")
+    versions = yaml.safe_load((args.run / "versions.yaml").read_text())
+    status = yaml.safe_load((args.run / "status.yaml").read_text())
+    name = cfg.env_id.split("/")[-1]
+    out = PRETRAINED_DIR / name
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copy(args.run / f"{args.model}_model.zip", out / "model.zip")
+    stats = args.run / f"{args.model}_model_vecnormalize.pkl"
+    if stats.is_file():
+        shutil.copy(stats, out / "vecnormalize.pkl")
+
+    policies = [*baseline_names(cfg.env_id), "pretrained"]
+    results = evaluate(cfg.env_id, policies, args.seeds, args.episodes, record=False)
+    import gymnasium as gym
+
+    rows = summarize(results, metric_units(gym.make(cfg.env_id)))
+    mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
+    command = f"gaitgym train --env {cfg.env_id} --algo {cfg.algo} --seed {cfg.seed} --timesteps {cfg.n_timesteps}"
+    card = {
+        "env_id": cfg.env_id,
+        "algo": cfg.algo,
+        "command": command,
+        "model": f"{args.model}_model.zip of {args.run.name}",
+        "timesteps": int(status["timesteps"]),
+        "wall_clock_s": round(wall_clock(args.run), 1),
+        "machine": {k: versions.get(k) for k in ("platform", "machine", "cpus", "python", "torch", "stable-baselines3", "mujoco")},
+        "git_commit": versions.get("git_commit"),
+        "hyperparameters": cfg.to_dict(),
+        "evaluation": {"seeds": args.seeds, "episodes_per_seed": args.episodes, "deterministic": True, "metrics": mine},
+    }
+    (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
+    table = markdown_table(rows)
+    hours = card["wall_clock_s"] / 3600
+    (out / "README.md").write_text(
+        f"# Pretrained {cfg.algo.upper()} policy for {cfg.env_id}\n\n"
+        f"- Command: `{command}` (hyperparameters: `training/hyperparams/{cfg.algo}.yml`, resolved in `card.yaml`)\n"
+        f"- Model: {card['model']}, {card['timesteps']} environment steps, {card['wall_clock_s']:.0f} s ({hours:.2f} h) wall clock\n"
+        f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
+        f"MuJoCo {versions.get('mujoco')}\n"
+        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; "
+        f"mean [95 % bootstrap CI]\n\n{table}\n\n"
+        "Reproduce the table with `gaitgym compare --env "
+        f"{cfg.env_id} --seeds {' '.join(map(str, args.seeds))}`.\n"
+    )
+    print(table)
+    print(f"shipped to {out}")
+
+
+if __name__ == "__main__":
+    main()

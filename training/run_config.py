@@ -1,0 +1,118 @@
+"""Resolved training configuration: rl-zoo style YAML hyperparameters plus command-line overrides.
+
+``training/hyperparams/<algo>.yml`` holds one entry per env id and a ``default`` entry, so any
+registered id trains.  Reserved keys: ``n_timesteps``, ``policy``, ``n_envs``, ``normalize``
+(bool or VecNormalize kwargs), ``policy_kwargs``, ``env_kwargs``; every other key is passed to
+the algorithm's constructor.  The resolved :class:`RunConfig` is written to each run directory
+and is all that ``--resume`` needs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = ["ALGORITHMS", "RunConfig", "load_hyperparams", "resolve"]
+
+HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
+ALGORITHMS = ("ppo", "sac", "td3", "tqc")
+RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs")
+VEC_ENVS = ("dummy", "subproc")
+
+
+@dataclass
+class RunConfig:
+    env_id: str
+    algo: str
+    seed: int = 0
+    n_timesteps: int = 100_000
+    policy: str = "MlpPolicy"
+    n_envs: int = 1
+    normalize: dict | None = None  # VecNormalize kwargs, None: no normalization
+    policy_kwargs: dict = field(default_factory=dict)
+    env_kwargs: dict = field(default_factory=dict)
+    algo_kwargs: dict = field(default_factory=dict)
+    vec_env: str = "dummy"
+    device: str = "cpu"
+    eval_freq: int = 10_000  # environment steps between evaluations (all envs together)
+    n_eval_episodes: int = 3
+    checkpoint_freq: int = 50_000  # environment steps between checkpoints
+
+    def __post_init__(self):
+        if self.algo not in ALGORITHMS:
+            raise ValueError(f"unknown algorithm {self.algo!r}; allowed: {list(ALGORITHMS)}")
+        if self.vec_env not in VEC_ENVS:
+            raise ValueError(f"unknown vec env {self.vec_env!r}; allowed: {list(VEC_ENVS)}")
+        for name in ("n_timesteps", "n_envs", "eval_freq", "n_eval_episodes", "checkpoint_freq"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value < 1:
+                raise ValueError(f"{name} must be a positive integer, got {value!r}")
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    def save(self, path: Path) -> None:
+        path.write_text(yaml.safe_dump(self.to_dict(), sort_keys=False))
+
+    @classmethod
+    def load(cls, path: Path) -> RunConfig:
+        try:
+            data = yaml.safe_load(Path(path).read_text())
+        except (OSError, yaml.YAMLError) as exc:
+            raise ValueError(f"cannot read run config {path}: {exc}") from None
+        return cls(**data)
+
+
+def load_hyperparams(algo: str, env_id: str, path: Path | None = None) -> dict:
+    """The entry for ``env_id`` (or ``default``) in ``<algo>.yml``."""
+    if algo not in ALGORITHMS:
+        raise ValueError(f"unknown algorithm {algo!r}; allowed: {list(ALGORITHMS)}")
+    path = Path(path) if path else HYPERPARAMS_DIR / f"{algo}.yml"
+    try:
+        table = yaml.safe_load(path.read_text()) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"cannot read hyperparameters {path}: {exc}") from None
+    key = env_id.split(":", 1)[-1]
+    if key not in table and "default" not in table:
+        raise ValueError(f"{path} has no entry for {key} and no 'default' entry")
+    return dict(table.get(key, table.get("default")))
+
+
+def resolve(
+    env_id: str,
+    algo: str,
+    seed: int = 0,
+    timesteps: int | None = None,
+    n_envs: int | None = None,
+    vec_env: str | None = None,
+    env_kwargs: dict | None = None,
+    device: str | None = None,
+    hyperparams: Path | None = None,
+    overrides: dict | None = None,
+    **settings,
+) -> RunConfig:
+    """Hyperparameters for (env, algo) with command-line values on top."""
+    hp = load_hyperparams(algo, env_id, hyperparams)
+    hp.update(overrides or {})
+    normalize = hp.pop("normalize", False)
+    normalize = {} if normalize is True else (dict(normalize) if normalize else None)
+    cfg = RunConfig(
+        env_id=env_id,
+        algo=algo,
+        seed=int(seed),
+        n_timesteps=int(timesteps or hp.pop("n_timesteps", 100_000)),
+        policy=hp.pop("policy", "MlpPolicy"),
+        n_envs=int(n_envs or hp.pop("n_envs", 1)),
+        normalize=normalize,
+        policy_kwargs=dict(hp.pop("policy_kwargs", {}) or {}),
+        env_kwargs={**(hp.pop("env_kwargs", {}) or {}), **(env_kwargs or {})},
+        algo_kwargs={k: v for k, v in hp.items() if k not in RESERVED},
+        vec_env=vec_env or "dummy",
+        device=device or "cpu",
+        **settings,
+    )
+    return cfg
