@@ -64,11 +64,10 @@ def test_applied_wrench_is_the_grf_at_the_centre_of_pressure():
     plate = m.body("foot_plate").id
     for _ in range(60):  # into stance, plate tilted
         env.step(np.zeros(2))
-    k = env._step_index
-    env._apply_action(np.zeros(2))
+    force, cop = env.foot_load(env.phase)
+    env.task.actuate(env._state, np.zeros(2), env._signals(env._step_index))
     mujoco.mj_kinematics(m, d)
-    force = env._schedule["force"][k]
-    world = d.xmat[plate].reshape(3, 3) @ (env._schedule["arm"][k] + m.body_ipos[plate]) + d.xpos[plate]
+    world = d.xmat[plate].reshape(3, 3) @ cop + d.xpos[plate]  # COP on the sole, by MuJoCo's kinematics
     np.testing.assert_allclose(d.xfrc_applied[plate, :3], [0, 0, force])
     np.testing.assert_allclose(d.xfrc_applied[plate, 3:], np.cross(world - d.xipos[plate], [0, 0, force]), atol=1e-9)
     assert force > 100

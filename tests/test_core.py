@@ -79,8 +79,13 @@ def test_episode_metric_reductions():
 
 
 def test_env_refuses_weights_that_do_not_match_its_terms():
-    class Broken(BionicAnkleEnv):
+    from envs.ankle.task import AnkleTask
+
+    class BrokenTask(AnkleTask):
         reward_terms = ("tracking", "effort")
 
-    with pytest.raises(ValueError, match="has weights .* but Broken computes terms"):
+    class Broken(BionicAnkleEnv):
+        task_class = BrokenTask
+
+    with pytest.raises(ValueError, match="has weights .* but BrokenTask computes terms"):
         Broken()

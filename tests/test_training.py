@@ -20,7 +20,8 @@ TINY = {
         "learning_starts": 100,
         "buffer_size": 2000,
         "batch_size": 32,
-        "action_noise": {"type": "normal", "sigma": 0.1},
+        "noise_type": "normal",
+        "noise_std": 0.1,
         "policy_kwargs": {"net_arch": [16]},
     },
     "tqc": {

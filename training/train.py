@@ -74,15 +74,16 @@ def _policy_kwargs(kwargs: dict) -> dict:
 
 
 def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
+    """Algorithm kwargs; rl-zoo's ``noise_type: normal`` + ``noise_std`` become a NormalActionNoise."""
     import numpy as np
     from stable_baselines3.common.noise import NormalActionNoise
 
     out = dict(kwargs)
-    noise = out.get("action_noise")
-    if isinstance(noise, dict):
-        if noise.get("type", "normal") != "normal":
-            raise ValueError(f"action_noise type must be 'normal', got {noise.get('type')!r}")
-        out["action_noise"] = NormalActionNoise(np.zeros(action_dim), float(noise["sigma"]) * np.ones(action_dim))
+    noise_type, noise_std = out.pop("noise_type", None), out.pop("noise_std", None)
+    if noise_type is not None:
+        if noise_type != "normal":
+            raise ValueError(f"noise_type must be 'normal', got {noise_type!r}")
+        out["action_noise"] = NormalActionNoise(np.zeros(action_dim), float(noise_std or 0.1) * np.ones(action_dim))
     return out
 
 

@@ -7,15 +7,15 @@ The base owns what all robots share (DESIGN.md, "The shared core"):
 * actions normalized to [-1, 1] and mapped affinely to the actuators' ``ctrlrange``
   (:attr:`action_scale`, :attr:`action_structure`);
 * the flat observation with its named layout (:attr:`observation_structure`);
-* the gait phase clock ``phase = phase0 + stride_frequency * time (mod 1)``;
-* reward composition: the env returns unweighted terms, the base weights, sums and reports them
-  as ``info["reward/<term>"]`` (the reward equals the sum of the reported terms);
+* the gait phase clock ``phase = phase0 + stride_frequency * k * dt (mod 1)`` after k steps;
+* reward composition: the task returns unweighted terms, the base weights, sums and reports
+  them as ``info["reward/<term>"]`` (the reward equals the sum of the reported terms);
 * divergence: a step whose physics reset itself or turned non-finite ends the episode with
   ``truncated=True`` and ``info["sim_unstable"]=True`` and returns the last finite observation;
 * episode length (``episode_duration``) and pickling (rebuild from the config + physics state).
 
-Subclasses set ``config_class``, ``model_asset``, ``reward_terms`` and implement
-``_setup``, ``_observation_layout``, ``_get_obs``, ``_reward_terms`` and ``_metrics``.
+The robot-specific logic is a :class:`~envs.core.task.Task` (batch-ready, shared with the batched
+vector env).  Subclasses set ``config_class``, ``task_class`` and ``model_asset``.
 """
 
 from __future__ import annotations
@@ -30,40 +30,40 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
 from assets import asset_path
 from envs.core.config import configure
-from envs.core.layout import ActionScale, Layout
+from envs.core.layout import ActionScale
+from envs.core.task import Task
 
-__all__ = ["GaitEnv"]
+__all__ = ["GaitEnv", "action_scale_of"]
 
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
+
+
+def action_scale_of(model: mujoco.MjModel, units=()) -> ActionScale:
+    """Normalized-action map of a model's actuators (their ``ctrlrange``)."""
+    names = tuple(model.actuator(i).name for i in range(model.nu))
+    low, high = model.actuator_ctrlrange.T
+    return ActionScale(names, tuple(units) or ("",) * model.nu, low.copy(), high.copy())
 
 
 class GaitEnv(MujocoEnv):
     metadata: ClassVar[dict] = {"render_modes": ["human", "rgb_array", "depth_array"]}
     config_class: ClassVar[type]
+    task_class: ClassVar[type[Task]]
     model_asset: ClassVar[tuple[str, ...]]
-    reward_terms: ClassVar[tuple[str, ...]]
     default_camera: ClassVar[str | None] = None
+    actuator_units: ClassVar[tuple[str, ...]] = ()
     # evaluation: per-episode physical metrics and plot signals (envs/core/metrics.py)
     episode_metrics: ClassVar[tuple] = ()
     tracked_signals: ClassVar[tuple] = ()
     effort_signals: ClassVar[tuple[tuple[str, str], ...]] = ()
-    actuator_units: ClassVar[tuple[str, ...]] = ()
-    # attributes that make up the episode state besides MuJoCo's physics (for pickling)
-    episode_attributes: ClassVar[tuple[str, ...]] = ("_prev_action", "_phase0", "_last_obs", "_last_metrics")
+    # the episode state besides MuJoCo's physics (for pickling)
+    episode_attributes: ClassVar[tuple[str, ...]] = ("_prev_action", "_phase0", "_step_index", "_schedule", "_last_obs", "_last_metrics")
 
     def __init__(self, render_mode: str | None = None, width: int = 480, height: int = 480,
                  camera_name: str | None = None, config=None, **overrides):  # fmt: skip
         self._init_args = dict(render_mode=render_mode, width=width, height=height, camera_name=camera_name)
         self.config = configure(self.config_class, config, overrides)
         self._init_args["config"] = self.config
-        weights = self.config.reward_weights.as_dict()
-        if set(weights) != set(self.reward_terms):
-            raise ValueError(
-                f"{type(self.config.reward_weights).__name__} has weights {sorted(weights)} "
-                f"but {type(self).__name__} computes terms {sorted(self.reward_terms)}"
-            )
-        self._weights = np.array([weights[k] for k in self.reward_terms])
-        self._reward_keys = tuple(f"reward/{k}" for k in self.reward_terms)
         self._spec = self.build_spec(self.config)
         timestep = self._spec.option.timestep
         ratio = self.config.control_dt / timestep
@@ -79,23 +79,36 @@ class GaitEnv(MujocoEnv):
             str(asset_path(*self.model_asset)), int(round(ratio)), None, render_mode=render_mode, width=width,
             height=height, camera_name=camera_name or self.default_camera,
         )  # fmt: skip
-        names = tuple(self.model.actuator(i).name for i in range(self.model.nu))
-        units = self.actuator_units or ("",) * self.model.nu
-        low, high = self.model.actuator_ctrlrange.T
-        self.action_scale = ActionScale(names, units, low.copy(), high.copy())
+        self.action_scale = action_scale_of(self.model, self.actuator_units)
         self.action_space = spaces.Box(-1.0, 1.0, (self.model.nu,), dtype=np.float32)
-        self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(names)}
-        self._prev_action = np.zeros(self.model.nu)
-        self._phase0 = 0.0
-        self._setup()
-        self.observation_layout: Layout = self._observation_layout()
+        self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}
+        self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)
+        weights = self.config.reward_weights.as_dict()
+        if set(weights) != set(self.task.reward_terms):
+            raise ValueError(
+                f"{type(self.config.reward_weights).__name__} has weights {sorted(weights)} "
+                f"but {type(self.task).__name__} computes terms {sorted(self.task.reward_terms)}"
+            )
+        self._weights = np.array([weights[k] for k in self.task.reward_terms])
+        self._reward_keys = tuple(f"reward/{k}" for k in self.task.reward_terms)
+        self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
+        self.observation_layout = self.task.observation_layout
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
-        self._last_obs = np.zeros(self.observation_layout.size)
+        self.stride_frequency = self.task.stride_frequency
+        self.episode_duration = self.task.episode_duration
         self._dt = self.dt
-        self._half_dt = 0.5 * self._dt
-        self._end_time = self.episode_duration - self._half_dt
+        self._episode_steps = int(math.ceil(self.episode_duration / self._dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
+        self._prev_action = np.zeros(self.model.nu)
+        self._phase0 = 0.0
+        self._step_index = 0
+        self._schedule = self.task.signals(self.task.phase(0.0, np.arange(self._episode_steps + 1)))
+        self._last_obs = np.zeros(self.observation_layout.size)
         self._last_metrics: dict[str, float] = {}
+
+    @property
+    def reward_terms(self) -> tuple[str, ...]:
+        return self.task.reward_terms
 
     # -- model ------------------------------------------------------------------------------
     def build_spec(self, config) -> mujoco.MjSpec:
@@ -108,62 +121,31 @@ class GaitEnv(MujocoEnv):
         model.vis.global_.offheight = max(model.vis.global_.offheight, self.height)
         return model, mujoco.MjData(model)
 
-    # -- subclass interface -----------------------------------------------------------------
-    stride_frequency: float = 1.0  # Hz, set by subclasses in _setup
-    episode_duration: float = math.inf  # s
-
-    def _setup(self) -> None:
-        """Indices, analytic models and references (after the model is compiled)."""
-
-    def _observation_layout(self) -> Layout:
-        raise NotImplementedError
-
-    def _get_obs(self) -> np.ndarray:
-        raise NotImplementedError
-
-    def _reward_terms(self, action: np.ndarray) -> np.ndarray:
-        """Unweighted reward terms, in the order of ``reward_terms``."""
-        raise NotImplementedError
-
-    def _metrics(self) -> dict[str, float]:
-        return {}
-
-    def _terminated(self) -> bool:
-        return False
-
-    def _apply_action(self, action: np.ndarray) -> None:
-        """Write the physical command of a normalized action (and any external loads)."""
-        self.data.ctrl[:] = self.action_scale.to_physical(action)
-
-    def nominal_state(self) -> tuple[np.ndarray, np.ndarray]:
-        """(qpos, qvel) of a noise-free reset; default: the model's ``home`` keyframe."""
-        key = self.model.keyframe("home")
-        return key.qpos.copy(), key.qvel.copy()
-
-    def _sample_initial_state(self, noise_scale: float) -> tuple[np.ndarray, np.ndarray]:
-        qpos, qvel = self.nominal_state()
-        if noise_scale > 0:
-            qpos = qpos + self.np_random.uniform(-noise_scale, noise_scale, qpos.shape)
-            qvel = qvel + self.np_random.uniform(-noise_scale, noise_scale, qvel.shape)
-        return qpos, qvel
-
-    def _start_phase(self) -> float:
-        return 0.0
-
-    # -- gait clock -------------------------------------------------------------------------
+    # -- gait clock and time-only signals ---------------------------------------------------
     @property
     def phase(self) -> float:
         """Gait phase in [0, 1) (0 = heel strike of the reference leg)."""
-        return (self._phase0 + self.data.time * self.stride_frequency) % 1.0
+        return float(self.task.phase(self._phase0, self._step_index))
+
+    def _signals(self, k: int) -> np.ndarray:
+        if k >= len(self._schedule):  # stepping past the episode end: extend the schedule
+            self._schedule = self.task.signals(self.task.phase(self._phase0, np.arange(k + self._episode_steps + 1)))
+        return self._schedule[k]
 
     # -- Gymnasium API ----------------------------------------------------------------------
+    def nominal_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """(qpos, qvel) of a noise-free reset at the current start phase."""
+        return self.task.initial_state(self.np_random, 0.0, self._phase0)
+
     def reset_model(self):
-        self._phase0 = self._start_phase()
-        qpos, qvel = self._sample_initial_state(self.config.reset_noise_scale)
+        self._phase0 = self.task.start_phase(self.np_random)
+        self._step_index = 0
+        self._schedule = self.task.signals(self.task.phase(self._phase0, np.arange(self._episode_steps + 1)))
+        qpos, qvel = self.task.initial_state(self.np_random, self.config.reset_noise_scale, self._phase0)
         self.set_state(qpos, qvel)
         self._prev_action = np.zeros(self.model.nu)
-        self._last_obs = self._get_obs()
-        self._last_metrics = self._metrics()
+        self._last_obs = self.task.observe(self._state, self._schedule[0], self._prev_action)
+        self._last_metrics = {k: float(v) for k, v in self.task.metrics(self._last_obs, self._state).items()}
         return self._last_obs
 
     def _get_reset_info(self) -> dict[str, Any]:
@@ -185,21 +167,22 @@ class GaitEnv(MujocoEnv):
 
     def step(self, action):
         a = self._check_action(action)
-        data = self.data
+        data, k = self.data, self._step_index
         t_min = data.time + self._half_dt
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
         # time running backwards, except in a first step, where the warning counters are read
         warnings = self._bad_state_warnings() if t_min < self._dt else None
-        self._apply_action(a)
+        self.task.actuate(self._state, a, self._signals(k))
         mujoco.mj_step(self.model, data, nstep=self.frame_skip)
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
-        obs = self._get_obs()
+        self._step_index = k + 1
+        obs = self.task.observe(self._state, self._signals(k + 1), a)
         if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        weighted = self._weights * self._reward_terms(a)
+        weighted = self._weights * self.task.reward(obs, a, self._prev_action)
         info = dict(zip(self._reward_keys, weighted.tolist()))
-        self._last_metrics = self._metrics()
+        self._last_metrics = {name: float(v) for name, v in self.task.metrics(obs, self._state).items()}
         info.update(self._last_metrics)
         info["sim_unstable"] = False
         self._prev_action = a
@@ -207,13 +190,21 @@ class GaitEnv(MujocoEnv):
         truncated = self.data.time >= self._end_time
         if self.render_mode == "human":
             self.render()
-        return obs, float(weighted.sum()), self._terminated(), bool(truncated), info
+        return obs, float(weighted.sum()), bool(self.task.terminated(obs, self._state)), bool(truncated), info
+
+    @property
+    def _half_dt(self) -> float:
+        return 0.5 * self._dt
+
+    @property
+    def _end_time(self) -> float:
+        return self.episode_duration - 0.5 * self._dt
 
     def _bad_state_warnings(self) -> int:
         return int(self.data.warning.number[_BAD_STATE].sum())
 
     def _unstable_step(self):
-        info = {f"reward/{k}": 0.0 for k in self.reward_terms}
+        info = {key: 0.0 for key in self._reward_keys}
         info.update(self._last_metrics)
         info["sim_unstable"] = True
         return self._last_obs.copy(), 0.0, False, True, info

@@ -1,5 +1,5 @@
 # TD3 hyperparameters keyed by env id (rl-baselines3-zoo layout); "default" trains any id.
-# action_noise: {type: normal, sigma: ...} builds a NormalActionNoise over the action dimension.
+# noise_type: normal + noise_std: s build a NormalActionNoise (rl-baselines3-zoo keys).
 default:
   n_timesteps: 500000
   policy: MlpPolicy
@@ -12,7 +12,8 @@ default:
   gamma: 0.99
   train_freq: 1
   gradient_steps: 1
-  action_noise: {type: normal, sigma: 0.1}
+  noise_type: normal
+  noise_std: 0.1
   policy_kwargs: {net_arch: [256, 256]}
 
 gaitgym/BionicAnkle-v0:
@@ -27,6 +28,7 @@ gaitgym/BionicAnkle-v0:
   gamma: 0.98
   train_freq: 1
   gradient_steps: 1
-  action_noise: {type: normal, sigma: 0.1}
+  noise_type: normal
+  noise_std: 0.1
   policy_kwargs: {net_arch: [256, 256]}
   env_kwargs: {random_start_phase: true}

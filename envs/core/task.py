@@ -1,0 +1,70 @@
+"""Batch-ready task logic: what an env computes around the physics, as functions of arrays.
+
+A :class:`Task` is built from an env's config and compiled model.  Every method takes arrays
+with any leading batch shape -- ``()`` for the single Gymnasium env, ``(N,)`` for the batched
+vector env (``envs/core/batch.py``) -- so both run the same code and cannot drift apart:
+
+* ``signals(phase)``: everything that depends on time only (references, previews, external
+  loads), ``(..., n_signals)``; the single env evaluates it once per episode for all steps;
+* ``actuate(state, action, signals)``: writes ``ctrl`` (and e.g. ``xfrc_applied``) into the
+  MjData-shaped arrays of ``state`` in place;
+* ``observe(state, signals, previous_action)`` -> ``(..., n_obs)``;
+* ``reward(obs, action, previous_action)`` -> unweighted terms ``(..., n_terms)``;
+* ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
+* ``terminated(obs, state)`` -> ``(...)`` bool;
+* ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``.
+
+``state`` maps the MjData field names in ``state_fields`` to arrays (views of ``MjData`` or of a
+``mujoco.batch.Batch``'s bound fields).  Derived fields (``site_xpos``, ``actuator_force``) are
+one physics substep behind the state, as after ``mj_step``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from envs.core.layout import ActionScale, Layout
+
+__all__ = ["Task"]
+
+
+class Task:
+    state_fields: tuple[str, ...] = ("qpos", "qvel", "ctrl")
+    reward_terms: tuple[str, ...] = ()
+    observation_layout: Layout
+    stride_frequency: float = 1.0  # Hz
+    episode_duration: float = np.inf  # s
+
+    def __init__(self, config, model, dt: float, action_scale: ActionScale):
+        self.config = config
+        self.dt = float(dt)
+        self.action_scale = action_scale
+        self.nu = model.nu
+
+    def phase(self, phase0, step):
+        """Gait phase after ``step`` control steps from ``phase0`` (arrays broadcast)."""
+        return np.mod(np.asarray(phase0) + np.asarray(step) * (self.dt * self.stride_frequency), 1.0)
+
+    def start_phase(self, rng: np.random.Generator) -> float:
+        return 0.0
+
+    def signals(self, phase) -> np.ndarray:
+        return np.zeros(np.shape(phase) + (0,))
+
+    def actuate(self, state: dict, action: np.ndarray, signals: np.ndarray) -> None:
+        state["ctrl"][...] = self.action_scale.to_physical(action)
+
+    def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def reward(self, obs: np.ndarray, action: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def metrics(self, obs: np.ndarray, state: dict) -> dict[str, np.ndarray]:
+        return {}
+
+    def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
+        return np.zeros(obs.shape[:-1], dtype=bool)
+
+    def initial_state(self, rng: np.random.Generator, noise_scale: float, phase0: float) -> tuple[np.ndarray, np.ndarray]:
+        raise NotImplementedError
