@@ -259,7 +259,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--seeds", nargs="+", type=int, help="several seeds, in parallel processes up to the core count")
     p.add_argument("--n-envs", type=int, help="parallel envs (default: from the YAML)")
-    p.add_argument("--vec-env", choices=["dummy", "subproc"], help="vector env class (default dummy)")
+    p.add_argument("--vec-env", choices=["dummy", "subproc", "batch"], help="vector env: dummy (default), subproc, batch (mujoco.batch)")
     p.add_argument("--device", default=None, help="torch device (default cpu)")
     p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
     p.add_argument("--checkpoint-freq", type=int, help="environment steps between checkpoints")

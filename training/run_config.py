@@ -21,7 +21,7 @@ __all__ = ["ALGORITHMS", "RunConfig", "load_hyperparams", "resolve"]
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc")
 RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs")
-VEC_ENVS = ("dummy", "subproc")
+VEC_ENVS = ("dummy", "subproc", "batch")
 
 
 @dataclass

@@ -88,11 +88,29 @@ def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
 
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
-    """SB3 VecEnv of ``cfg.env_id`` (``envs:`` form so subprocess workers register the ids)."""
+    """SB3 VecEnv of ``cfg.env_id``: ``dummy``, ``subproc`` or ``batch`` (``mujoco.batch`` physics).
+
+    Subprocess workers get the ``envs:`` form of the id so that they register it themselves.  An
+    env without a batch-ready task (no ``task_class``) falls back to DummyVecEnv, saying so.
+    """
+    import gymnasium as gym
+    from gymnasium.envs.registration import load_env_creator
     from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
+
+    import envs  # noqa: F401
 
     env_id = cfg.env_id if ":" in cfg.env_id else f"envs:{cfg.env_id}"
+    if cfg.vec_env == "batch":
+        env_class = load_env_creator(gym.spec(env_id.split(":", 1)[1]).entry_point)
+        if getattr(env_class, "task_class", None) is not None:
+            from envs.core.batch import BatchVecEnv
+
+            venv = BatchVecEnv(env_class, n_envs, cfg.env_kwargs, seed=seed)
+            if monitor_dir is not None:
+                monitor_dir.mkdir(parents=True, exist_ok=True)
+            return VecMonitor(venv, str(monitor_dir / "batch") if monitor_dir else None)
+        print(f"{cfg.env_id} has no batch-ready task: using DummyVecEnv instead of --vec-env batch", file=sys.stderr)
     vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and n_envs > 1 else DummyVecEnv
     return make_vec_env(
         env_id,

@@ -99,3 +99,10 @@ class BionicAnkleEnv(GaitEnv):
     def loop_residual(self) -> float:
         """Position error of the closed rod loop (m), at the last physics substep."""
         return float(self.task.loop_residual(self._state))
+
+
+def vector_env(num_envs: int, **kwargs):
+    """Gymnasium vector entry point: ``num_envs`` ankles on ``mujoco.batch`` (envs/core/batch.py)."""
+    from envs.core.batch import BatchVectorEnv
+
+    return BatchVectorEnv(BionicAnkleEnv, num_envs, **kwargs)

@@ -1,0 +1,109 @@
+"""Vector-env throughput: the batched env (mujoco.batch) against SB3 and Gymnasium vector envs.
+
+Env steps per second (all envs together) for N = 1 ... 256 of one env id, in one run on one
+machine: the batched env, its raw batch physics alone (the ceiling), SB3 DummyVecEnv and
+SubprocVecEnv, Gymnasium SyncVectorEnv; then PPO end to end with ``--vec-env batch`` and
+``dummy`` (same hyperparameters).  SubprocVecEnv is measured up to ``--max-subproc`` envs (one
+process each).
+
+    python benchmarks/vec_env.py [--env ID] [--sizes 1 4 16 64 256] [--seconds 1.0] [--ppo-steps 16384]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.envs.registration import load_env_creator
+
+import envs  # noqa: F401
+
+
+def rate(step, n_envs: int, seconds: float) -> float:
+    """Env steps per second of ``step()`` (one call = one step of every env)."""
+    step()
+    calls, start = 0, time.perf_counter()
+    while (elapsed := time.perf_counter() - start) < seconds:
+        step()
+        calls += 1
+    return calls * n_envs / elapsed
+
+
+def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str, float]:
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    from envs.core.batch import BatchVecEnv
+
+    env_class = load_env_creator(gym.spec(env_id).entry_point)
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, (n,) + env_class().action_space.shape).astype(np.float32)
+    out = {}
+    batch = BatchVecEnv(env_class, n, seed=0)
+    batch.reset()
+    out["batch"] = rate(lambda: batch.step(actions), n, seconds)
+    b = batch.sim.batch
+    fs = batch.sim.frame_skip
+    out["raw batch physics"] = rate(lambda: b.step(nstep=fs), n, seconds)
+    batch.close()
+    dummy = make_vec_env(f"envs:{env_id}", n_envs=n, seed=0)
+    dummy.reset()
+    out["DummyVecEnv"] = rate(lambda: dummy.step(actions), n, seconds)
+    dummy.close()
+    if n <= max_subproc:
+        sub = make_vec_env(f"envs:{env_id}", n_envs=n, seed=0, vec_env_cls=SubprocVecEnv)
+        sub.reset()
+        out["SubprocVecEnv"] = rate(lambda: sub.step(actions), n, seconds)
+        sub.close()
+    sync = gym.make_vec(env_id, num_envs=n, vectorization_mode="sync")
+    sync.reset(seed=0)
+    out["SyncVectorEnv"] = rate(lambda: sync.step(actions), n, seconds)
+    sync.close()
+    return out
+
+
+def ppo_rate(env_id: str, vec_env: str, steps: int) -> float:
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from training.run_config import resolve
+    from training.train import make_venv
+
+    torch.set_num_threads(1)
+    cfg = resolve(env_id, "ppo", vec_env=vec_env)
+    venv = make_venv(cfg, cfg.n_envs, 0)
+    venv = VecNormalize(venv, **cfg.normalize) if cfg.normalize is not None else venv
+    model = PPO(cfg.policy, venv, seed=0, policy_kwargs=cfg.policy_kwargs, **cfg.algo_kwargs)
+    start = time.perf_counter()
+    model.learn(steps)
+    return steps / (time.perf_counter() - start)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--env", default="gaitgym/BionicAnkle-v0")
+    parser.add_argument("--sizes", nargs="+", type=int, default=[1, 4, 16, 64, 256])
+    parser.add_argument("--seconds", type=float, default=1.0)
+    parser.add_argument("--max-subproc", type=int, default=16)
+    parser.add_argument("--ppo-steps", type=int, default=16384)
+    args = parser.parse_args(argv)
+    print(f"{args.env} on {os.cpu_count()} CPUs; env steps per second (all envs together)\n")
+    names = ["batch", "raw batch physics", "DummyVecEnv", "SubprocVecEnv", "SyncVectorEnv"]
+    print("| N | " + " | ".join(names) + " | batch / raw physics | batch / DummyVecEnv |")
+    print("|---|" + "---|" * (len(names) + 2))
+    for n in args.sizes:
+        r = vec_rates(args.env, n, args.seconds, args.max_subproc)
+        cells = [f"{r[k]:,.0f}" if k in r else "–" for k in names]
+        print(f"| {n} | " + " | ".join(cells) + f" | {r['batch'] / r['raw batch physics']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |")
+    if args.ppo_steps:
+        batch, dummy = ppo_rate(args.env, "batch", args.ppo_steps), ppo_rate(args.env, "dummy", args.ppo_steps)
+        print(f"\nPPO ({args.ppo_steps} steps, YAML hyperparameters): batch {batch:,.0f} steps/s, dummy {dummy:,.0f} steps/s, "
+              f"ratio {batch / dummy:.2f}")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
