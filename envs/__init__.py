@@ -13,6 +13,7 @@ __all__ = ["ALL_ENV_IDS"]
 # id: (single-env entry point, batched vector-env entry point or None)
 _ENTRY_POINTS = {
     "gaitgym/BionicAnkle-v0": ("envs.ankle.env:BionicAnkleEnv", "envs.ankle.env:vector_env"),
+    "gaitgym/ProsthesisRig-v0": ("envs.prosthesis.env:ProsthesisRigEnv", "envs.prosthesis.env:vector_env"),
 }
 
 ALL_ENV_IDS = tuple(_ENTRY_POINTS)

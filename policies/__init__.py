@@ -9,6 +9,8 @@ from pathlib import Path
 
 from policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
 from policies.base import Controller, ZeroPolicy
+from policies.prosthesis import IndependentPD, ServoPlayback
+from policies.prosthesis import SlidingMode as RigSlidingMode
 
 __all__ = ["BASELINES", "Controller", "ZeroPolicy", "baseline_names", "canonical_id", "make_policy", "pretrained_path"]
 
@@ -19,6 +21,12 @@ BASELINES = {
         "pd": TaskSpacePD,
         "smc": SlidingMode,
         "computed_torque": ComputedTorque,
+    },
+    "gaitgym/ProsthesisRig-v0": {
+        "zero": ZeroPolicy,
+        "ik_playback": ServoPlayback,
+        "pd": IndependentPD,
+        "smc": RigSlidingMode,
     },
 }
 

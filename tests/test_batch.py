@@ -82,7 +82,7 @@ def test_divergence_in_one_simulation_is_flagged_and_contained():
     sim = BatchedSimulation(env_class(env_id), 3, short(env_id))
     sim.reset(seeds=[0, 1, 2])
     sim.batch.qvel[1] = 1e12
-    obs, reward, terminated, truncated, _, _, unstable = sim.step(np.zeros((3, sim.model.nu)))
+    obs, reward, terminated, truncated, _, _, unstable = sim.step(np.zeros((3, sim.nu)))
     assert unstable.tolist() == [False, True, False] and truncated[1] and not terminated[1] and reward[1] == 0
     assert np.isfinite(obs).all()
 
@@ -102,8 +102,8 @@ def test_bad_actions_are_refused():
     sim = BatchedSimulation(env_class(BATCHABLE[0]), 2, {})
     sim.reset()
     with pytest.raises(ValueError, match="actions must have shape"):
-        sim.step(np.zeros((3, sim.model.nu)))
-    bad = np.zeros((2, sim.model.nu))
+        sim.step(np.zeros((3, sim.nu)))
+    bad = np.zeros((2, sim.nu))
     bad[1, 0] = np.nan
     with pytest.raises(ValueError, match=r"non-finite rows for envs \[1\]"):
         sim.step(bad)

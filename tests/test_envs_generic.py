@@ -114,7 +114,8 @@ def test_structures_cover_the_vectors(env_id):
     covered = sorted(i for s in u.action_structure.values() for i in range(*s.indices(u.action_space.shape[0])))
     assert covered == list(range(u.action_space.shape[0]))
     assert np.all(u.action_space.low == -1) and np.all(u.action_space.high == 1)
-    np.testing.assert_allclose(u.action_scale.to_physical(u.action_space.high), u.model.actuator_ctrlrange[:, 1])
+    ids = [u.model.actuator(n).id for n in u.action_scale.names]
+    np.testing.assert_allclose(u.action_scale.to_physical(u.action_space.high), u.model.actuator_ctrlrange[ids, 1])
 
 
 @IDS

@@ -96,7 +96,7 @@ class AnkleTask(Task):
         wrench[..., 2] = force
         wrench[..., 3] = (cx * ay - sx * z) * force  # arm x (0, 0, F)
         wrench[..., 4] = -x * force
-        state["ctrl"][...] = self._centre + self._gain * action
+        state["ctrl"][..., self.ctrl_index] = self._centre + self._gain * action
 
     # -- observation, reward, metrics ------------------------------------------------------------
     def observe(self, state, signals, previous_action):
@@ -111,7 +111,7 @@ class AnkleTask(Task):
     def tracking_error(self, obs):
         return obs[..., self._theta] - obs[..., self._ref]
 
-    def reward(self, obs, action, previous_action):
+    def reward(self, obs, action, previous_action, signals, state):
         return stack_terms(
             exp_tracking(self.tracking_error(obs), self.tracking_scale),
             normalized_effort(action, 1.0),

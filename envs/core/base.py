@@ -38,11 +38,12 @@ __all__ = ["GaitEnv", "action_scale_of"]
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
 
 
-def action_scale_of(model: mujoco.MjModel, units=()) -> ActionScale:
-    """Normalized-action map of a model's actuators (their ``ctrlrange``)."""
-    names = tuple(model.actuator(i).name for i in range(model.nu))
-    low, high = model.actuator_ctrlrange.T
-    return ActionScale(names, tuple(units) or ("",) * model.nu, low.copy(), high.copy())
+def action_scale_of(model: mujoco.MjModel, names=None, units=()) -> ActionScale:
+    """Normalized-action map of the named actuators (default all) from their ``ctrlrange``."""
+    names = tuple(names or (model.actuator(i).name for i in range(model.nu)))
+    ids = [model.actuator(n).id for n in names]
+    low, high = model.actuator_ctrlrange[ids].T
+    return ActionScale(names, tuple(units) or ("",) * len(names), low.copy(), high.copy())
 
 
 class GaitEnv(MujocoEnv):
@@ -51,6 +52,8 @@ class GaitEnv(MujocoEnv):
     task_class: ClassVar[type[Task]]
     model_asset: ClassVar[tuple[str, ...]]
     default_camera: ClassVar[str | None] = None
+    # the actuators the action drives (None: all); the task sets any others (passive devices)
+    controlled_actuators: ClassVar[tuple[str, ...] | None] = None
     actuator_units: ClassVar[tuple[str, ...]] = ()
     # evaluation: per-episode physical metrics and plot signals (envs/core/metrics.py)
     episode_metrics: ClassVar[tuple] = ()
@@ -79,8 +82,8 @@ class GaitEnv(MujocoEnv):
             str(asset_path(*self.model_asset)), int(round(ratio)), None, render_mode=render_mode, width=width,
             height=height, camera_name=camera_name or self.default_camera,
         )  # fmt: skip
-        self.action_scale = action_scale_of(self.model, self.actuator_units)
-        self.action_space = spaces.Box(-1.0, 1.0, (self.model.nu,), dtype=np.float32)
+        self.action_scale = action_scale_of(self.model, self.controlled_actuators, self.actuator_units)
+        self.action_space = spaces.Box(-1.0, 1.0, (len(self.action_scale.names),), dtype=np.float32)
         self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}
         self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)
         weights = self.config.reward_weights.as_dict()
@@ -99,7 +102,7 @@ class GaitEnv(MujocoEnv):
         self.episode_duration = self.task.episode_duration
         self._dt = self.dt
         self._episode_steps = int(math.ceil(self.episode_duration / self._dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
-        self._prev_action = np.zeros(self.model.nu)
+        self._prev_action = np.zeros(self.action_space.shape[0])
         self._phase0 = 0.0
         self._step_index = 0
         self._schedule = self.task.signals(self.task.phase(0.0, np.arange(self._episode_steps + 1)))
@@ -143,7 +146,7 @@ class GaitEnv(MujocoEnv):
         self._schedule = self.task.signals(self.task.phase(self._phase0, np.arange(self._episode_steps + 1)))
         qpos, qvel = self.task.initial_state(self.np_random, self.config.reset_noise_scale, self._phase0)
         self.set_state(qpos, qvel)
-        self._prev_action = np.zeros(self.model.nu)
+        self._prev_action = np.zeros(self.action_space.shape[0])
         self._last_obs = self.task.observe(self._state, self._schedule[0], self._prev_action)
         self._last_metrics = {k: float(v) for k, v in self.task.metrics(self._last_obs, self._state).items()}
         return self._last_obs
@@ -155,7 +158,7 @@ class GaitEnv(MujocoEnv):
         try:
             a = np.asarray(action, dtype=float)
         except (TypeError, ValueError):
-            raise ValueError(f"action must be an array of {self.model.nu} numbers, got {action!r}") from None
+            raise ValueError(f"action must be an array of {self.action_space.shape[0]} numbers, got {action!r}") from None
         if a.shape != self.action_space.shape:
             raise ValueError(
                 f"action must have shape {self.action_space.shape} "
@@ -180,7 +183,7 @@ class GaitEnv(MujocoEnv):
         obs = self.task.observe(self._state, self._signals(k + 1), a)
         if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        weighted = self._weights * self.task.reward(obs, a, self._prev_action)
+        weighted = self._weights * self.task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state)
         info = dict(zip(self._reward_keys, weighted.tolist()))
         self._last_metrics = {name: float(v) for name, v in self.task.metrics(obs, self._state).items()}
         info.update(self._last_metrics)

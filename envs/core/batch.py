@@ -57,7 +57,8 @@ class BatchedSimulation:
         self.rngs = [seeding.np_random()[0] for _ in range(n)]
         self.phase0 = np.zeros(n)
         self.steps = np.zeros(n, dtype=np.int64)
-        self.previous_action = np.zeros((n, env.model.nu))
+        self.nu = env.action_space.shape[0]
+        self.previous_action = np.zeros((n, self.nu))
         self.obs = np.zeros((n, env.observation_layout.size))
         self.metrics = {k: np.zeros(n) for k in self.task.metrics(self.env._last_obs, self.env._state)}
 
@@ -96,8 +97,8 @@ class BatchedSimulation:
         Returns obs, reward, terminated, truncated, weighted terms (N, n_terms), metrics, unstable.
         """
         a = np.asarray(actions, dtype=float)
-        if a.shape != (self.num_envs, self.model.nu):
-            raise ValueError(f"actions must have shape {(self.num_envs, self.model.nu)} (num_envs, actuators), got {a.shape}")
+        if a.shape != (self.num_envs, self.nu):
+            raise ValueError(f"actions must have shape {(self.num_envs, self.nu)} (num_envs, actions), got {a.shape}")
         if not math.isfinite(a.sum()):
             bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
@@ -107,9 +108,10 @@ class BatchedSimulation:
         self.task.actuate(self.state, a, self._signals())
         self.batch.step(nstep=self.frame_skip)
         self.steps += 1
-        obs = self.task.observe(self.state, self._signals(), a)
+        signals = self._signals()
+        obs = self.task.observe(self.state, signals, a)
         unstable = (self._time < t_min) | (self.batch.warning[:, _BAD_STATE, 1].sum(axis=1) != warnings) | ~np.isfinite(obs).all(axis=1)
-        weighted = self.weights * self.task.reward(obs, a, self.previous_action)
+        weighted = self.weights * self.task.reward(obs, a, self.previous_action, signals, self.state)
         metrics = self.task.metrics(obs, self.state)
         terminated = np.asarray(self.task.terminated(obs, self.state), dtype=bool)
         truncated = self._time >= self.end_time

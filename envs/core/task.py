@@ -9,7 +9,7 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
 * ``actuate(state, action, signals)``: writes ``ctrl`` (and e.g. ``xfrc_applied``) into the
   MjData-shaped arrays of ``state`` in place;
 * ``observe(state, signals, previous_action)`` -> ``(..., n_obs)``;
-* ``reward(obs, action, previous_action)`` -> unweighted terms ``(..., n_terms)``;
+* ``reward(obs, action, previous_action, signals, state)`` -> unweighted terms ``(..., n_terms)``;
 * ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
 * ``terminated(obs, state)`` -> ``(...)`` bool;
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``.
@@ -39,7 +39,7 @@ class Task:
         self.config = config
         self.dt = float(dt)
         self.action_scale = action_scale
-        self.nu = model.nu
+        self.ctrl_index = np.array([model.actuator(name).id for name in action_scale.names])
 
     def phase(self, phase0, step):
         """Gait phase after ``step`` control steps from ``phase0`` (arrays broadcast)."""
@@ -52,12 +52,12 @@ class Task:
         return np.zeros(np.shape(phase) + (0,))
 
     def actuate(self, state: dict, action: np.ndarray, signals: np.ndarray) -> None:
-        state["ctrl"][...] = self.action_scale.to_physical(action)
+        state["ctrl"][..., self.ctrl_index] = self.action_scale.to_physical(action)
 
     def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def reward(self, obs: np.ndarray, action: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
+    def reward(self, obs: np.ndarray, action: np.ndarray, previous_action: np.ndarray, signals: np.ndarray, state: dict) -> np.ndarray:
         raise NotImplementedError
 
     def metrics(self, obs: np.ndarray, state: dict) -> dict[str, np.ndarray]:

@@ -1,0 +1,226 @@
+"""Task logic of gaitgym/ProsthesisRig-v0 as batch-ready functions (see ``envs/core/task.py``).
+
+References (normative walking model at ``walking_speed``): hip height ``q1 = hip_bias +
+pelvis_vertical(phase)``, thigh ``q2 = thigh_angle(phase) - pi/2``; for comparison metrics the
+able-bodied knee flexion and, when landed, the vertical GRF profile scaled to
+``target_peak_force``.
+
+Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
+450 N.  Here the bias is solved in closed form before the episode: from heel strike to full
+thigh extension the loaded prosthetic knee stays at its extension stop, so the foot tip is
+``l2 + l3`` from the hip, and the bias puts its deepest position in that window
+``target_peak_force / belt_stiffness`` below the unloaded belt surface.  In the air
+(``contact=False``) the same foot stays 5 cm above it.  The belt speed defaults to the mean
+backward speed of that straight-leg foot over the contact window, so that the no-slip stance the
+paper assumes is kinematically possible.
+
+The knee damper's valve is a check valve: the task sets the damper actuator's gain to the flexion
+coefficient while the knee flexes and to the extension coefficient otherwise (switched at the
+control rate).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from envs.core.layout import Layout
+from envs.core.normative import normative_gait
+from envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
+from envs.core.task import Task
+from envs.prosthesis.model import JOINTS, RigModel
+
+__all__ = ["ProsthesisTask"]
+
+CLEARANCE = 0.05  # m, foot above the belt when swinging in the air
+# m: the landing errs on the high side; 5 mm deeper the passive knee yields in stance and the
+# gait becomes bistable (locked / buckled stance), see the module docstring
+LANDING_MARGIN = 0.005
+
+
+class ProsthesisTask(Task):
+    state_fields = ("qpos", "qvel", "ctrl", "sensordata")
+    reward_terms = ("hip_tracking", "thigh_tracking", "effort", "action_rate", "knee_fidelity", "grf_profile")
+
+    def __init__(self, config, model, dt, action_scale):
+        super().__init__(config, model, dt, action_scale)
+        self.rig = RigModel.from_model(model, b_flexion=config.knee_flexion_damping, b_extension=config.knee_extension_damping)
+        p = self.rig.p
+        self.qpos_index = np.array([model.joint(j).qposadr[0] for j in JOINTS])
+        self.dof_index = np.array([model.joint(j).dofadr[0] for j in JOINTS])
+        if list(self.qpos_index) != [0, 1, 2] or list(self.dof_index) != [0, 1, 2]:
+            raise ValueError("prosthesis MJCF: hip_slide, thigh and knee must be the first three joints")
+        self.belt_q = model.joint("belt").qposadr[0]
+        self.belt_v = model.joint("belt").dofadr[0]
+        self.deck_q = model.joint("belt_deck").qposadr[0]
+        self.deck_v = model.joint("belt_deck").dofadr[0]
+        self.damper_ctrl = model.actuator("knee_damper").id
+        self.belt_ctrl = model.actuator("belt_drive").id
+        kv = -model.actuator_gainprm[self.damper_ctrl][2]  # the damper actuator's full-scale coefficient
+        self.flexion_gain, self.extension_gain = p.b_flexion / kv, p.b_extension / kv
+        adr = {s: model.sensor(s).adr[0] for s in ("load_cell_force", "belt_normal_force", "foot_velocity")}
+        self._load_cell = slice(adr["load_cell_force"], adr["load_cell_force"] + 3)
+        self._grf = adr["belt_normal_force"]
+        self._foot_vx = adr["foot_velocity"]
+        self.hip_height = float(model.body("carriage").pos[2])  # hip axis height at q1 = 0
+        self.qpos0 = model.qpos0.copy()
+        self.nv = model.nv
+        self.deck_stiffness = float(model.jnt_stiffness[model.joint("belt_deck").id])
+        self.deck_damping = float(model.dof_damping[self.deck_v])
+        deck_mass = float(model.body_mass[model.body("belt_deck").id])
+        self.deck_rest = -deck_mass * -model.opt.gravity[2] / self.deck_stiffness  # deck sag under its own weight
+
+        gait = normative_gait()
+        self.stride_frequency = float(gait.stride_frequency(config.walking_speed))
+        self.episode_duration = config.n_cycles / self.stride_frequency
+        self.stance_fraction = gait.stance_fraction
+        angles = gait.reference(["pelvis_vertical", "thigh_angle", "knee_flexion"])
+        self._angles = angles
+        self.foot_offset = float(model.geom_pos[model.geom("foot_blade").id][2])
+        self._grf_shape = gait.vertical_grf
+        grid = np.linspace(0, 1, 2000, endpoint=False)
+        self._grf_peak = float(np.max(gait.vertical_grf(grid)))
+        leg = p.l2 + p.l3
+        values = angles(grid)
+        foot_z = values[:, 0] + leg * np.sin(values[:, 1] - np.pi / 2)  # straight leg, relative to the hip bias
+        stance = grid < self.stance_fraction
+        extended = int(np.argmin(np.where(stance, values[:, 1], np.inf)))
+        loading = grid <= grid[extended]
+        # with the knee at its extension stop the foot is fixed to the thigh
+        q2 = values[:, 1] - np.pi / 2
+        _, foot = self.rig.knee_foot(np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1), self.foot_offset)
+        stance_z = values[:, 0] + foot[:, 1]
+        if config.standoff is not None:
+            self.hip_bias = config.standoff - self.hip_height
+        elif config.contact:
+            depth = config.target_peak_force / config.belt_stiffness - LANDING_MARGIN
+            self.hip_bias = -self.hip_height - stance_z[loading].min() - depth
+        else:
+            self.hip_bias = -self.hip_height - foot_z.min() + CLEARANCE
+        if abs(self.hip_bias) + np.ptp(values[:, 0]) > 0.1524:
+            raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
+        if config.belt_speed is not None:
+            self.belt_speed = float(config.belt_speed)
+        else:  # mean backward speed of the straight leg's foot where it is on the belt (or in the loading window)
+            foot_x = leg * np.sin(values[:, 1])
+            speed = -np.gradient(foot_x, grid) * self.stride_frequency
+            window = loading & (-(self.hip_height + self.hip_bias + stance_z) > 0)
+            self.belt_speed = float(np.mean(speed[window if window.any() else loading]))
+        n = len(config.preview_times)
+        self.preview = np.asarray(config.preview_times) * self.stride_frequency
+        self.observation_layout = Layout((
+            ("q", 3, "m, rad, rad"), ("q_rate", 3, "m/s, rad/s, rad/s"), ("load_cell", 2, "N"),
+            ("phase", 2, "sin, cos"), ("reference", 2, "m, rad"), ("reference_rate", 2, "m/s, rad/s"),
+            ("reference_preview", 2 * n, "m, rad"), ("previous_action", 2, "1"),
+        ))  # fmt: skip
+        s = self.observation_layout.slices
+        self._q, self._ref = s["q"], s["reference"]
+        self._n_obs_signals = 6 + 2 * n  # phase .. preview
+        self._gain, self._centre = action_scale.half_range, action_scale.centre
+        self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
+        self.grf_target = config.target_peak_force if config.contact else 0.0
+
+    # -- references ------------------------------------------------------------------------------
+    def start_phase(self, rng):
+        return float(rng.uniform()) if self.config.random_start_phase else 0.0
+
+    def joint_reference(self, phase, order: int = 0):
+        """(q1, q2) reference (m, rad) or its phase derivative, (..., 2)."""
+        v = self._angles.evaluate(phase, order)
+        q1 = v[..., 0] + (self.hip_bias if order == 0 else 0.0)
+        q2 = v[..., 1] - (np.pi / 2 if order == 0 else 0.0)
+        return np.stack([q1, q2], -1)
+
+    def knee_reference(self, phase):
+        """Able-bodied knee flexion (rad, flexion > 0)."""
+        return self._angles.evaluate(phase, 0)[..., 2]
+
+    def grf_reference(self, phase):
+        """Target vertical belt force profile (N): the normative double hump scaled to the target peak."""
+        return self.grf_target * np.asarray(self._grf_shape(phase)) / self._grf_peak
+
+    def signals(self, phase):
+        phase = np.asarray(phase, dtype=float)
+        angle = 2.0 * np.pi * phase
+        preview = self.joint_reference(phase[..., None] + self.preview).reshape(phase.shape + (-1,))
+        return np.concatenate(
+            [
+                np.sin(angle)[..., None],
+                np.cos(angle)[..., None],
+                self.joint_reference(phase),
+                self.joint_reference(phase, 1) * self.stride_frequency,
+                preview,
+                self.knee_reference(phase)[..., None],
+                self.grf_reference(phase)[..., None],
+            ],
+            -1,
+        )
+
+    # -- actuation ---------------------------------------------------------------------------------
+    def actuate(self, state, action, signals):
+        ctrl = state["ctrl"]
+        ctrl[..., self.ctrl_index] = self._centre + self._gain * action
+        flexing = state["qvel"][..., 2] < 0.0
+        ctrl[..., self.damper_ctrl] = np.where(flexing, self.flexion_gain, self.extension_gain)
+        ctrl[..., self.belt_ctrl] = -self.belt_speed
+
+    # -- observation, reward, metrics ------------------------------------------------------------
+    def observe(self, state, signals, previous_action):
+        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
+        load = s[..., self._load_cell]
+        return np.concatenate(
+            [q[..., 0:3], v[..., 0:3], load[..., 0:1], load[..., 2:3], signals[..., : self._n_obs_signals], previous_action], -1
+        )
+
+    def _targets(self, signals):
+        return signals[..., self._n_obs_signals], signals[..., self._n_obs_signals + 1]
+
+    def reward(self, obs, action, previous_action, signals, state):
+        err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
+        hip_s, thigh_s, knee_s, grf_s = self.scales
+        knee_ref, grf_ref = self._targets(signals)
+        knee_err = -obs[..., 2] - knee_ref
+        grf_err = self.belt_force(state) - grf_ref
+        return stack_terms(
+            exp_tracking(err[..., 0:1], hip_s),
+            exp_tracking(err[..., 1:2], thigh_s),
+            normalized_effort(action, 1.0),
+            action_rate(action, previous_action),
+            exp_tracking(knee_err[..., None], knee_s),
+            exp_tracking(grf_err[..., None], grf_s),
+        )
+
+    def belt_force(self, state):
+        """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
+        q, v = state["qpos"], state["qvel"]
+        return -self.deck_stiffness * (q[..., self.deck_q] - self.deck_rest) - self.deck_damping * v[..., self.deck_v]
+
+    def metrics(self, obs, state):
+        s, v = state["sensordata"], state["qvel"]
+        err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
+        grf = self.belt_force(state)
+        touching = s[..., self._grf] > 1.0
+        volts = state["ctrl"][..., self.ctrl_index]
+        slip = np.where(touching, s[..., self._foot_vx] - v[..., self.belt_v], 0.0)
+        return {
+            "hip_error": err[..., 0],
+            "thigh_error": err[..., 1],
+            "knee_flexion": -obs[..., 2],
+            "vertical_grf": grf,
+            "hip_voltage": volts[..., 0],
+            "thigh_voltage": volts[..., 1],
+            "foot_slip": slip,
+        }
+
+    # -- reset -------------------------------------------------------------------------------------
+    def initial_state(self, rng, noise_scale, phase0):
+        """On the reference at ``phase0`` with the knee straight; belt running, deck at rest."""
+        qpos, qvel = self.qpos0.copy(), np.zeros(self.nv)
+        qpos[0:2] = self.joint_reference(phase0)
+        qvel[0:2] = self.joint_reference(phase0, 1) * self.stride_frequency
+        if noise_scale > 0:
+            qpos[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
+            qvel[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
+            qpos[2] = -rng.uniform(0.0, noise_scale)  # the knee cannot hyperextend
+        qpos[self.deck_q] = self.deck_rest
+        qvel[self.belt_v] = -self.belt_speed
+        return qpos, qvel
