@@ -7,11 +7,14 @@ able-bodied knee flexion and, when landed, the vertical GRF profile scaled to
 
 Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
 450 N.  Here the bias is solved in closed form before the episode: from heel strike to full
-thigh extension the loaded prosthetic knee stays at its extension stop, so the foot tip is
-``l2 + l3`` from the hip, and the bias puts its deepest position in that window
-``target_peak_force / belt_stiffness`` below the unloaded belt surface.  In the air
-(``contact=False``) the same foot stays 5 cm above it.  The belt speed defaults to the mean
-backward speed of that straight-leg foot over the contact window, so that the no-slip stance the
+thigh extension the loaded knee stays at its extension stop, so the foot is rigidly fixed to the
+thigh, and the bias puts its deepest position in that window ``target_peak_force /
+belt_stiffness - 5 mm`` below the unloaded belt surface.  The 5 mm margin keeps the landing in
+the regime where the knee stays locked in stance: a deeper landing makes the passive knee yield
+and the gait turns bistable (locked and buckled stances alternate).  With SMC the steady peak
+comes out 510-530 N for the 450 N default (the thigh lags its reference against the belt).  In
+the air (``contact=False``) the same foot stays 5 cm above the belt.  The belt speed defaults to
+the mean backward speed of that foot while it is on the belt, so that the no-slip stance the
 paper assumes is kinematically possible.
 
 The knee damper's valve is a check valve: the task sets the damper actuator's gain to the flexion

@@ -30,3 +30,19 @@ gaitgym/BionicAnkle-v0:
   ent_coef: 0.0
   policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
   env_kwargs: {random_start_phase: true}
+
+gaitgym/ProsthesisRig-v0:
+  n_timesteps: 2000000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: {norm_obs: true, norm_reward: true}
+  n_steps: 512
+  batch_size: 512
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
+  env_kwargs: {random_start_phase: true}

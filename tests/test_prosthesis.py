@@ -1,0 +1,188 @@
+"""gaitgym/ProsthesisRig-v0: analytic model vs MuJoCo, the paper's actuator identification
+experiments in simulation, the treadmill, and the baselines in the air and landed."""
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+import pytest
+
+from assets import asset_path
+from envs.prosthesis.model import RigModel, RigParameters
+from policies import make_policy
+from training.evaluate import run_episode
+
+ID = "gaitgym/ProsthesisRig-v0"
+G = 9.81
+
+
+def rig_model():
+    return mujoco.MjModel.from_xml_path(str(asset_path("prosthesis", "prosthesis_rig.xml")))
+
+
+def test_parameters_are_the_papers_table_1():
+    p = RigParameters.from_model(rig_model())
+    assert (p.l2, p.l3, p.m1, p.m2, p.m3, p.c2, p.c3, p.i2z, p.i3z) == pytest.approx(
+        (0.425, 0.527, 21.29, 8.57, 2.33, -0.339, 0.320, 0.435, 0.062)
+    )
+    assert (p.k1, p.k2, p.b_rotary, p.o_d, p.r_d) == pytest.approx((482, 15, 9.75, 0.029, 0.190))
+    lead = 0.5 * 0.0254  # 0.5 in per revolution
+    r = lead / (2 * np.pi)
+    assert p.m0 == pytest.approx(2.59e-4 / r**2, rel=1e-3)  # J / r^2 of motor + screw
+    assert p.friction == pytest.approx(0.2 / 0.0024, rel=1e-3)  # 0.2 N m static screw friction over gamma
+    assert r / 0.84 == pytest.approx(0.0024, rel=0.01)  # the paper's gamma
+    assert p.i2jm == pytest.approx(80**2 * 1.82e-4, rel=1e-3)
+
+
+def test_inertia_bias_and_gravity_equal_mujoco():
+    m = rig_model()
+    d = mujoco.MjData(m)
+    rig = RigModel.from_model(m)
+    full = np.zeros((m.nv, m.nv))
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        q = np.array([rng.uniform(-0.15, 0.15), rng.uniform(-2.4, -0.7), rng.uniform(-2.0, 0.0)])
+        qd = rng.normal(size=3) * 3
+        d.qpos[:] = 0
+        d.qvel[:] = 0
+        d.qpos[:3], d.qvel[:3] = q, qd
+        mujoco.mj_forward(m, d)
+        mujoco.mj_fullM(m, d, full)
+        np.testing.assert_allclose(rig.inertia(q), full[:3, :3], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(rig.bias(q, qd), d.qfrc_bias[:3], rtol=1e-10, atol=1e-10)
+        d.qvel[:] = 0
+        mujoco.mj_forward(m, d)
+        np.testing.assert_allclose(rig.gravity(q), d.qfrc_bias[:3], rtol=1e-12, atol=1e-10)
+
+
+def test_printed_d12_would_be_wrong():
+    """The appendix's D12 drops m3 from the shank terms; MuJoCo confirms the restored form."""
+    m = rig_model()
+    rig = RigModel.from_model(m)
+    p = rig.p
+    q = np.array([0.0, -1.2, -0.6])
+    printed = (p.c3 * np.cos(q[1] + q[2]) + p.l2 * np.cos(q[1])) + p.m2 * (p.c2 + p.l2) * np.cos(q[1])
+    assert abs(rig.inertia(q)[0, 1] - printed) > 0.1 * abs(rig.inertia(q)[0, 1])
+
+
+@pytest.mark.parametrize("q3,rate", [(0.0, -2.0), (-0.5, -1.0), (-1.0, 1.5), (-0.2, 3.0)])
+def test_knee_damper_torque_equals_the_papers_b3(q3, rate):
+    """The tendon damper produces B3 = -b_k o_d^2 r_d^2 cos^2(q3) q3' / l_d^2 with the switched b_k."""
+    env = gym.make(ID).unwrapped
+    m, d = env.model, env.data
+    rig = env.rig
+    d.qpos[:] = 0
+    d.qvel[:] = 0
+    d.qpos[1], d.qpos[2], d.qvel[2] = -np.pi / 2, q3, rate
+    env.task.actuate(env._state, np.zeros(2), env._signals(0))
+    mujoco.mj_forward(m, d)
+    torque = d.qfrc_actuator[m.joint("knee").dofadr[0]]  # the damper is the only actuator on the knee
+    assert torque == pytest.approx(rig.damper_torque(q3, rate), rel=1e-9)
+    assert d.ten_length[0] == pytest.approx(rig.damper_length(q3), rel=1e-12)
+    expected_b = 427.7 if rate < 0 else 2776.6
+    assert rig.damper_coefficient(rate) == expected_b
+
+
+def stage_alone(remove_thigh: bool):
+    spec = mujoco.MjSpec.from_file(str(asset_path("prosthesis", "prosthesis_rig.xml")))
+    if remove_thigh:
+        spec.delete(spec.body("thigh_link"))  # the rotary stage without the prosthesis
+    spec.option.gravity = [0, 0, -9.81]
+    return spec
+
+
+def test_rotary_stage_alone_shows_the_identified_g2():
+    """G2(s) = omega / V = 1 / (0.1 s + 0.65): gain 1.538 rad/s per V, time constant 0.1538 s."""
+    spec = stage_alone(remove_thigh=True)
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    m.jnt_range[m.joint("thigh").id] = [-1e3, 1e3]
+    d.qpos[m.joint("thigh").qposadr[0]] = -np.pi / 2
+    volts = 2.0
+    d.ctrl[m.actuator("thigh_motor").id] = volts
+    d.ctrl[m.actuator("hip_motor").id] = (21.29 * G + 83.33 + 1.0) / 482  # hold the carriage up
+    dof = m.joint("thigh").dofadr[0]
+    t, w = [], []
+    for _ in range(int(1.5 / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+        t.append(d.time)
+        w.append(d.qvel[dof])
+    t, w = np.array(t), np.array(w)
+    gain = w[-1] / volts
+    tau = t[np.argmin(abs(w - (1 - np.exp(-1)) * w[-1]))]
+    assert gain == pytest.approx(1 / 0.65, rel=0.02)
+    assert tau == pytest.approx(0.1 / 0.65, rel=0.02)
+
+
+def test_vertical_stage_free_fall_follows_the_papers_equation():
+    """(m + J/r^2) v' = m g - f with m = 21.3 kg (the stage alone, unpowered)."""
+    spec = stage_alone(remove_thigh=True)
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    p = RigParameters.from_model(rig_model())
+    slide = m.joint("hip_slide")
+    d.qpos[slide.qposadr[0]] = 0.1
+    v = []
+    for _ in range(int(0.15 / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+        v.append(d.qvel[slide.dofadr[0]])
+    accel = -np.polyfit(np.arange(len(v)) * m.opt.timestep, v, 1)[0]
+    mass = float(m.body_subtreemass[m.body("carriage").id])
+    assert mass == pytest.approx(21.29, rel=1e-3)
+    expected = (mass * G - p.friction) / (mass + p.m0)  # (the 1 N s/m viscous term is negligible)
+    assert accel == pytest.approx(expected, rel=0.01)
+
+
+def test_belt_deck_has_the_configured_stiffness_and_moves_at_belt_speed():
+    env = gym.make(ID, belt_stiffness=5e4, belt_speed=1.1).unwrapped
+    m = env.model
+    deck = m.joint("belt_deck")
+    assert m.jnt_stiffness[deck.id] == 5e4
+    env.reset(seed=0)
+    for _ in range(100):
+        env.step(np.zeros(2))
+    assert env.data.qvel[m.joint("belt").dofadr[0]] == pytest.approx(-1.1, rel=1e-3)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    out = {}
+    for contact in (False, True):
+        env = gym.make(ID, contact=contact)
+        for name in ("zero", "pd", "ik_playback", "smc"):
+            out[contact, name] = run_episode(env, make_policy(name, env), 0, record=True)
+    return out
+
+
+def test_smc_tracks_in_the_air(runs):
+    m, trace = runs[False, "smc"]
+    assert m["rmse_hip"] < 1.0 and m["rmse_thigh"] < 0.5  # mm, deg
+    assert 0 <= m["min_knee_flexion"] + 1 and m["max_knee_flexion"] < 65  # knee within 0-65 deg (1 deg of stop compliance)
+    assert m["max_knee_flexion"] > 30  # the passive knee swings
+    assert m["peak_grf"] < 1.0  # never touches the belt
+    assert np.mean(np.abs(trace["hip_voltage"]) >= 7.99) == 0 and np.mean(np.abs(trace["thigh_voltage"]) >= 9.99) < 0.05
+    assert runs[False, "smc"][0]["rmse_hip"] < runs[False, "pd"][0]["rmse_hip"]
+
+
+def test_landed_smc_loads_the_belt_near_the_target_without_slipping(runs):
+    m, trace = runs[True, "smc"]
+    env = gym.make(ID).unwrapped
+    f = env.task.stride_frequency
+    t = trace["time"][1:]
+    phase = np.mod(t * f, 1.0)
+    force = trace["vertical_grf"]
+    for cycle in (1, 2):  # steady cycles: one stance loading each, near the 450 N target
+        window = (t > cycle / f) & (t < (cycle + 1) / f)
+        stance = window & (phase < 0.6)
+        assert 0.8 * 450 < force[stance].max() < 1.3 * 450
+        assert force[window & (phase > 0.6)].max() < 20  # no contact in swing: the foot clears the belt
+    knee = np.rad2deg(trace["knee_flexion"])
+    assert knee.min() > -1 and knee.max() < 65
+    loaded = (force > 200) & (t > 1 / f)  # steady cycles, foot well loaded
+    assert loaded.sum() > 20
+    assert np.abs(trace["foot_slip"][loaded]).max() < 0.05  # m/s: the loaded foot moves with the belt
+    assert m["rmse_hip"] < 2.0
+
+
+def test_zero_voltage_lets_the_robot_sag(runs):
+    m, _ = runs[False, "zero"]
+    assert m["rmse_hip"] > 50  # the carriage falls through its friction
