@@ -9,6 +9,7 @@ from pathlib import Path
 
 from policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
 from policies.base import Controller, ZeroPolicy
+from policies.compass import HipSwingPolicy
 from policies.prosthesis import IndependentPD, ServoPlayback
 from policies.prosthesis import SlidingMode as RigSlidingMode
 
@@ -21,6 +22,10 @@ BASELINES = {
         "pd": TaskSpacePD,
         "smc": SlidingMode,
         "computed_torque": ComputedTorque,
+    },
+    "gaitgym/CompassGait-v0": {
+        "zero": ZeroPolicy,
+        "hipswing": HipSwingPolicy,
     },
     "gaitgym/ProsthesisRig-v0": {
         "zero": ZeroPolicy,

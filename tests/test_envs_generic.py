@@ -12,6 +12,8 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 from envs import ALL_ENV_IDS
 
 IDS = pytest.mark.parametrize("env_id", ALL_ENV_IDS)
+# MuJoCo-based envs (the compass walker is analytic): model, data and keyframe checks
+MUJOCO = pytest.mark.parametrize("env_id", [i for i in ALL_ENV_IDS if hasattr(gym.make(i).unwrapped, "model")])
 
 
 def rollout(env, seed, steps=60, actions_seed=123):
@@ -81,7 +83,7 @@ def test_reward_is_sum_of_reported_terms(env_id):
         assert reward == pytest.approx(sum(terms.values()), abs=1e-12)
 
 
-@IDS
+@MUJOCO
 def test_noise_free_reset_gives_nominal_state(env_id):
     env = gym.make(env_id, reset_noise_scale=0.0)
     u = env.unwrapped
@@ -114,11 +116,12 @@ def test_structures_cover_the_vectors(env_id):
     covered = sorted(i for s in u.action_structure.values() for i in range(*s.indices(u.action_space.shape[0])))
     assert covered == list(range(u.action_space.shape[0]))
     assert np.all(u.action_space.low == -1) and np.all(u.action_space.high == 1)
-    ids = [u.model.actuator(n).id for n in u.action_scale.names]
-    np.testing.assert_allclose(u.action_scale.to_physical(u.action_space.high), u.model.actuator_ctrlrange[ids, 1])
+    if hasattr(u, "model"):
+        ids = [u.model.actuator(n).id for n in u.action_scale.names]
+        np.testing.assert_allclose(u.action_scale.to_physical(u.action_space.high), u.model.actuator_ctrlrange[ids, 1])
 
 
-@IDS
+@MUJOCO
 def test_every_model_element_is_named(env_id):
     m = gym.make(env_id).unwrapped.model
     for kind, count in (("body", m.nbody), ("joint", m.njnt), ("geom", m.ngeom), ("actuator", m.nu),
@@ -133,8 +136,9 @@ def test_bad_kwargs_are_refused_clearly(env_id):
         gym.make(env_id, not_a_parameter=1)
     with pytest.raises(ValueError, match="control_dt.*out of range|control_dt.*multiple"):
         gym.make(env_id, control_dt=-1.0)
-    with pytest.raises(ValueError, match="control_dt.*integer multiple"):
-        gym.make(env_id, control_dt=0.0012345)
+    if hasattr(gym.make(env_id).unwrapped, "model"):
+        with pytest.raises(ValueError, match="control_dt.*integer multiple"):
+            gym.make(env_id, control_dt=0.0012345)
     with pytest.raises(ValueError, match="reset_noise_scale must be"):
         gym.make(env_id, reset_noise_scale="big")
     with pytest.raises(ValueError, match="no parameter 'bogus'"):
@@ -154,7 +158,7 @@ def test_bad_actions_are_refused_clearly(env_id):
         env.step(np.full(n, np.inf))
 
 
-@IDS
+@MUJOCO
 def test_divergence_ends_episode_cleanly(env_id):
     env = gym.make(env_id)
     u = env.unwrapped

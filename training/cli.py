@@ -228,6 +228,32 @@ def _add_train_settings(p):
     p.add_argument("--runs", default="runs", help="root folder of run directories (default runs/)")
 
 
+def _cmd_limit_cycle(args) -> int:
+    """Period-1 limit cycles of the compass-gait presets: fixed point, eigenvalues, stability."""
+    from dataclasses import replace
+
+    from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, HipSwing
+    from envs.biped.limit_cycle import FLAT_HIPSWING, find_limit_cycle
+
+    rows = []
+    if args.model in ("passive_slope", "both"):
+        rows.append(("passive slope", find_limit_cycle(replace(PASSIVE_SLOPE, gamma=args.gamma), (0.2, 0.2, 0.18)), "zero torque"))
+    if args.model in ("flat_hip", "both"):
+        law = HipSwing(args.P, args.D, args.q3ref) if args.P is not None else FLAT_HIPSWING
+        rows.append(
+            ("flat, hip motor", find_limit_cycle(FLAT_HIP, (0.203, 0.275, 0.208), law), f"Hipswing P={law.P} D={law.D} q3ref={law.q3ref}")
+        )
+    print(
+        "| walker | control | theta* (rad) | theta1'* | theta2'* | eigenvalues | max abs | stable | step length (l) | step period (sqrt(l/g)) |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name, c, law in rows:
+        eig = ", ".join(f"{e.real:.4f}{e.imag:+.4f}i" if abs(e.imag) > 1e-12 else f"{e.real:.4f}" for e in c.eigenvalues)
+        print(f"| {name} | {law} | {c.z[0]:.5f} | {c.z[1]:.5f} | {c.z[2]:.5f} | {eig} | {max(abs(c.eigenvalues)):.4f} | "
+              f"{'yes' if c.stable else 'no'} | {c.step_length:.4f} | {c.step_period:.4f} |")  # fmt: skip
+    return 0
+
+
 def _add_eval_args(p, multi: bool):
     p.add_argument("--env", required=True, help="registered env id, e.g. gaitgym/BionicAnkle-v0")
     if multi:
@@ -279,6 +305,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     _add_train_settings(p)
     p.set_defaults(func=_cmd_sweep)
+    p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
+    p.add_argument("--model", choices=["passive_slope", "flat_hip", "both"], default="both")
+    p.add_argument("--gamma", type=float, default=0.009, help="slope of the passive walker (rad)")
+    p.add_argument("--P", type=float, help="Hipswing stiffness (default: gaitgym's stable choice)")
+    p.add_argument("--D", type=float, default=0.1, help="Hipswing damping")
+    p.add_argument("--q3ref", type=float, default=0.4, help="Hipswing reference inter-leg angle (rad)")
+    p.set_defaults(func=_cmd_limit_cycle)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     p.add_argument("--episodes", type=int, default=1)

@@ -30,6 +30,7 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
 from assets import asset_path
 from envs.core.config import configure
+from envs.core.contract import RewardComposer, check_action
 from envs.core.layout import ActionScale
 from envs.core.task import Task
 
@@ -86,14 +87,8 @@ class GaitEnv(MujocoEnv):
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.action_scale.names),), dtype=np.float32)
         self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}
         self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)
-        weights = self.config.reward_weights.as_dict()
-        if set(weights) != set(self.task.reward_terms):
-            raise ValueError(
-                f"{type(self.config.reward_weights).__name__} has weights {sorted(weights)} "
-                f"but {type(self.task).__name__} computes terms {sorted(self.task.reward_terms)}"
-            )
-        self._weights = np.array([weights[k] for k in self.task.reward_terms])
-        self._reward_keys = tuple(f"reward/{k}" for k in self.task.reward_terms)
+        self._rewards = RewardComposer(self.config.reward_weights, self.task.reward_terms, type(self.task).__name__)
+        self._weights, self._reward_keys = self._rewards.weights, self._rewards.keys
         self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
         self.observation_layout = self.task.observation_layout
         self.observation_structure = self.observation_layout.slices
@@ -154,22 +149,8 @@ class GaitEnv(MujocoEnv):
     def _get_reset_info(self) -> dict[str, Any]:
         return {"sim_unstable": False, **self._last_metrics}
 
-    def _check_action(self, action) -> np.ndarray:
-        try:
-            a = np.asarray(action, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError(f"action must be an array of {self.action_space.shape[0]} numbers, got {action!r}") from None
-        if a.shape != self.action_space.shape:
-            raise ValueError(
-                f"action must have shape {self.action_space.shape} "
-                f"({', '.join(self.action_scale.names)}, normalized to [-1, 1]), got shape {a.shape}"
-            )
-        if not math.isfinite(a.sum()):
-            raise ValueError(f"action must be finite, got {a.tolist()} for {list(self.action_scale.names)}")
-        return a.clip(-1.0, 1.0)
-
     def step(self, action):
-        a = self._check_action(action)
+        a = check_action(action, self.action_space.shape, self.action_scale.names)
         data, k = self.data, self._step_index
         t_min = data.time + self._half_dt
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
@@ -183,8 +164,7 @@ class GaitEnv(MujocoEnv):
         obs = self.task.observe(self._state, self._signals(k + 1), a)
         if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        weighted = self._weights * self.task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state)
-        info = dict(zip(self._reward_keys, weighted.tolist()))
+        reward, info, _ = self._rewards.weigh(self.task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state))
         self._last_metrics = {name: float(v) for name, v in self.task.metrics(obs, self._state).items()}
         info.update(self._last_metrics)
         info["sim_unstable"] = False
@@ -193,7 +173,7 @@ class GaitEnv(MujocoEnv):
         truncated = self.data.time >= self._end_time
         if self.render_mode == "human":
             self.render()
-        return obs, float(weighted.sum()), bool(self.task.terminated(obs, self._state)), bool(truncated), info
+        return obs, reward, bool(self.task.terminated(obs, self._state)), bool(truncated), info
 
     @property
     def _half_dt(self) -> float:
@@ -207,7 +187,7 @@ class GaitEnv(MujocoEnv):
         return int(self.data.warning.number[_BAD_STATE].sum())
 
     def _unstable_step(self):
-        info = {key: 0.0 for key in self._reward_keys}
+        info = self._rewards.zeros()
         info.update(self._last_metrics)
         info["sim_unstable"] = True
         return self._last_obs.copy(), 0.0, False, True, info

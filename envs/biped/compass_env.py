@@ -1,0 +1,225 @@
+"""gaitgym/CompassGait-v0: the compass-gait walker (analytic hybrid model, no MuJoCo).
+
+The walker of ``envs/biped/compass.py`` with a hip motor; one action per control tick: the hip
+torque, normalized to [-1, 1] of ``max_torque`` and held over the tick (the source's Hipswing
+gains are the baseline controller, not the action).  Between ticks the single-stance equations are
+integrated with heel-strike events; a heel strike inside a tick applies the jump map and the
+integration continues.  Units are the source's nondimensional ones (g = l = 1).
+
+Presets (``model``): ``flat_hip`` -- the source's flat-ground walker with round feet (M = 1,
+m = 0.5, I = 0.02, c = 0.5, r = 0.2, gamma = 0), which needs the hip motor; ``passive_slope`` --
+the simplest walking model on a 0.009 rad slope (M = 1000, m = 1, point feet), which walks with
+zero torque.  Episodes start on the preset's period-1 limit cycle just after a heel strike, plus
+``reset_noise_scale`` relative noise, and end after ``n_steps`` heel strikes (truncation) or a fall
+(termination).
+
+Reward terms: ``speed`` (hip velocity along the slope), ``periodicity`` (at each heel strike,
+exp(-|z_k - z_{k-1}|^2 / 0.01^2) of successive post-impact states), ``effort`` (squared normalized
+torque), ``alive``.  This env has no batch-ready task (its event-driven integration is per-step
+Python): ``--vec-env batch`` falls back to DummyVecEnv.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
+from envs.core.config import Config, RewardWeights, configure, param
+from envs.core.contract import RewardComposer, check_action
+from envs.core.layout import ActionScale, Layout
+from envs.core.metrics import EpisodeMetric
+from envs.core.rewards import exp_tracking, normalized_effort
+
+__all__ = ["CompassConfig", "CompassGaitEnv", "CompassRewardWeights"]
+
+PRESETS = {"flat_hip": FLAT_HIP, "passive_slope": PASSIVE_SLOPE}
+# post-impact fixed points (theta, theta1', theta2') of the presets' period-1 gaits (limit_cycle.py;
+# flat_hip under the source's Hipswing/Hipfree with P = 0.2, D = 0.1, q3ref = 0.4); tested there
+START = {"flat_hip": (0.20310595, 0.27538992, 0.20767207), "passive_slope": (0.20016107, 0.19990606, 0.18410059)}
+
+
+@dataclass(frozen=True)
+class CompassRewardWeights(RewardWeights):
+    speed: float = param(1.0, doc="hip velocity along the slope (nondimensional)")
+    periodicity: float = param(1.0, low=0.0, doc="similarity of successive post-impact states (at heel strikes)")
+    effort: float = param(-0.1, high=0.0, doc="squared normalized hip torque")
+    alive: float = param(0.1, low=0.0, doc="per control tick")
+
+
+@dataclass(frozen=True)
+class CompassConfig(Config):
+    model: str = param("flat_hip", choices=tuple(PRESETS), doc="parameter preset")
+    gamma: float | None = param(None, unit="rad", low=-0.2, high=0.2, optional=True, doc="slope (None: the preset's)")
+    hip_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, doc="M (None: the preset's)")
+    leg_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, doc="m (None: the preset's)")
+    foot_radius: float | None = param(None, low=0.0, high=0.9, optional=True, doc="r (None: the preset's)")
+    control_dt: float = param(0.05, unit="sqrt(l/g)", low=1e-3, high=1.0, doc="control tick (nondimensional time)")
+    max_torque: float = param(0.5, unit="M g l", low=1e-3, high=100.0, doc="hip torque at action +-1")
+    n_steps: int = param(20, low=1, high=1000, doc="heel strikes per episode")
+    reset_noise_scale: float = param(0.01, low=0.0, high=0.5, doc="relative noise on the start state")
+    reward_weights: CompassRewardWeights = param(CompassRewardWeights(), doc="weights of the reward terms")
+
+
+class CompassGaitEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+    config_class = CompassConfig
+    reward_terms = ("speed", "periodicity", "effort", "alive")
+    episode_metrics = (
+        EpisodeMetric("mean_speed", "speed", "mean", "l sqrt(g/l)"),
+        EpisodeMetric("step_length", "step_length", "final", "l"),
+        EpisodeMetric("step_period", "step_period", "final", "sqrt(l/g)"),
+        EpisodeMetric("distance", "distance", "final", "l"),
+        EpisodeMetric("heel_strikes", "heel_strikes", "final", "1"),
+        EpisodeMetric("cost_of_transport", "cost_of_transport", "final", "1"),
+        EpisodeMetric("rms_torque", "hip_torque", "rms", "M g l"),
+    )
+    tracked_signals = ()
+    effort_signals = (("hip_torque", "M g l"), ("speed", "l sqrt(g/l)"))
+
+    def __init__(self, render_mode: str | None = None, config=None, **overrides):
+        self.config = cfg = configure(CompassConfig, config, overrides)
+        self._init_args = dict(render_mode=render_mode, config=cfg)
+        preset = PRESETS[cfg.model]
+        changes = {
+            k: v for k, v in (("gamma", cfg.gamma), ("M", cfg.hip_mass), ("m", cfg.leg_mass), ("r", cfg.foot_radius)) if v is not None
+        }
+        self.params = replace(preset, **changes)
+        self.walker = CompassWalker(self.params)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        self.render_mode = render_mode
+        self.dt = cfg.control_dt
+        self.action_scale = ActionScale(("hip_motor",), ("M g l",), [-cfg.max_torque], [cfg.max_torque])
+        self.action_space = spaces.Box(-1.0, 1.0, (1,), dtype=np.float32)
+        self.action_structure = {"hip_motor": slice(0, 1)}
+        self.observation_layout = Layout((
+            ("theta", 2, "rad"), ("theta_rate", 2, "rad / sqrt(l/g)"), ("time_in_step", 1, "sqrt(l/g)"), ("hip_height", 1, "l"),
+        ))  # fmt: skip
+        self.observation_structure = self.observation_layout.slices
+        self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
+        self._rewards = RewardComposer(cfg.reward_weights, self.reward_terms, type(self).__name__)
+        self.start = np.asarray(START[cfg.model] if not changes else (0.2, 0.25, 0.2), dtype=float)
+        self._reset_episode(self.start)
+
+    # -- state --------------------------------------------------------------------------------------
+    def nominal_state(self) -> np.ndarray:
+        theta, w1, w2 = self.start
+        return np.array([-theta, theta, w1, w2])
+
+    def _reset_episode(self, z):
+        theta, w1, w2 = z
+        self.state = np.array([-theta, theta, w1, w2])
+        self.time = self.time_in_step = self.work = 0.0
+        self.x_offset = -float(self.walker.hip(self.state)[0])  # hip position along the slope = 0 at reset
+        self.strikes, self.step_length, self.step_period = 0, 0.0, 0.0
+        self.previous_impact = np.asarray(z, float)
+
+    def _obs(self):
+        hip = self.walker.hip(self.state)
+        return np.concatenate([self.state, [self.time_in_step, hip[1]]])
+
+    def _distance(self):
+        return float(self.walker.hip(self.state)[0] + self.x_offset)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        noise = self.config.reset_noise_scale
+        z = self.start * (1.0 + (self.np_random.uniform(-noise, noise, 3) if noise > 0 else 0.0))
+        self._reset_episode(z)
+        return self._obs(), {"sim_unstable": False, **self._metrics(0.0, 0.0)}
+
+    def _metrics(self, torque, speed):
+        distance = self._distance()
+        weight = (self.params.M + 2 * self.params.m) * self.params.g * self.params.l
+        return {
+            "speed": speed,
+            "hip_torque": torque,
+            "step_length": self.step_length,
+            "step_period": self.step_period,
+            "distance": distance,
+            "heel_strikes": float(self.strikes),
+            "cost_of_transport": self.work / (weight * max(distance, 1e-6)),
+        }
+
+    # -- dynamics ---------------------------------------------------------------------------------------
+    def step(self, action):
+        a = check_action(action, self.action_space.shape, self.action_scale.names)
+        torque = float(self.action_scale.to_physical(a)[0])
+        law = lambda t, x: torque  # noqa: E731  held over the tick
+        x_before, t_end = self._distance(), self.time + self.dt
+        fell, periodic = False, 0.0
+        try:
+            while self.time < t_end - 1e-12:
+                ts, xs, reason = self.walker.integrate(self.state, law, self.time, t_end, rtol=1e-8, max_step=0.05)
+                rel = xs[:, 2] - xs[:, 3]  # inter-leg angular velocity the torque works on
+                self.work += float(np.sum(np.abs(torque * rel[1:]) * np.diff(ts)))
+                self.time_in_step += ts[-1] - self.time
+                self.time, self.state = float(ts[-1]), xs[-1]
+                if reason == "fall":
+                    fell = True
+                    break
+                if reason == "strike":
+                    x_hip = self._distance()
+                    self.step_length = 2.0 * (self.params.l - self.params.r) * float(np.sin(self.state[0]))
+                    self.state = self.walker.heel_strike(self.state)
+                    self.x_offset = x_hip - float(self.walker.hip(self.state)[0])  # hip continuity across the swap
+                    z = np.array([self.state[1], self.state[2], self.state[3]])
+                    periodic += float(exp_tracking(z - self.previous_impact, 0.01))
+                    self.previous_impact = z
+                    self.step_period, self.time_in_step = self.time_in_step, 0.0
+                    self.strikes += 1
+        except (ValueError, np.linalg.LinAlgError, FloatingPointError):
+            return self._unstable(a)
+        if not np.all(np.isfinite(self.state)):
+            return self._unstable(a)
+        speed = (self._distance() - x_before) / self.dt
+        terms = np.array([speed, periodic, float(normalized_effort(a, 1.0)), 1.0])
+        reward, info, _ = self._rewards.weigh(terms)
+        info.update(self._metrics(torque, speed))
+        info["sim_unstable"] = False
+        terminated = fell or abs(self.state[0]) > math.pi / 2
+        truncated = (not terminated) and self.strikes >= self.config.n_steps
+        return self._obs(), reward, bool(terminated), bool(truncated), info
+
+    def _unstable(self, action):
+        info = self._rewards.zeros()
+        info.update(self._metrics(0.0, 0.0))
+        info["sim_unstable"] = True
+        self.state = np.nan_to_num(self.state, nan=0.0, posinf=0.0, neginf=0.0)
+        return np.nan_to_num(self._obs()), 0.0, False, True, info
+
+    # -- rendering ----------------------------------------------------------------------------------------
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        p, (t1, t2) = self.params, self.state[:2]
+        hip = self.walker.hip(self.state)
+        x0 = self.x_offset
+        foot1 = hip - p.l * np.array([np.sin(t1), np.cos(t1)])
+        foot2 = hip - p.l * np.array([np.sin(t2), np.cos(t2)])
+        fig, ax = plt.subplots(figsize=(4, 3), dpi=80)
+        for foot, colour in ((foot1, "tab:blue"), (foot2, "tab:red")):
+            ax.plot([hip[0] + x0, foot[0] + x0], [hip[1], foot[1]], colour, lw=3)
+        ax.plot(hip[0] + x0, hip[1], "ko", ms=10)
+        ax.axhline(0, color="k", lw=1)
+        ax.set_xlim(hip[0] + x0 - 1.5, hip[0] + x0 + 1.5)
+        ax.set_ylim(-0.1, 1.4)
+        ax.set_aspect("equal")
+        ax.axis("off")
+        fig.canvas.draw()
+        image = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+        plt.close(fig)
+        return image
+
+    def close(self):
+        pass

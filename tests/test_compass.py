@@ -1,0 +1,147 @@
+"""Compass-gait walker: dynamics invariants, the heel-strike map, the source's limit cycles, the env."""
+
+from dataclasses import replace
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker, HipSwing
+from envs.biped.compass_env import START
+from envs.biped.limit_cycle import FLAT_HIPSWING, basin_samples, find_limit_cycle, flat_hipswing_cycle, passive_slope_cycle, return_map
+from policies import make_policy
+from training.evaluate import run_episode
+
+
+@pytest.fixture(scope="module")
+def passive():
+    return passive_slope_cycle()
+
+
+@pytest.fixture(scope="module")
+def flat():
+    return flat_hipswing_cycle()
+
+
+@pytest.mark.parametrize("params", [PASSIVE_SLOPE, FLAT_HIP], ids=["slope", "flat"])
+def test_single_stance_conserves_energy(params):
+    walker = CompassWalker(params)
+    step = walker.step(np.array([-0.2, 0.2, 0.25, 0.18]))
+    energy = np.array([walker.energy(x) for x in step.x])
+    assert np.ptp(energy) < 1e-8 * max(1.0, abs(energy[0]))
+
+
+def kinematics(p: CompassParameters, x, contact_x: float):
+    """Independent positions and velocities of hip and leg COMs (stance arc centre at contact_x)."""
+    t1, t2, w1, w2 = x
+    u1, u2 = np.array([np.sin(t1), np.cos(t1)]), np.array([np.sin(t2), np.cos(t2)])
+    d1, d2 = np.array([np.cos(t1), -np.sin(t1)]), np.array([np.cos(t2), -np.sin(t2)])
+    hip = np.array([contact_x, p.r]) + (p.l - p.r) * u1
+    v_hip = (np.array([p.r, 0.0]) + (p.l - p.r) * d1) * w1
+    return [(p.M, hip, v_hip, 0.0), (p.m, hip - p.c * u1, v_hip - p.c * d1 * w1, -w1), (p.m, hip - p.c * u2, v_hip - p.c * d2 * w2, -w2)]
+
+
+def angular_momentum(p, bodies, point):
+    total = 0.0
+    for m, pos, vel, omega in bodies:
+        r = pos - point
+        total += m * (r[0] * vel[1] - r[1] * vel[0]) + (p.I * omega if m == p.m else 0.0)
+    return total
+
+
+@pytest.mark.parametrize("params", [PASSIVE_SLOPE, FLAT_HIP], ids=["slope", "flat"])
+def test_heel_strike_conserves_angular_momentum(params):
+    """About the new contact point for the whole walker, and about the hip for the trailing leg."""
+    p, walker = params, CompassWalker(params)
+    theta = 0.22
+    pre = np.array([theta, -theta, 0.3, 0.25])
+    post = walker.heel_strike(pre)
+    before = kinematics(p, pre, contact_x=0.0)
+    hip = before[0][1]
+    lead_centre_x = hip[0] - (p.l - p.r) * np.sin(pre[1])
+    contact = np.array([lead_centre_x, 0.0])
+    after = kinematics(p, post, contact_x=lead_centre_x)
+    np.testing.assert_allclose(after[0][1], hip, atol=1e-12)  # same configuration
+    assert angular_momentum(p, after, contact) == pytest.approx(angular_momentum(p, before, contact), rel=1e-10)
+    trailing_before = angular_momentum(p, [before[1]], hip)  # old stance leg = new swing leg
+    trailing_after = angular_momentum(p, [after[2]], hip)
+    assert trailing_after == pytest.approx(trailing_before, rel=1e-9, abs=1e-12)
+    assert post[0] == pytest.approx(-theta) and post[1] == pytest.approx(theta)
+
+
+def test_passive_walker_limit_cycle_matches_the_simplest_walking_model(passive):
+    """Garcia et al. (1998): stable period-1 gait at gamma = 0.009 with stance angle 0.2003 rad."""
+    assert passive.z[0] == pytest.approx(0.2003, abs=5e-4)
+    assert passive.stable
+    assert np.abs(passive.eigenvalues).max() == pytest.approx(0.58, abs=0.03)
+    assert passive.residual < 1e-10
+    assert passive.step_length == pytest.approx(2 * np.sin(passive.z[0]))
+    np.testing.assert_allclose(passive.z, START["passive_slope"], atol=1e-6)  # the env's start state
+
+
+@pytest.mark.slow
+def test_passive_gait_loses_stability_by_period_doubling():
+    """Continuation in slope: an eigenvalue leaves through -1 near gamma = 0.015 (Garcia et al.: 0.0151)."""
+    z = passive_slope_cycle().z
+    results = {}
+    for gamma in (0.012, 0.0145, 0.0155):
+        cycle = find_limit_cycle(replace(PASSIVE_SLOPE, gamma=gamma), z)
+        z, results[gamma] = cycle.z, cycle
+    assert results[0.012].stable and results[0.0145].stable and not results[0.0155].stable
+    assert min(results[0.0155].eigenvalues.real) < -1
+
+
+def test_flat_hipswing_walker_has_a_stable_limit_cycle(flat):
+    assert flat.stable and np.abs(flat.eigenvalues).max() < 0.8
+    assert 0.25 < flat.step_length < 0.4 and flat.speed > 0
+    np.testing.assert_allclose(flat.z, START["flat_hip"], atol=1e-6)
+
+
+@pytest.mark.slow
+def test_flat_hipswing_gait_attracts_perturbed_steps(flat):
+    _, converged = basin_samples(FLAT_HIP, flat, n=4, radius=0.03, steps=12, controller=FLAT_HIPSWING)
+    assert converged.all()
+    walk = return_map(FLAT_HIP, flat.z * 1.05, 12, FLAT_HIPSWING)
+    assert np.abs(walk[-1] - flat.z).max() < np.abs(walk[0] - flat.z).max() / 10
+
+
+def test_passive_flat_walker_runs_down_without_the_motor():
+    walk = return_map(FLAT_HIP, START["flat_hip"], 6)  # zero torque on level ground loses energy at each impact
+    assert len(walk) < 7 or walk[-1][0] < 0.8 * walk[0][0]
+
+
+def test_unsupported_parameters_are_refused():
+    with pytest.raises(ValueError, match="only w = d = 0"):
+        CompassParameters(w=0.1)
+    with pytest.raises(ValueError, match="foot radius"):
+        CompassParameters(r=1.5)
+    with pytest.raises(ValueError, match="model.*not allowed"):
+        gym.make("gaitgym/CompassGait-v0", model="rimless")
+
+
+@pytest.mark.parametrize("model,policy", [("passive_slope", "zero"), ("flat_hip", "hipswing")])
+def test_env_walks_on_its_limit_cycle(model, policy):
+    env = gym.make("gaitgym/CompassGait-v0", model=model, n_steps=6, reset_noise_scale=0.0)
+    metrics, _ = run_episode(env, make_policy(policy, env), seed=0)
+    assert metrics["heel_strikes"] == 6 and not metrics["unstable"]
+    cycle = {"passive_slope": (0.3977, 3.8819), "flat_hip": (0.3227, 2.3177)}[model]
+    assert metrics["step_length"] == pytest.approx(cycle[0], rel=0.02)  # zero-order-hold torque: close, not equal
+    assert metrics["step_period"] == pytest.approx(cycle[1], rel=0.03)
+    assert metrics["distance"] > 1.5
+
+
+def test_env_flags_a_diverged_state():
+    env = gym.make("gaitgym/CompassGait-v0")
+    env.reset(seed=0)
+    env.unwrapped.state[2] = np.nan
+    obs, reward, terminated, truncated, info = env.step(np.zeros(1))
+    assert info["sim_unstable"] and truncated and not terminated and np.isfinite(obs).all() and reward == 0
+
+
+def test_hipswing_segments_switch_at_the_reference():
+    law = HipSwing(P=0.2, D=0.1, q3ref=0.4)
+    walker = CompassWalker(FLAT_HIP)
+    step = walker.step(np.array([-0.2, 0.2, 0.27, 0.2]), law)
+    q3 = step.x[:, 0] - step.x[:, 1]
+    assert np.all(step.torque[q3 > 0.4 + 1e-9] == 0)  # Hipfree once the swing leg is ahead by q3ref
+    assert np.any(step.torque != 0)
