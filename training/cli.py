@@ -243,9 +243,8 @@ def _cmd_limit_cycle(args) -> int:
         rows.append(
             ("flat, hip motor", find_limit_cycle(FLAT_HIP, (0.203, 0.275, 0.208), law), f"Hipswing P={law.P} D={law.D} q3ref={law.q3ref}")
         )
-    print(
-        "| walker | control | theta* (rad) | theta1'* | theta2'* | eigenvalues | max abs | stable | step length (l) | step period (sqrt(l/g)) |"
-    )
+    columns = ["walker", "control", "theta* (rad)", "theta1'*", "theta2'*", "eigenvalues", "max abs", "stable", "step length (l)"]
+    print("| " + " | ".join(columns + ["step period (sqrt(l/g))"]) + " |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name, c, law in rows:
         eig = ", ".join(f"{e.real:.4f}{e.imag:+.4f}i" if abs(e.imag) > 1e-12 else f"{e.real:.4f}" for e in c.eigenvalues)
