@@ -19,23 +19,27 @@ import numpy as np
 
 from envs import ALL_ENV_IDS
 
+INPUTS = mujoco.mjtState.mjSTATE_CTRL | mujoco.mjtState.mjSTATE_XFRC_APPLIED | mujoco.mjtState.mjSTATE_QFRC_APPLIED
+
 
 def measure(env_id: str, steps: int, seed: int = 0) -> dict[str, float]:
     wrapped = gym.make(env_id)
     env = wrapped.unwrapped
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1, 1, (steps,) + env.action_space.shape).astype(np.float32)
-    size = mujoco.mj_stateSize(env.model, mujoco.mjtState.mjSTATE_INTEGRATION)
-    states = np.empty((steps, size))
+    full = mujoco.mjtState.mjSTATE_INTEGRATION
+    before = np.empty((steps, mujoco.mj_stateSize(env.model, full)))
+    inputs = np.empty((steps, mujoco.mj_stateSize(env.model, INPUTS)))
 
     def run(target):
         wrapped.reset(seed=seed)
         t = 0.0
         for k in range(steps):
-            mujoco.mj_getState(env.model, env.data, states[k], mujoco.mjtState.mjSTATE_INTEGRATION)
+            mujoco.mj_getState(env.model, env.data, before[k], full)
             start = time.perf_counter()
             _, _, terminated, truncated, _ = target.step(actions[k])
             t += time.perf_counter() - start
+            mujoco.mj_getState(env.model, env.data, inputs[k], INPUTS)  # the controls and loads the step applied
             if terminated or truncated:
                 wrapped.reset()
         return t / steps
@@ -45,8 +49,8 @@ def measure(env_id: str, steps: int, seed: int = 0) -> dict[str, float]:
     data = mujoco.MjData(env.model)
     t = 0.0
     for k in range(steps):  # same states, controls and loads: the physics alone
-        mujoco.mj_setState(env.model, data, states[k], mujoco.mjtState.mjSTATE_INTEGRATION)
-        data.ctrl[:] = env.action_scale.to_physical(actions[k])
+        mujoco.mj_setState(env.model, data, before[k], full)
+        mujoco.mj_setState(env.model, data, inputs[k], INPUTS)
         start = time.perf_counter()
         mujoco.mj_step(env.model, data, nstep=env.frame_skip)
         t += time.perf_counter() - start
@@ -56,7 +60,8 @@ def measure(env_id: str, steps: int, seed: int = 0) -> dict[str, float]:
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--env", nargs="+", default=list(ALL_ENV_IDS))
+    mujoco_ids = [i for i in ALL_ENV_IDS if hasattr(gym.make(i).unwrapped, "model")]
+    parser.add_argument("--env", nargs="+", default=mujoco_ids, help="MuJoCo env ids (default: all)")
     parser.add_argument("--steps", type=int, default=3000)
     args = parser.parse_args(argv)
     print("| env | frame_skip | physics (us/step) | env.step (us) | ratio | gym.make env (us) | ratio |")

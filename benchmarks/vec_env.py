@@ -44,10 +44,20 @@ def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str
     out = {}
     batch = BatchVecEnv(env_class, n, seed=0)
     batch.reset()
+    b, fs = batch.sim.batch, batch.sim.frame_skip
+    start = b.state.copy()
     out["batch"] = rate(lambda: batch.step(actions), n, seconds)
-    b = batch.sim.batch
-    fs = batch.sim.frame_skip
-    out["raw batch physics"] = rate(lambda: b.step(nstep=fs), n, seconds)
+    # raw physics of the same simulations, restarted like the env's episodes (same controls and loads)
+    b.state[:, : start.shape[1]] = start
+    episode, counter = batch.sim.env._episode_steps, [0]
+
+    def physics():
+        counter[0] += 1
+        if counter[0] % episode == 0:
+            b.state[:] = start
+        b.step(nstep=fs)
+
+    out["raw batch physics"] = rate(physics, n, seconds)
     batch.close()
     dummy = make_vec_env(f"envs:{env_id}", n_envs=n, seed=0)
     dummy.reset()

@@ -14,6 +14,7 @@ __all__ = ["ALL_ENV_IDS"]
 _ENTRY_POINTS = {
     "gaitgym/BionicAnkle-v0": ("envs.ankle.env:BionicAnkleEnv", "envs.ankle.env:vector_env"),
     "gaitgym/ProsthesisRig-v0": ("envs.prosthesis.env:ProsthesisRigEnv", "envs.prosthesis.env:vector_env"),
+    "gaitgym/Biped-v0": ("envs.biped.env:BipedEnv", "envs.biped.env:vector_env"),
     "gaitgym/CompassGait-v0": ("envs.biped.compass_env:CompassGaitEnv", None),
 }
 

@@ -9,6 +9,8 @@ from pathlib import Path
 
 from policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
 from policies.base import Controller, ZeroPolicy
+from policies.biped import BalancePD
+from policies.biped import IKPlayback as BipedIKPlayback
 from policies.compass import HipSwingPolicy
 from policies.prosthesis import IndependentPD, ServoPlayback
 from policies.prosthesis import SlidingMode as RigSlidingMode
@@ -22,6 +24,10 @@ BASELINES = {
         "pd": TaskSpacePD,
         "smc": SlidingMode,
         "computed_torque": ComputedTorque,
+    },
+    "gaitgym/Biped-v0": {
+        "ik_playback": BipedIKPlayback,
+        "pd": BalancePD,
     },
     "gaitgym/CompassGait-v0": {
         "zero": ZeroPolicy,

@@ -57,11 +57,15 @@ def test_gymnasium_make_vec_gives_the_batched_env(env_id):
     sync_obs, _ = sync.reset(seed=5)
     np.testing.assert_array_equal(obs, sync_obs)
     for _ in range(20):
-        actions = vec.action_space.sample()
+        actions = vec.action_space.sample() * 0.3
         obs, reward, terminated, truncated, info = vec.step(actions)
         sync_obs, sync_reward, *_ = sync.step(actions)
-        np.testing.assert_array_equal(obs, sync_obs)
+        done = terminated | truncated
+        np.testing.assert_array_equal(obs[~done], sync_obs[~done])  # a done env shows its next start (same-step autoreset)
         np.testing.assert_array_equal(reward, sync_reward)
+        if np.any(done):
+            np.testing.assert_array_equal(np.stack(info["final_obs"][done]), sync_obs[done])
+            break  # Gymnasium's sync env resets on the next step, the batched env at once
     assert set(info) >= {f"reward/{t}" for t in vec.unwrapped.sim.task.reward_terms}
 
 

@@ -138,7 +138,7 @@ def test_bad_kwargs_are_refused_clearly(env_id):
         gym.make(env_id, control_dt=-1.0)
     if hasattr(gym.make(env_id).unwrapped, "model"):
         with pytest.raises(ValueError, match="control_dt.*integer multiple"):
-            gym.make(env_id, control_dt=0.0012345)
+            gym.make(env_id, control_dt=0.0123457)
     with pytest.raises(ValueError, match="reset_noise_scale must be"):
         gym.make(env_id, reset_noise_scale="big")
     with pytest.raises(ValueError, match="no parameter 'bogus'"):

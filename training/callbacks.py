@@ -18,7 +18,7 @@ class EpisodeInfoCallback(BaseCallback):
     def _on_training_start(self) -> None:
         env = self.training_env
         self.metrics = env.get_attr("episode_metrics", [0])[0]
-        self.keys = sorted({m.key for m in self.metrics})
+        self.keys = sorted({k for m in self.metrics for k in m.inputs})
         self.buffers = [dict() for _ in range(env.num_envs)]
 
     def _on_step(self) -> bool:
@@ -32,8 +32,8 @@ class EpisodeInfoCallback(BaseCallback):
                     if k.startswith("reward/"):
                         self.logger.record_mean(f"episode/{k}", float(np.sum(values)))
                 for m in self.metrics:
-                    if m.key in buf:
-                        self.logger.record_mean(f"episode/{m.name}_{m.unit.replace(' ', '')}", m(buf[m.key]))
+                    if all(k in buf for k in m.inputs):
+                        self.logger.record_mean(f"episode/{m.name}_{m.unit.replace(' ', '')}", m(buf if callable(m.reduce) else buf[m.key]))
                 self.logger.record_mean("episode/sim_unstable", float(info.get("sim_unstable", False)))
                 self.buffers[i] = {}
         return True

@@ -55,7 +55,7 @@ def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[di
     u = env.unwrapped
     policy.reset(seed)
     obs, info = env.reset(seed=seed)
-    keys = {m.key for m in u.episode_metrics} | {k for k, _ in u.effort_signals}
+    keys = {k for m in u.episode_metrics for k in m.inputs} | {k for k, _ in u.effort_signals}
     values = {k: [] for k in keys}
     observations, rewards, unstable = [obs], [], False
     done = False
@@ -69,7 +69,7 @@ def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[di
             values[k].append(info[k])
         if record:
             observations.append(obs)
-    metrics = {m.name: m(values[m.key]) for m in u.episode_metrics}
+    metrics = {m.name: m(values if callable(m.reduce) else values[m.key]) for m in u.episode_metrics}
     metrics.update({"return": float(np.sum(rewards)), "steps": float(len(rewards)), "unstable": float(unstable)})
     trace = None
     if record:

@@ -28,19 +28,33 @@ _REDUCTIONS = {
 
 @dataclass(frozen=True)
 class EpisodeMetric:
-    """``reduce`` of ``info[key]`` over an episode, times ``scale`` (SI -> ``unit``)."""
+    """``reduce`` of ``info[key]`` over an episode, times ``scale`` (SI -> ``unit``).
+
+    ``reduce`` is a named reduction, or a function of the dict ``{key: array}`` of all ``keys``
+    for metrics that combine several signals (e.g. cost of transport from power and distance).
+    """
 
     name: str
     key: str
-    reduce: str
+    reduce: object
     unit: str
     scale: float = 1.0
+    keys: tuple[str, ...] = ()
 
     def __post_init__(self):
-        if self.reduce not in _REDUCTIONS:
-            raise ValueError(f"unknown reduction {self.reduce!r}; allowed: {sorted(_REDUCTIONS)}")
+        if not callable(self.reduce) and self.reduce not in _REDUCTIONS:
+            raise ValueError(f"unknown reduction {self.reduce!r}; allowed: {sorted(_REDUCTIONS)} or a function")
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        return self.keys or (self.key,)
 
     def __call__(self, values) -> float:
+        if callable(self.reduce):
+            arrays = {k: np.asarray(values[k], dtype=float) for k in self.inputs}
+            if any(a.size == 0 for a in arrays.values()):
+                return float("nan")
+            return float(self.reduce(arrays)) * self.scale
         values = np.asarray(values, dtype=float)
         if values.size == 0:
             return float("nan")

@@ -1,0 +1,140 @@
+"""gaitgym/Biped-v0: the 11-DOF servo biped walking on flat ground (floating base, MuJoCo).
+
+Source: "Kinematic, dynamic modeling and simulation of biped robot".  The robot
+(``assets/biped/biped.xml``) is driven by hobby servos: the action is the servo position targets,
+normalized to the joint ranges (``action_mode="position"``), or the servo torques normalized to
+the 1.5 N m limit (``action_mode="torque"``).  The reference is the ZMP walking pattern for the
+configured walking parameters (:mod:`envs.biped.gait`).  Metrics: speed, distance, torso height,
+joint tracking error, servo power; per episode also step length and period from the foot
+touchdowns and the cost of transport.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from assets import asset_path
+from envs.biped.task import BipedTask
+from envs.core.base import GaitEnv
+from envs.core.config import Config, RewardWeights, param
+from envs.core.metrics import EpisodeMetric, TrackedSignal
+
+__all__ = ["BipedConfig", "BipedEnv", "BipedRewardWeights", "vector_env"]
+
+_DEG = 180.0 / math.pi
+
+
+@dataclass(frozen=True)
+class BipedRewardWeights(RewardWeights):
+    velocity: float = param(1.0, low=0.0, doc="exp kernel of forward speed vs the pattern's COM speed")
+    tracking: float = param(0.5, low=0.0, doc="exp kernel of the joint angles vs the reference")
+    effort: float = param(-0.05, high=0.0, doc="mean squared normalized servo torque")
+    action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized action")
+    alive: float = param(0.5, low=0.0, doc="per control step while upright")
+
+
+@dataclass(frozen=True)
+class BipedConfig(Config):
+    control_dt: float = param(0.02, unit="s", low=0.002, high=0.1, doc="control period (multiple of the 2 ms timestep)")
+    action_mode: str = param("position", choices=("position", "torque"), doc="servo position targets or torques")
+    step_length: float = param(0.04, unit="m", low=0.0, high=0.1, doc="distance between successive footholds")
+    step_height: float = param(0.015, unit="m", low=0.0, high=0.05, doc="swing-foot clearance")
+    step_period: float = param(0.6, unit="s", low=0.3, high=2.0, doc="time per step")
+    double_support: float = param(0.25, low=0.0, high=0.6, doc="fraction of a step with both feet down")
+    hip_height: float = param(0.26, unit="m", low=0.2, high=0.27, doc="hip height of the walking posture")
+    n_steps: int = param(34, low=1, high=500, doc="steps of the walking pattern (the episode lasts the whole pattern)")
+    reset_noise_scale: float = param(0.01, unit="rad", low=0.0, high=0.2, doc="uniform noise on the start joint angles")
+    preview_times: tuple[float, ...] = param((0.1, 0.2), unit="s", low=0.0, high=2.0, doc="reference preview horizons")
+    tracking_scale: float = param(0.1, unit="rad", low=1e-3, high=2.0, doc="RMS joint error of the tracking kernel")
+    velocity_scale: float = param(0.05, unit="m/s", low=1e-3, high=2.0, doc="width of the velocity kernel")
+    fall_height: float = param(0.18, unit="m", low=0.05, high=0.3, doc="torso height below which the robot has fallen")
+    reward_weights: BipedRewardWeights = param(BipedRewardWeights(), doc="weights of the reward terms")
+
+
+def _touchdowns(values, airborne: int = 10):
+    """Control steps of foot touchdowns: contact after at least ``airborne`` steps in the air."""
+    out = []
+    for side in ("left_contact", "right_contact"):
+        c = values[side] > 0.5
+        for i in range(airborne, len(c)):
+            if c[i] and not c[i - airborne : i].any():
+                out.append((i, side))
+    return sorted(out)
+
+
+def _step_period(dt):
+    def reduce(values):
+        events = [i for i, _ in _touchdowns(values)]
+        return float(np.mean(np.diff(events)) * dt) if len(events) > 2 else float("nan")
+
+    return reduce
+
+
+def _step_length(values):
+    """Mean distance between successive footholds (foot positions at touchdown)."""
+    x = [values["left_foot_x" if side == "left_contact" else "right_foot_x"][i] for i, side in _touchdowns(values)]
+    return float(np.mean(np.abs(np.diff(x)))) if len(x) > 2 else float("nan")
+
+
+class BipedEnv(GaitEnv):
+    config_class = BipedConfig
+    task_class = BipedTask
+    model_asset = ("biped", "biped.xml")
+    default_camera = "track"
+    actuator_units = ("rad",) * 11
+    tracked_signals = (
+        TrackedSignal("left_hip_pitch", ("joint_angles", 2), ("reference", 1), "deg", _DEG),
+        TrackedSignal("left_knee", ("joint_angles", 3), ("reference", 2), "deg", _DEG),
+        TrackedSignal("left_hip_roll", ("joint_angles", 1), ("reference", 0), "deg", _DEG),
+    )
+    effort_signals = (("speed", "m/s"), ("power", "W"))
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        dt, weight = self.dt, self.task.weight
+        type(self).episode_metrics = (
+            EpisodeMetric("mean_speed", "speed", "mean", "m/s"),
+            EpisodeMetric("distance", "torso_x", lambda v: v["torso_x"][-1] - v["torso_x"][0], "m", keys=("torso_x",)),
+            EpisodeMetric("min_torso_height", "torso_height", "min", "m"),
+            EpisodeMetric("rms_tracking_error", "tracking_error", "rms", "deg", _DEG),
+            EpisodeMetric(
+                "step_length", "left_foot_x", _step_length, "m", keys=("left_foot_x", "right_foot_x", "left_contact", "right_contact")
+            ),
+            EpisodeMetric("step_period", "torso_x", _step_period(dt), "s", keys=("left_contact", "right_contact")),
+            EpisodeMetric(
+                "cost_of_transport",
+                "power",
+                lambda v: np.sum(v["power"]) * dt / (weight * max(v["torso_x"][-1] - v["torso_x"][0], 1e-3)),
+                "1",
+                keys=("power", "torso_x"),
+            ),  # fmt: skip
+        )
+
+    def build_spec(self, config):
+        spec = mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))
+        if config.action_mode == "torque":  # the same servos as torque sources
+            for actuator in spec.actuators:
+                limit = actuator.forcerange[1]
+                actuator.set_to_motor()
+                actuator.ctrlrange = [-limit, limit]
+        return spec
+
+    @property
+    def pattern(self):
+        """The walking pattern (envs/biped/gait.py) a controller may use."""
+        return self.task.pattern
+
+    @property
+    def kinematics(self):
+        return self.task.kinematics
+
+
+def vector_env(num_envs: int, **kwargs):
+    """Gymnasium vector entry point: ``num_envs`` bipeds on ``mujoco.batch`` (envs/core/batch.py)."""
+    from envs.core.batch import BatchVectorEnv
+
+    return BatchVectorEnv(BipedEnv, num_envs, **kwargs)
