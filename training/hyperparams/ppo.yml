@@ -46,3 +46,33 @@ gaitgym/ProsthesisRig-v0:
   ent_coef: 0.0
   policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
   env_kwargs: {random_start_phase: true}
+
+gaitgym/Biped-v0:
+  n_timesteps: 3000000
+  policy: MlpPolicy
+  n_envs: 16
+  normalize: {norm_obs: true, norm_reward: true}
+  n_steps: 256
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+
+gaitgym/CompassGait-v0:
+  n_timesteps: 300000
+  policy: MlpPolicy
+  n_envs: 4
+  normalize: {norm_obs: true, norm_reward: true}
+  n_steps: 512
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.99
+  gae_lambda: 0.95
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
