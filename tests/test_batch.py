@@ -123,3 +123,14 @@ def test_sb3_vecnormalize_and_ppo_run_on_the_batch():
     model.learn(256)
     assert model.num_timesteps == 256
     assert venv.get_attr("episode_metrics")[0]
+
+
+def test_envs_without_a_batch_task_fall_back_to_dummy_vec_env(capsys):
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from training.run_config import resolve
+    from training.train import make_venv
+
+    venv = make_venv(resolve("gaitgym/CompassGait-v0", "ppo", vec_env="batch"), 2, seed=0)
+    assert isinstance(venv, DummyVecEnv)
+    assert "no batch-ready task" in capsys.readouterr().err
