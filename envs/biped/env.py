@@ -2,8 +2,9 @@
 
 Source: "Kinematic, dynamic modeling and simulation of biped robot".  The robot
 (``assets/biped/biped.xml``) is driven by hobby servos: the action is the servo position targets,
-normalized to the joint ranges (``action_mode="position"``), or the servo torques normalized to
-the 1.5 N m limit (``action_mode="torque"``).  The reference is the ZMP walking pattern for the
+normalized to the joint ranges (``action_mode="position"``), the servo torques normalized to
+the 1.5 N m limit (``action_mode="torque"``), or position targets as offsets of up to
+``residual_scale`` from the walking pattern (``action_mode="residual"``: zero action replays it).  The reference is the ZMP walking pattern for the
 configured walking parameters (:mod:`envs.biped.gait`).  Metrics: speed, distance, torso height,
 joint tracking error, servo power; per episode also step length and period from the foot
 touchdowns and the cost of transport.
@@ -21,6 +22,7 @@ from assets import asset_path
 from envs.biped.task import BipedTask
 from envs.core.base import GaitEnv
 from envs.core.config import Config, RewardWeights, param
+from envs.core.layout import ActionScale
 from envs.core.metrics import EpisodeMetric, TrackedSignal
 
 __all__ = ["BipedConfig", "BipedEnv", "BipedRewardWeights", "vector_env"]
@@ -40,7 +42,9 @@ class BipedRewardWeights(RewardWeights):
 @dataclass(frozen=True)
 class BipedConfig(Config):
     control_dt: float = param(0.02, unit="s", low=0.002, high=0.1, doc="control period (multiple of the 2 ms timestep)")
-    action_mode: str = param("position", choices=("position", "torque"), doc="servo position targets or torques")
+    action_mode: str = param("position", choices=("position", "torque", "residual"),
+                             doc="servo position targets, torques, or targets as offsets from the walking pattern")  # fmt: skip
+    residual_scale: float = param(0.3, unit="rad", low=1e-3, high=1.0, doc="residual mode: offset at action +-1")
     step_length: float = param(0.04, unit="m", low=0.0, high=0.1, doc="distance between successive footholds")
     step_height: float = param(0.015, unit="m", low=0.0, high=0.05, doc="swing-foot clearance")
     step_period: float = param(0.6, unit="s", low=0.3, high=2.0, doc="time per step")
@@ -113,6 +117,13 @@ class BipedEnv(GaitEnv):
                 keys=("power", "torso_x"),
             ),  # fmt: skip
         )
+
+    def make_action_scale(self):
+        scale = super().make_action_scale()
+        if self.config.action_mode != "residual":
+            return scale
+        r = self.config.residual_scale  # offsets from the walking pattern (rad)
+        return ActionScale(scale.names, scale.units, np.full(len(scale.names), -r), np.full(len(scale.names), r))
 
     def build_spec(self, config):
         spec = mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))

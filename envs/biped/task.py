@@ -48,6 +48,7 @@ class BipedTask(Task):
         self._touch = [adr["left_foot_touch"], adr["right_foot_touch"]]
         self._sole_x = [model.sensor("left_sole_position").adr[0], model.sensor("right_sole_position").adr[0]]
         self.force_limit = float(model.actuator_forcerange[0, 1])
+        self.ctrl_low, self.ctrl_high = model.actuator_ctrlrange[self.ctrl_index].T.copy()
         self.weight = self.kinematics.mass * float(-model.opt.gravity[2])
         self.sole_height = 0.035  # ankle above the sole (MJCF)
         self.fall_height = config.fall_height
@@ -83,6 +84,14 @@ class BipedTask(Task):
         return np.concatenate(
             [np.sin(angle)[..., None], np.cos(angle)[..., None], self.pattern.at(t)[..., 1:], preview, target_speed[..., None]], -1
         )
+
+    # -- actuation -------------------------------------------------------------------------------------
+    def actuate(self, state, action, signals):
+        if self.config.action_mode != "residual":
+            return super().actuate(state, action, signals)
+        reference = np.concatenate([np.zeros(signals.shape[:-1] + (1,)), signals[..., 2:12]], -1)  # waist at 0
+        target = reference + self.action_scale.to_physical(action)
+        state["ctrl"][..., self.ctrl_index] = np.clip(target, self.ctrl_low, self.ctrl_high)
 
     # -- observation, reward, metrics --------------------------------------------------------------
     def observe(self, state, signals, previous_action):

@@ -83,7 +83,7 @@ class GaitEnv(MujocoEnv):
             str(asset_path(*self.model_asset)), int(round(ratio)), None, render_mode=render_mode, width=width,
             height=height, camera_name=camera_name or self.default_camera,
         )  # fmt: skip
-        self.action_scale = action_scale_of(self.model, self.controlled_actuators, self.actuator_units)
+        self.action_scale = self.make_action_scale()
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.action_scale.names),), dtype=np.float32)
         self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}
         self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)
@@ -107,6 +107,10 @@ class GaitEnv(MujocoEnv):
     @property
     def reward_terms(self) -> tuple[str, ...]:
         return self.task.reward_terms
+
+    def make_action_scale(self) -> ActionScale:
+        """The normalized-action map; default: the controlled actuators' ``ctrlrange``."""
+        return action_scale_of(self.model, self.controlled_actuators, self.actuator_units)
 
     # -- model ------------------------------------------------------------------------------
     def build_spec(self, config) -> mujoco.MjSpec:

@@ -48,7 +48,7 @@ gaitgym/ProsthesisRig-v0:
   env_kwargs: {random_start_phase: true}
 
 gaitgym/Biped-v0:
-  n_timesteps: 3000000
+  n_timesteps: 1500000
   policy: MlpPolicy
   n_envs: 16
   normalize: {norm_obs: true, norm_reward: true}
@@ -60,7 +60,8 @@ gaitgym/Biped-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
+  env_kwargs: {action_mode: residual}
 
 gaitgym/CompassGait-v0:
   n_timesteps: 300000
