@@ -55,6 +55,7 @@ All functions accept a leading batch shape: ``theta`` (..., 2) -> (..., ...).
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import mujoco
 import numpy as np
@@ -433,25 +434,22 @@ class AnkleDynamics:
         return np.einsum("...ji,...j->...i", jac, tau)
 
     # -- simplified model ---------------------------------------------------------------------
-    @property
+    @cached_property
     def _simplified_constants(self):
-        """Plate (+ plate cross), arc and rod constants of the simplified model (cached per instance)."""
-        cache = self.__dict__.get("_simple")
-        if cache is None:
-            r = self.geometry.platform_radius
-            anchor = np.array([r, 0.0, 0.0])
-            mp, mc = self.masses["foot_plate"], self.masses["plate_cross"]
-            com_p = (mp * self.coms["foot_plate"] + mc * (anchor + self.coms["plate_cross"])) / (mp + mc)
-            i_plate = _inertia_about(mp, self.coms["foot_plate"], self.inertias["foot_plate"])
-            i_plate = i_plate + _inertia_about(mc, anchor + self.coms["plate_cross"], self.inertias["plate_cross"])
-            i_arc = _inertia_about(self.masses["arc"], self.coms["arc"], self.inertias["arc"])[0, 0]
-            rod = ("slider", "rod_upper_cross", "rod_upper", "rod_lower", "rod_lower_cross")
-            m_rod = sum(self.masses[b] for b in rod)
-            cache = dict(i_plate=i_plate + np.diag([0, self.armature[1], 0]), m_plate=mp + mc, com_plate=com_p,
-                         i_arc=i_arc + self.armature[0], m_arc=self.masses["arc"], com_arc=self.coms["arc"],
-                         m_slider=m_rod + self.armature[3], m_rod=m_rod, r=r,
-                         d_arc=self.damping[0], d_pitch=self.damping[1], d_slider=self.damping[3])  # fmt: skip
-            object.__setattr__(self, "_simple", cache)
+        """Plate (+ plate cross), arc and rod constants of the simplified model."""
+        r = self.geometry.platform_radius
+        anchor = np.array([r, 0.0, 0.0])
+        mp, mc = self.masses["foot_plate"], self.masses["plate_cross"]
+        com_p = (mp * self.coms["foot_plate"] + mc * (anchor + self.coms["plate_cross"])) / (mp + mc)
+        i_plate = _inertia_about(mp, self.coms["foot_plate"], self.inertias["foot_plate"])
+        i_plate = i_plate + _inertia_about(mc, anchor + self.coms["plate_cross"], self.inertias["plate_cross"])
+        i_arc = _inertia_about(self.masses["arc"], self.coms["arc"], self.inertias["arc"])[0, 0]
+        rod = ("slider", "rod_upper_cross", "rod_upper", "rod_lower", "rod_lower_cross")
+        m_rod = sum(self.masses[b] for b in rod)
+        cache = dict(i_plate=i_plate + np.diag([0, self.armature[1], 0]), m_plate=mp + mc, com_plate=com_p,
+                     i_arc=i_arc + self.armature[0], m_arc=self.masses["arc"], com_arc=self.coms["arc"],
+                     m_slider=m_rod + self.armature[3], m_rod=m_rod, r=r,
+                     d_arc=self.damping[0], d_pitch=self.damping[1], d_slider=self.damping[3])  # fmt: skip
         return cache
 
     def simplified_inverse_dynamics(self, theta, dtheta, ddtheta, load=None) -> np.ndarray:

@@ -1,11 +1,12 @@
 """gaitgym/Biped-v0: the 11-DOF servo biped walking on flat ground (floating base, MuJoCo).
 
 Source: "Kinematic, dynamic modeling and simulation of biped robot".  The robot
-(``assets/biped/biped.xml``) is driven by hobby servos: the action is the servo position targets,
-normalized to the joint ranges (``action_mode="position"``), the servo torques normalized to
-the 1.5 N m limit (``action_mode="torque"``), or position targets as offsets of up to
-``residual_scale`` from the walking pattern (``action_mode="residual"``: zero action replays it).  The reference is the ZMP walking pattern for the
-configured walking parameters (:mod:`envs.biped.gait`).  Metrics: speed, distance, torso height,
+(``assets/biped/biped.xml``) is driven by hobby servos: the action is the servo position
+targets, normalized to the joint ranges (``action_mode="position"``), the servo torques
+normalized to the 1.5 N m limit (``action_mode="torque"``), or position targets as offsets of
+up to ``residual_scale`` from the walking pattern (``action_mode="residual"``: zero action
+replays it).  The reference is the ZMP walking pattern for the configured walking parameters
+(:mod:`envs.biped.gait`).  Metrics: speed, distance, torso height,
 joint tracking error, servo power; per episode also step length and period from the foot
 touchdowns and the cost of transport.
 """
