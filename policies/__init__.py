@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from gymnasium.envs.registration import load_env_creator
+
 from policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
 from policies.base import Controller, ZeroPolicy
 from policies.biped import BalancePD
@@ -15,7 +17,18 @@ from policies.compass import HipSwingPolicy
 from policies.prosthesis import IndependentPD, ServoPlayback
 from policies.prosthesis import SlidingMode as RigSlidingMode
 
-__all__ = ["BASELINES", "Controller", "ZeroPolicy", "baseline_names", "canonical_id", "make_policy", "pretrained_path"]
+__all__ = [
+    "BASELINES",
+    "Controller",
+    "ZeroPolicy",
+    "baseline_names",
+    "canonical_id",
+    "interface_kwargs",
+    "interface_mismatch",
+    "make_policy",
+    "model_path",
+    "pretrained_path",
+]
 
 BASELINES = {
     "gaitgym/BionicAnkle-v0": {
@@ -59,26 +72,80 @@ def pretrained_path(env_id: str) -> Path | None:
     return path if path.is_file() else None
 
 
-def make_policy(spec: str, env, env_id: str | None = None):
-    """A policy for ``env`` from a baseline name, ``pretrained``, a run directory or a ``.zip``."""
-    env_id = canonical_id(env_id or env.spec.id)
+def model_path(spec: str, env_id: str) -> Path | None:
+    """The SB3 ``.zip`` a spec names (``pretrained``, a run directory or a ``.zip``); ``None`` for a
+    baseline name."""
+    env_id = canonical_id(env_id)
     baselines = BASELINES.get(env_id, {})
     if spec in baselines:
-        return baselines[spec](env)
-    from policies.sb3 import SB3Policy
-
+        return None
     if spec == "pretrained":
         path = pretrained_path(env_id)
         if path is None:
             raise ValueError(f"no pretrained policy is shipped for {env_id}")
-        return SB3Policy.load(path, name="pretrained")
+        return path
     path = Path(spec)
     if path.is_dir():
         for candidate in ("best_model.zip", "final_model.zip", "model.zip"):
             if (path / candidate).is_file():
-                return SB3Policy.load(path / candidate, name=path.name)
+                return path / candidate
         raise FileNotFoundError(f"run directory {path} holds no best_model.zip, final_model.zip or model.zip")
     if path.suffix == ".zip":
-        return SB3Policy.load(path)
+        return path
     allowed = [*baselines, "pretrained", "<run dir>", "<model.zip>"]
     raise ValueError(f"unknown policy {spec!r} for {env_id}; allowed: {allowed}")
+
+
+def _config_class(env_id: str):
+    import gymnasium as gym
+
+    import envs  # noqa: F401  (registers the ids)
+
+    entry = gym.spec(env_id).entry_point
+    return getattr(load_env_creator(entry) if isinstance(entry, str) else entry, "config_class", None)
+
+
+def interface_kwargs(spec: str, env_id: str) -> dict:
+    """The env arguments a trained policy depends on (config fields declared ``interface=True``,
+    such as an action mode), as it was trained; ``{}`` for baselines.  Evaluate it in an env made
+    with these."""
+    from envs.core.config import interface_fields
+    from policies.sb3 import trained_env_kwargs
+
+    path = model_path(spec, env_id)
+    cls = _config_class(canonical_id(env_id))
+    if path is None or cls is None:
+        return {}
+    fields = interface_fields(cls)
+    return {k: v for k, v in trained_env_kwargs(path).items() if k in fields}
+
+
+def make_policy(spec: str, env, env_id: str | None = None):
+    """A policy for ``env`` from a baseline name, ``pretrained``, a run directory or a ``.zip``.
+
+    A trained policy must run in an env configured as in training where that changes what actions
+    or observations mean (:func:`interface_kwargs`); otherwise this raises ``ValueError``."""
+    env_id = canonical_id(env_id or env.spec.id)
+    baselines = BASELINES.get(env_id, {})
+    if spec in baselines:
+        return baselines[spec](env)
+    from envs.core.config import as_dict
+    from policies.sb3 import SB3Policy
+
+    path = model_path(spec, env_id)
+    config = getattr(env.unwrapped, "config", None)
+    wrong = interface_mismatch(interface_kwargs(spec, env_id), as_dict(config) if config is not None else {})
+    if wrong:
+        detail = ", ".join(f"{k}={have!r} (trained with {want!r})" for k, (have, want) in wrong.items())
+        needed = {k: want for k, (_, want) in wrong.items()}
+        raise ValueError(f"policy {spec} cannot run in an env with {detail}: make the env with {needed}")
+    return SB3Policy.load(path, name="pretrained" if spec == "pretrained" else None)
+
+
+def interface_mismatch(needed: dict, have: dict) -> dict:
+    """``{name: (have, needed)}`` for the arguments in both that differ (YAML turns tuples to lists)."""
+
+    def normal(value):
+        return list(value) if isinstance(value, (tuple, list)) else value
+
+    return {k: (have[k], v) for k, v in needed.items() if k in have and normal(have[k]) != normal(v)}

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ALGORITHMS", "SB3Policy", "algorithm_of"]
+__all__ = ["ALGORITHMS", "SB3Policy", "algorithm_of", "run_config", "trained_env_kwargs"]
 
 
 def _algorithms():
@@ -37,17 +37,32 @@ _SIGNATURES = (  # parameters stored in the zip's "data" that only one algorithm
 )
 
 
-def algorithm_of(path: Path) -> str:
-    """The algorithm that saved an SB3 ``.zip``: from its run's ``config.yaml`` or its stored parameters."""
+def run_config(path: Path) -> dict:
+    """The training configuration saved with a model ``.zip``: the run's ``config.yaml`` (beside
+    the model or one folder up, for checkpoints) or a shipped model's ``card.yaml``; ``{}`` if none."""
+    import yaml
+
     path = Path(path)
     for folder in (path.parent, path.parent.parent):
-        config = folder / "config.yaml"
-        if config.is_file():
-            import yaml
+        if (folder / "config.yaml").is_file():
+            return yaml.safe_load((folder / "config.yaml").read_text()) or {}
+    card = path.parent / "card.yaml"
+    if card.is_file():
+        return (yaml.safe_load(card.read_text()) or {}).get("hyperparameters") or {}
+    return {}
 
-            algo = (yaml.safe_load(config.read_text()) or {}).get("algo")
-            if algo in ALGORITHMS:
-                return algo
+
+def trained_env_kwargs(path: Path) -> dict:
+    """The env arguments a saved model was trained with (from :func:`run_config`)."""
+    return dict(run_config(path).get("env_kwargs") or {})
+
+
+def algorithm_of(path: Path) -> str:
+    """The algorithm that saved an SB3 ``.zip``: from its run configuration or its stored parameters."""
+    path = Path(path)
+    algo = run_config(path).get("algo")
+    if algo in ALGORITHMS:
+        return algo
     try:
         with zipfile.ZipFile(path) as z:
             data = json.loads(z.read("data"))

@@ -28,3 +28,41 @@ def test_pretrained_policy_reproduces_its_model_card(card_path):
         mean = sum(values) / len(values)
         slack = 1e-6 * max(1.0, abs(stated["mean"]))
         assert stated["ci_low"] - slack <= mean <= stated["ci_high"] + slack, (metric, mean, stated)
+
+
+@pytest.fixture(scope="module")
+def residual_run(tmp_path_factory):
+    """An (untrained) PPO model saved as a run trained in the biped's residual action mode."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    run = tmp_path_factory.mktemp("run")
+    env = gym.make("gaitgym/Biped-v0", action_mode="residual")
+    PPO("MlpPolicy", env, n_steps=64, device="cpu").save(run / "best_model.zip")
+    env.close()
+    config = {"env_id": "gaitgym/Biped-v0", "algo": "ppo", "env_kwargs": {"action_mode": "residual", "random_start_phase": True}}
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+    return run
+
+
+def test_trained_policy_carries_its_action_mode(residual_run):
+    """Only the interface arguments travel with a policy (the action mode, not training aids)."""
+    import gymnasium as gym
+
+    from policies import interface_kwargs, make_policy
+    from training.evaluate import policy_env_kwargs
+
+    assert interface_kwargs(str(residual_run), "gaitgym/Biped-v0") == {"action_mode": "residual"}
+    assert interface_kwargs("pd", "gaitgym/Biped-v0") == {}
+    assert policy_env_kwargs(residual_run, "gaitgym/Biped-v0", {"step_length": 0.03}) == {
+        "step_length": 0.03,
+        "action_mode": "residual",
+    }
+    with pytest.raises(ValueError, match="action_mode='torque' \\(trained with 'residual'\\)"):
+        policy_env_kwargs(residual_run, "gaitgym/Biped-v0", {"action_mode": "torque"})
+    with pytest.raises(ValueError, match="make the env with \\{'action_mode': 'residual'\\}"):
+        make_policy(str(residual_run), gym.make("gaitgym/Biped-v0"))
+    # An untrained policy's deterministic action is ~0: in residual mode that replays the walking
+    # pattern, which walks the whole episode (>1 m, as ik_playback); as servo targets it would fall.
+    (result,) = evaluate("gaitgym/Biped-v0", [str(residual_run)], seeds=[0], record=False)
+    assert result.metrics["distance"] > 1.0

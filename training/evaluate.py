@@ -18,7 +18,7 @@ import gymnasium as gym
 import numpy as np
 
 import envs  # noqa: F401  (registers the ids)
-from policies import canonical_id, make_policy
+from policies import canonical_id, interface_kwargs, interface_mismatch, make_policy
 
 __all__ = ["EpisodeResult", "Summary", "evaluate", "metric_units", "policy_label", "summarize", "write_csv", "write_markdown"]
 
@@ -92,6 +92,18 @@ def policy_label(spec) -> str:
     return path.name if path.is_dir() else str(spec)
 
 
+def policy_env_kwargs(spec, env_id: str, env_kwargs: dict | None = None) -> dict:
+    """``env_kwargs`` plus the arguments a trained policy needs (its action mode, ...); an explicit
+    argument that contradicts the policy's training is an error."""
+    env_kwargs = dict(env_kwargs or {})
+    needed = interface_kwargs(str(spec), env_id)
+    clash = interface_mismatch(needed, env_kwargs)
+    if clash:
+        detail = ", ".join(f"{k}={given!r} (trained with {v!r})" for k, (given, v) in clash.items())
+        raise ValueError(f"policy {spec} cannot run with {detail}")
+    return env_kwargs | needed
+
+
 def evaluate(
     env_id: str, policies, seeds=(0,), episodes: int = 1, env_kwargs: dict | None = None, record: bool = True, progress=None
 ) -> list[EpisodeResult]:
@@ -99,9 +111,8 @@ def evaluate(
     results = []
     for spec in policies:
         name = policy_label(spec)
-        members = _expand(spec)
-        env = gym.make(env_id, **(env_kwargs or {}))
-        for m, member in enumerate(members):
+        for m, member in enumerate(_expand(spec)):
+            env = gym.make(env_id, **policy_env_kwargs(member, env_id, env_kwargs))
             policy = make_policy(member, env, env_id)
             for i, seed in enumerate(seeds):
                 for episode in range(episodes):
@@ -110,7 +121,7 @@ def evaluate(
                     results.append(EpisodeResult(name, int(seed), episode, metrics, trace))
                     if progress is not None:
                         progress(name, seed, episode)
-        env.close()
+            env.close()
     return results
 
 

@@ -34,8 +34,10 @@ def record_video(
 
     import envs  # noqa: F401
     from policies import make_policy
+    from training.evaluate import policy_env_kwargs
 
-    env = gym.make(env_id, render_mode="rgb_array", width=size, height=size, **(env_kwargs or {}))
+    env_kwargs = policy_env_kwargs(policy_spec, env_id, env_kwargs)
+    env = gym.make(env_id, render_mode="rgb_array", width=size, height=size, **env_kwargs)
     policy = make_policy(policy_spec, env, env_id)
     stride = max(1, round(env.metadata["render_fps"] / fps))
     policy.reset(seed)

@@ -46,7 +46,7 @@ class AnkleConfig(Config):
                                         doc="sets the cadence via the normative speed model; None: the source's 5.3 rad/s")  # fmt: skip
     reset_noise_scale: float = param(0.01, unit="rad", low=0.0, high=0.2, doc="uniform noise on the start angles (and rad/s on rates)")
     random_start_phase: bool = param(False, doc="start each episode at a uniformly random gait phase")
-    preview_times: tuple[float, ...] = param((0.05, 0.1), unit="s", low=0.0, high=2.0, doc="reference preview horizons")
+    preview_times: tuple[float, ...] = param((0.05, 0.1), unit="s", low=0.0, high=2.0, doc="reference preview horizons", interface=True)
     tracking_scale: float = param(0.05, unit="rad", low=1e-4, high=1.0, doc="width of the tracking kernel")
     cop_lateral: float = param(0.0, unit="m", low=-0.05, high=0.05, doc="lateral (+Y) offset of the centre of pressure")
     platform_radius: float | None = param(None, unit="m", low=0.04, high=0.08, optional=True,

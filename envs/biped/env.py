@@ -44,8 +44,10 @@ class BipedRewardWeights(RewardWeights):
 class BipedConfig(Config):
     control_dt: float = param(0.02, unit="s", low=0.002, high=0.1, doc="control period (multiple of the 2 ms timestep)")
     action_mode: str = param("position", choices=("position", "torque", "residual"),
-                             doc="servo position targets, torques, or targets as offsets from the walking pattern")  # fmt: skip
-    residual_scale: float = param(0.3, unit="rad", low=1e-3, high=1.0, doc="residual mode: offset at action +-1")
+                             doc="servo position targets, torques, or targets as offsets from the walking pattern",
+                             interface=True)  # fmt: skip
+    residual_scale: float = param(0.3, unit="rad", low=1e-3, high=1.0, doc="residual mode: offset at action +-1",
+                                   interface=True)  # fmt: skip
     step_length: float = param(0.04, unit="m", low=0.0, high=0.1, doc="distance between successive footholds")
     step_height: float = param(0.015, unit="m", low=0.0, high=0.05, doc="swing-foot clearance")
     step_period: float = param(0.6, unit="s", low=0.3, high=2.0, doc="time per step")
@@ -53,7 +55,7 @@ class BipedConfig(Config):
     hip_height: float = param(0.26, unit="m", low=0.2, high=0.27, doc="hip height of the walking posture")
     n_steps: int = param(34, low=1, high=500, doc="steps of the walking pattern (the episode lasts the whole pattern)")
     reset_noise_scale: float = param(0.01, unit="rad", low=0.0, high=0.2, doc="uniform noise on the start joint angles")
-    preview_times: tuple[float, ...] = param((0.1, 0.2), unit="s", low=0.0, high=2.0, doc="reference preview horizons")
+    preview_times: tuple[float, ...] = param((0.1, 0.2), unit="s", low=0.0, high=2.0, doc="reference preview horizons", interface=True)
     tracking_scale: float = param(0.1, unit="rad", low=1e-3, high=2.0, doc="RMS joint error of the tracking kernel")
     velocity_scale: float = param(0.05, unit="m/s", low=1e-3, high=2.0, doc="width of the velocity kernel")
     fall_height: float = param(0.18, unit="m", low=0.05, high=0.3, doc="torso height below which the robot has fallen")

@@ -16,13 +16,18 @@ import typing
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["Config", "RewardWeights", "as_dict", "configure", "describe", "param"]
+__all__ = ["Config", "RewardWeights", "as_dict", "configure", "describe", "interface_fields", "param"]
 
 
 def param(default, *, unit: str = "", low: float | None = None, high: float | None = None, choices=None,
-          doc: str = "", optional: bool = False):  # fmt: skip
-    """A config field with unit, closed range [low, high] or a set of choices, and a description."""
-    meta = dict(unit=unit, low=low, high=high, choices=None if choices is None else tuple(choices), doc=doc, optional=optional)
+          doc: str = "", optional: bool = False, interface: bool = False):  # fmt: skip
+    """A config field with unit, closed range [low, high] or a set of choices, and a description.
+
+    ``interface=True`` marks a field that changes what actions or observations mean (an action
+    mode): a trained policy is only valid in an env configured as the one it was trained in.
+    """
+    meta = dict(unit=unit, low=low, high=high, choices=None if choices is None else tuple(choices), doc=doc,
+                optional=optional, interface=interface)  # fmt: skip
     if isinstance(default, (list, dict, set)):
         raise TypeError("use an immutable default (tuple or frozen dataclass)")
     if dataclasses.is_dataclass(default):
@@ -159,3 +164,8 @@ def describe(cls) -> list[tuple[str, str, str, str]]:
         default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
         rows.append((f.name, repr(default), f.metadata.get("unit", ""), f.metadata.get("doc", "")))
     return rows
+
+
+def interface_fields(cls) -> tuple[str, ...]:
+    """The fields declared with ``param(..., interface=True)``: those a trained policy depends on."""
+    return tuple(f.name for f in dataclasses.fields(cls) if f.metadata.get("interface"))

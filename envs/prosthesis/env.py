@@ -63,7 +63,7 @@ class ProsthesisConfig(Config):
     foot_offset: float = param(0.01, unit="m", low=-0.05, high=0.05, doc="anterior offset of the foot from the shank axis (alignment)")
     reset_noise_scale: float = param(0.005, unit="m, rad", low=0.0, high=0.1, doc="uniform start noise on q1, q2 (and rates)")
     random_start_phase: bool = param(False, doc="start each episode at a uniformly random gait phase")
-    preview_times: tuple[float, ...] = param((0.05, 0.1), unit="s", low=0.0, high=2.0, doc="reference preview horizons")
+    preview_times: tuple[float, ...] = param((0.05, 0.1), unit="s", low=0.0, high=2.0, doc="reference preview horizons", interface=True)
     hip_tracking_scale: float = param(0.005, unit="m", low=1e-5, high=1.0, doc="width of the hip tracking kernel")
     thigh_tracking_scale: float = param(0.035, unit="rad", low=1e-4, high=1.0, doc="width of the thigh tracking kernel")
     knee_scale: float = param(0.17, unit="rad", low=1e-3, high=3.0, doc="width of the knee fidelity kernel")
