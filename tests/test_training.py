@@ -200,3 +200,23 @@ def test_unknown_algorithm_and_bad_resume_are_clear_errors(tmp_path):
     assert r.returncode == 2 and "not a run directory" in r.stderr
     r = cli("train", "--env", ID, "--algo", "dqn", check=False)
     assert r.returncode == 2 and "invalid choice" in r.stderr
+
+
+def test_batched_training_reproduces_dummy_vec_env_training(tmp_path):
+    """``--vec-env batch`` steps the same physics as single envs, so a seeded PPO run learns the
+    same weights bit for bit (2M-step ankle runs agree too: README, Benchmarks)."""
+    import io
+    import zipfile
+
+    import torch
+
+    weights = []
+    for vec_env in ("dummy", "batch"):
+        (tmp_path / vec_env).mkdir()
+        cli(*train_args(tmp_path / vec_env, "ppo", 512, "--vec-env", vec_env))
+        (run,) = run_dirs(tmp_path / vec_env)
+        with zipfile.ZipFile(run / "final_model.zip") as z:
+            weights.append(torch.load(io.BytesIO(z.read("policy.pth")), weights_only=True))
+    assert weights[0].keys() == weights[1].keys()
+    for name, value in weights[0].items():
+        assert torch.equal(value, weights[1][name]), name
