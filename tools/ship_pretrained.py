@@ -37,12 +37,33 @@ def wall_clock(run: Path) -> float:
     return total
 
 
+def eval_history(run: Path) -> dict:
+    """Periodic evaluation returns of the run (EvalCallback): the best and the last, with their steps."""
+    import numpy as np
+
+    steps, returns = [], []
+    for log in sorted((run / "eval").glob("from_*/evaluations.npz")):
+        data = np.load(log)
+        steps += data["timesteps"].tolist()
+        returns += data["results"].mean(axis=1).tolist()
+    if not steps:
+        return {}
+    best = int(np.argmax(returns))
+    return {
+        "best_return": round(returns[best], 2),
+        "best_at_timesteps": int(steps[best]),
+        "last_return": round(returns[-1], 2),
+        "last_at_timesteps": int(steps[-1]),
+    }
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", type=Path)
     parser.add_argument("--model", choices=["best", "final"], default="best")
     parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
     parser.add_argument("--episodes", type=int, default=1)
+    parser.add_argument("--note", default="", help="what a user should know about this policy (shown in the card)")
     args = parser.parse_args(argv)
 
     cfg = RunConfig.load(args.run / "config.yaml")
@@ -71,9 +92,11 @@ def main(argv=None):
         "model": f"{args.model}_model.zip of {args.run.name}",
         "timesteps": int(status["timesteps"]),
         "wall_clock_s": round(wall_clock(args.run), 1),
+        "eval_during_training": eval_history(args.run),
         "machine": {k: versions.get(k) for k in ("platform", "machine", "cpus", "python", "torch", "stable-baselines3", "mujoco")},
         "git_commit": versions.get("git_commit"),
         "hyperparameters": cfg.to_dict(),
+        "note": args.note,
         "evaluation": {"seeds": args.seeds, "episodes_per_seed": args.episodes, "deterministic": True, "metrics": mine},
     }
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
@@ -83,15 +106,24 @@ def main(argv=None):
         f"# Pretrained {cfg.algo.upper()} policy for {cfg.env_id}\n\n"
         f"- Command: `{command}` (hyperparameters: `training/hyperparams/{cfg.algo}.yml`, resolved in `card.yaml`)\n"
         f"- Model: {card['model']}, {card['timesteps']} environment steps, {card['wall_clock_s']:.0f} s ({hours:.2f} h) wall clock\n"
-        f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
+        + _history_line(card["eval_during_training"])
+        + f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
         f"MuJoCo {versions.get('mujoco')}\n"
         f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; "
         f"mean [95 % bootstrap CI]\n\n{table}\n\n"
-        "Reproduce the table with `gaitgym compare --env "
+        + (f"{args.note}\n\n" if args.note else "")
+        + "Reproduce the table with `gaitgym compare --env "
         f"{cfg.env_id} --seeds {' '.join(map(str, args.seeds))}`.\n"
     )
     print(table)
     print(f"shipped to {out}")
+
+
+def _history_line(history: dict) -> str:
+    if not history:
+        return ""
+    return (f"- Evaluation return during training: best {history['best_return']} at {history['best_at_timesteps']} "
+            f"steps, last {history['last_return']} at {history['last_at_timesteps']} steps\n")  # fmt: skip
 
 
 if __name__ == "__main__":

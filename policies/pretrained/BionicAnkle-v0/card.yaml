@@ -5,6 +5,11 @@ command: gaitgym train --env gaitgym/BionicAnkle-v0 --algo ppo --seed 0 --timest
 model: best_model.zip of BionicAnkle-v0__ppo__0__20261214T041824Z
 timesteps: 2002944
 wall_clock_s: 1545.0
+eval_during_training:
+  best_return: 705.9
+  best_at_timesteps: 1900000
+  last_return: 705.48
+  last_at_timesteps: 2000000
 machine:
   platform: Linux-6.18.44-fc-v1478-x86_64-with-glibc2.36
   machine: x86_64
@@ -45,6 +50,8 @@ hyperparameters:
   eval_freq: 50000
   n_eval_episodes: 3
   checkpoint_freq: 50000
+note: Tracks better than IK playback and task-space PD, but 5-10x worse than sliding-mode
+  and computed-torque control, which use the ankle's dynamic model.
 evaluation:
   seeds:
   - 0

@@ -5,6 +5,11 @@ command: gaitgym train --env gaitgym/ProsthesisRig-v0 --algo ppo --seed 0 --time
 model: best_model.zip of ProsthesisRig-v0__ppo__0__20261214T044858Z
 timesteps: 2002944
 wall_clock_s: 1605.0
+eval_during_training:
+  best_return: 573.15
+  best_at_timesteps: 1950000
+  last_return: 570.54
+  last_at_timesteps: 2000000
 machine:
   platform: Linux-6.18.44-fc-v1478-x86_64-with-glibc2.36
   machine: x86_64
@@ -45,6 +50,9 @@ hyperparameters:
   eval_freq: 50000
   n_eval_episodes: 3
   checkpoint_freq: 50000
+note: 'Tracks the thigh best of all policies and the hip between SMC and IK playback,
+  but lets the foot slip on the belt (peak slip 1.24 m/s [0.39, 2.09] against 0.08-0.34
+  m/s for the baselines): slip is not a reward term.'
 evaluation:
   seeds:
   - 0
