@@ -16,6 +16,7 @@ _ENTRY_POINTS = {
     "gaitgym/ProsthesisRig-v0": ("envs.prosthesis.env:ProsthesisRigEnv", "envs.prosthesis.env:vector_env"),
     "gaitgym/Biped-v0": ("envs.biped.env:BipedEnv", "envs.biped.env:vector_env"),
     "gaitgym/CompassGait-v0": ("envs.biped.compass_env:CompassGaitEnv", None),
+    "gaitgym/PelvisSwingAssist-v0": ("envs.pelvis.env:PelvisSwingAssistEnv", "envs.pelvis.env:vector_env"),
 }
 
 ALL_ENV_IDS = tuple(_ENTRY_POINTS)

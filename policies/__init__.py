@@ -14,6 +14,8 @@ from policies.base import Controller, ZeroPolicy
 from policies.biped import BalancePD
 from policies.biped import IKPlayback as BipedIKPlayback
 from policies.compass import HipSwingPolicy
+from policies.pelvis import FootIKPlayback, OptimalSwing, OptimalSwingNoGround, OptimalSwingUnbounded, PelvisPD
+from policies.pelvis import SlidingMode as PelvisSlidingMode
 from policies.prosthesis import IndependentPD, ServoPlayback
 from policies.prosthesis import SlidingMode as RigSlidingMode
 
@@ -45,6 +47,15 @@ BASELINES = {
     "gaitgym/CompassGait-v0": {
         "zero": ZeroPolicy,
         "hipswing": HipSwingPolicy,
+    },
+    "gaitgym/PelvisSwingAssist-v0": {
+        "zero": ZeroPolicy,
+        "ik_playback": FootIKPlayback,
+        "pd": PelvisPD,
+        "smc": PelvisSlidingMode,
+        "optimal": OptimalSwing,
+        "optimal_unbounded": OptimalSwingUnbounded,
+        "optimal_no_ground": OptimalSwingNoGround,
     },
     "gaitgym/ProsthesisRig-v0": {
         "zero": ZeroPolicy,

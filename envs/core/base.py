@@ -90,6 +90,7 @@ class GaitEnv(MujocoEnv):
         self._rewards = RewardComposer(self.config.reward_weights, self.task.reward_terms, type(self.task).__name__)
         self._weights, self._reward_keys = self._rewards.weights, self._rewards.keys
         self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
+        self._state.update({name: getattr(self.model, name) for name in self.task.model_fields})
         self.observation_layout = self.task.observation_layout
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
@@ -161,7 +162,7 @@ class GaitEnv(MujocoEnv):
         # time running backwards, except in a first step, where the warning counters are read
         warnings = self._bad_state_warnings() if t_min < self._dt else None
         self.task.actuate(self._state, a, self._signals(k))
-        mujoco.mj_step(self.model, data, nstep=self.frame_skip)
+        self._physics_steps()
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
         self._step_index = k + 1
@@ -178,6 +179,14 @@ class GaitEnv(MujocoEnv):
         if self.render_mode == "human":
             self.render()
         return obs, reward, bool(self.task.terminated(obs, self._state)), bool(truncated), info
+
+    def _physics_steps(self) -> None:
+        if not self.task.has_substep:
+            mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
+            return
+        for _ in range(self.frame_skip):
+            self.task.substep(self._state, self.data.time)
+            mujoco.mj_step(self.model, self.data)
 
     @property
     def _half_dt(self) -> float:

@@ -48,6 +48,7 @@ class BatchedSimulation:
         self.model, self.task, self.frame_skip = env.model, env.task, env.frame_skip
         self.batch = mujoco.batch.Batch(env.model, n, nthread)
         self.state = {name: self.batch.bind(name) for name in self.task.state_fields}
+        self.state.update({name: self.batch.expand(name) for name in self.task.model_fields})
         self._time = self.batch.bind("time")
         self.weights = env._weights
         self.reward_keys = env._reward_keys
@@ -106,7 +107,12 @@ class BatchedSimulation:
         t_min = self._time + 0.5 * self.dt
         warnings = self.batch.warning[:, _BAD_STATE, 1].sum(axis=1)
         self.task.actuate(self.state, a, self._signals())
-        self.batch.step(nstep=self.frame_skip)
+        if self.task.has_substep:
+            for _ in range(self.frame_skip):
+                self.task.substep(self.state, self._time)
+                self.batch.step(nstep=1)
+        else:
+            self.batch.step(nstep=self.frame_skip)
         self.steps += 1
         signals = self._signals()
         obs = self.task.observe(self.state, signals, a)

@@ -12,11 +12,16 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
 * ``reward(obs, action, previous_action, signals, state)`` -> unweighted terms ``(..., n_terms)``;
 * ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
 * ``terminated(obs, state)`` -> ``(...)`` bool;
-* ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``.
+* ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
+* ``substep(state, time)`` (only where ``has_substep``): inputs that must follow the state or
+  the time at every physics step (e.g. stiff passive joint moments), written before each
+  ``mj_step``; ``time`` is the simulation time (s), a scalar or ``(N,)``.
 
 ``state`` maps the MjData field names in ``state_fields`` to arrays (views of ``MjData`` or of a
 ``mujoco.batch.Batch``'s bound fields).  Derived fields (``site_xpos``, ``actuator_force``) are
-one physics substep behind the state, as after ``mj_step``.
+one physics substep behind the state, as after ``mj_step``.  ``model_fields`` names MjModel
+fields a task changes during an episode (e.g. ``dof_damping``); ``state`` holds them too, as the
+single env's model arrays or the batch's per-simulation copies (``Batch.expand``).
 """
 
 from __future__ import annotations
@@ -30,6 +35,8 @@ __all__ = ["Task"]
 
 class Task:
     state_fields: tuple[str, ...] = ("qpos", "qvel", "ctrl")
+    model_fields: tuple[str, ...] = ()
+    has_substep: bool = False
     reward_terms: tuple[str, ...] = ()
     observation_layout: Layout
     stride_frequency: float = 1.0  # Hz
@@ -53,6 +60,9 @@ class Task:
 
     def actuate(self, state: dict, action: np.ndarray, signals: np.ndarray) -> None:
         state["ctrl"][..., self.ctrl_index] = self.action_scale.to_physical(action)
+
+    def substep(self, state: dict, time) -> None:
+        """Per-physics-step forces (``has_substep = True``); called before every ``mj_step``."""
 
     def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
         raise NotImplementedError

@@ -1,0 +1,105 @@
+<!--
+  Pelvis-attached robot swinging a paralyzed leg over a treadmill (gaitgym/PelvisSwingAssist-v0).
+  Source: "Robotic configuration for paralyzed swing leg with effort minimization of stance hip
+  torques and bounded stance hip orientation" (body-weight-supported treadmill training).
+
+  Axes: MuJoCo z-up.  The source frame has x forward, y vertical, z lateral (to the right);
+  here x = source x (forward), z = source y (up), y = -source z (to the left).  Inertias and
+  centres of mass of Table 2 are mapped accordingly: (Ixx, Iyy, Izz) = source (Ixx, Izz, Iyy),
+  com = (x, -z, y).
+
+  One swing phase of the right leg; the left leg is in stance on the belt and not modelled.
+  Upper trunk (head, arms, torso and pelvis as one rigid body, frame at the stance (left) hip):
+  3 slides of the stance hip, prescribed by stiff position servos (the robot's translation
+  stage), then the stance hip rotations as a universal joint -- "pelvis_tilt" about x (frontal
+  plane: obliquity, abducts the stance hip; + = right side down) and "pelvis_swivel" about z
+  (+ = right side forward) -- driven by the robot's moments tau_4, tau_5.  The trunk is fixed
+  about the lateral axis.  Swing (right) hip 0.15 m to the right of the pelvis centre: three
+  hinges flexion (about -y), adduction (about x), internal rotation (about z); knee flexion
+  (about y); ankle dorsiflexion (about -y).  The leg joints are unactuated; their passive moments
+  (envs/pelvis/passive.py) are applied by the env at every physics step.
+
+  Table 1 segments: hip (half pelvis width) 0.15, upper leg 0.47, lower leg 0.49, foot height
+  0.08, toe 0.18 (ahead of the ankle), heel 0.07 (behind it); subject 1.95 m, 70 kg.
+  Table 2 masses (kg) and inertias (kg m^2) as printed except the upper leg's transverse
+  inertias (see envs/pelvis/env.py): 0.228 from de Leva's (1996) radius of gyration (0.329 of the
+  segment length) instead of the printed 30.16 and 1.15.
+
+  The belt is a non-colliding plane: the env measures the foot's clearance above it (the source
+  optimizes with and without a ground constraint; a contact model would hide collisions).
+-->
+<mujoco model="pelvis_swing_assist">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" integrator="implicitfast" gravity="0 0 -9.81"/>
+
+  <default>
+    <geom contype="0" conaffinity="0" density="0" rgba="0.85 0.72 0.6 1"/>
+    <joint limited="false" armature="0.0"/>
+    <site size="0.012" rgba="0.9 0.2 0.2 1"/>
+    <default class="servo">
+      <position kp="2e6" kv="2e4" forcerange="-5000 5000"/>
+    </default>
+  </default>
+
+  <visual>
+    <global offwidth="640" offheight="480"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
+  </visual>
+
+  <asset>
+    <texture name="belt" type="2d" builtin="checker" rgb1="0.2 0.2 0.22" rgb2="0.28 0.28 0.3" width="64" height="64"/>
+    <material name="belt" texture="belt" texrepeat="8 2"/>
+  </asset>
+
+  <worldbody>
+    <light name="key" pos="1 -2 3" dir="-0.3 0.6 -1"/>
+    <camera name="side" pos="0.2 -2.6 0.75" xyaxes="1 0 0 0 0.2 1"/>
+    <camera name="front" pos="2.4 0 0.9" xyaxes="0 1 0 -0.2 0 1"/>
+    <geom name="belt" type="box" size="1.2 0.3 0.01" pos="0 0 -0.01" material="belt"/>
+    <body name="upper_trunk" pos="0 0.15 1.0">
+      <joint name="stance_hip_x" type="slide" axis="1 0 0"/>
+      <joint name="stance_hip_y" type="slide" axis="0 1 0"/>
+      <joint name="stance_hip_z" type="slide" axis="0 0 1"/>
+      <joint name="pelvis_tilt" type="hinge" axis="1 0 0"/>
+      <joint name="pelvis_swivel" type="hinge" axis="0 0 1"/>
+      <inertial pos="-0.001 -0.15 0.36" mass="46.05" diaginertia="3.23 2.76 0.78"/>
+      <geom name="pelvis" type="capsule" fromto="0 0 0 0 -0.3 0" size="0.05"/>
+      <geom name="torso" type="capsule" fromto="0 -0.15 0.08 0 -0.15 0.62" size="0.13"/>
+      <site name="stance_hip" pos="0 0 0"/>
+      <body name="thigh" pos="0 -0.3 0">
+        <joint name="hip_flexion" type="hinge" axis="0 -1 0"/>
+        <joint name="hip_adduction" type="hinge" axis="1 0 0"/>
+        <joint name="hip_rotation" type="hinge" axis="0 0 1"/>
+        <inertial pos="-0.025 -0.007 -0.170" mass="9.54" diaginertia="0.228 0.228 0.035"/>
+        <geom name="thigh" type="capsule" fromto="0 0 0 0 0 -0.47" size="0.065"/>
+        <site name="swing_hip" pos="0 0 0"/>
+        <body name="shank" pos="0 0 -0.47">
+          <joint name="knee_flexion" type="hinge" axis="0 1 0"/>
+          <inertial pos="-0.005 -0.019 -0.207" mass="3.56" diaginertia="0.064 0.062 0.006"/>
+          <geom name="shank" type="capsule" fromto="0 0 0 0 0 -0.49" size="0.045"/>
+          <body name="foot" pos="0 0 -0.49">
+            <joint name="ankle_dorsiflexion" type="hinge" axis="0 -1 0"/>
+            <inertial pos="0.044 -0.010 -0.040" mass="1.44" diaginertia="0.003 0.007 0.009"/>
+            <geom name="foot" type="box" pos="0.055 0 -0.05" size="0.125 0.045 0.03"/>
+            <site name="heel" pos="-0.07 0 -0.08"/>
+            <site name="toe" pos="0.18 0 -0.08"/>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <actuator>
+    <motor name="tilt_motor" joint="pelvis_tilt" ctrlrange="-300 300"/>
+    <motor name="swivel_motor" joint="pelvis_swivel" ctrlrange="-300 300"/>
+    <position name="stance_hip_x_servo" class="servo" joint="stance_hip_x" ctrlrange="-0.5 0.5"/>
+    <position name="stance_hip_y_servo" class="servo" joint="stance_hip_y" ctrlrange="-0.5 0.5"/>
+    <position name="stance_hip_z_servo" class="servo" joint="stance_hip_z" ctrlrange="-0.5 0.5"/>
+  </actuator>
+
+  <sensor>
+    <framepos name="heel_position" objtype="site" objname="heel"/>
+    <framepos name="toe_position" objtype="site" objname="toe"/>
+    <framelinvel name="heel_velocity" objtype="site" objname="heel"/>
+  </sensor>
+</mujoco>

@@ -1,0 +1,149 @@
+"""gaitgym/PelvisSwingAssist-v0: a robot at the pelvis swings a paralyzed leg over a treadmill.
+
+Body-weight-supported treadmill training (source: "Robotic configuration for paralyzed swing leg
+with effort minimization of stance hip torques and bounded stance hip orientation").  A robot
+attached to the pelvis holds the upper trunk at the stance hip: it prescribes the stance hip's
+three translations (stiff servos, from the gait model) and applies the two stance-hip moments
+tau_4 (tilt, about the forward axis: abducts the stance hip) and tau_5 (swivel, about the
+vertical).  The paralyzed swing leg (3-DOF hip, knee, ankle; tau_6..tau_10 = 0) moves only
+through the pelvis motion, gravity and its passive joint moments (envs/pelvis/passive.py).  One
+episode is one swing phase, toe-off to heel strike (envs/pelvis/task.py); the robot should bring
+the leg to the heel-strike state with little effort and a bounded pelvis orientation.
+
+Action (normalized to [-1, 1]): tau_4, tau_5 (+-``moment_limit`` N m).  Observation: the 7
+angles (tilt, swivel, hip flexion/adduction/rotation, knee, ankle) and rates, the stance hip
+translation, swing progress and time remaining, the reference angles and rates now, the target
+(heel-strike) angles, the heel's error to its target position, foot clearance above the belt,
+previous action.  Reward terms: leg tracking (exp kernel), terminal error (heel-strike angles and
+heel position, last step only), effort ``sum w tau^2`` (normalized), pelvis bound violation
+(tilt, swivel), foot-belt contact before heel strike (penetration, cm), action rate.
+
+Upper-leg inertia (deviation from Table 2): the printed diag(30.16, 0.035, 1.15) kg m^2 violates
+the triangle inequality (30.16 > 0.035 + 1.15; MuJoCo rejects it).  1.15 is also impossible for
+a 9.54 kg segment 0.47 m long whose centre of mass is 0.17 m below the hip: its radius of
+gyration (0.347 m) exceeds the largest distance of any of its points from the centre of mass
+(about 0.30 m).  Both transverse moments are therefore set from de Leva's (1996) radius of
+gyration of the thigh, 0.329 of the segment length: 9.54 (0.329 * 0.47)^2 = 0.228 kg m^2; the
+longitudinal 0.035 is kept.  ``thigh_inertia`` overrides them; impossible values are refused.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+
+from assets import asset_path
+from envs.core.base import GaitEnv
+from envs.core.config import Config, RewardWeights, param
+from envs.core.inertia import check_spec_inertias
+from envs.core.metrics import EpisodeMetric, TrackedSignal
+from envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
+
+__all__ = ["PelvisSwingAssistEnv", "SwingConfig", "SwingRewardWeights", "vector_env"]
+
+_DEG = 180.0 / math.pi
+
+
+@dataclass(frozen=True)
+class SwingRewardWeights(RewardWeights):
+    leg_tracking: float = param(0.1, low=0.0, doc="exp kernel of the swing-leg angles vs their references")
+    terminal_error: float = param(-1.0, high=0.0, doc="heel-strike angle and heel position error (last step)")
+    effort: float = param(-0.5, high=0.0, doc="sum w tau^2 of the robot moments, normalized by the limit")
+    pelvis_bound: float = param(-10.0, high=0.0, doc="squared excursion (rad^2) of tilt/swivel past their bounds")
+    ground_contact: float = param(-0.1, high=0.0, doc="foot penetration below the belt before heel strike (cm)")
+    action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized moments")
+
+
+@dataclass(frozen=True)
+class SwingConfig(Config):
+    control_dt: float = param(0.01, unit="s", low=0.001, high=0.05, doc="control period (multiple of the 1 ms timestep)")
+    swing_duration: float | None = param(0.45, unit="s", low=0.2, high=1.0, optional=True,
+                                         doc="toe-off to heel strike (source: 0.45, 0.60); None: normative at the speed")  # fmt: skip
+    treadmill_speed: float = param(1.25, unit="m/s", low=0.3, high=2.0, doc="belt speed (source: 0.75, 1.25, 1.75)")
+    moment_limit: float = param(300.0, unit="N m", low=1.0, high=2000.0, doc="the robot's stance-hip moment limit")
+    tilt_bound: float = param(30.0, unit="deg", low=1.0, high=90.0, doc="pelvis tilt bound (penalized beyond)")
+    swivel_bound: float = param(30.0, unit="deg", low=1.0, high=90.0, doc="pelvis swivel bound (source: 30)")
+    effort_weights: tuple[float, ...] = param((1.0, 1.0), low=0.0, doc="w_4, w_5 of the effort sum w tau^2")
+    thigh_inertia: tuple[float, ...] = param((0.228, 0.228, 0.035), unit="kg m^2", low=0.0,
+                                             doc="upper-leg principal inertia (MuJoCo x, y, z axes)")  # fmt: skip
+    tracking_scale: float = param(0.3, unit="rad", low=1e-3, doc="leg tracking kernel width")
+    terminal_angle_scale: float = param(0.1, unit="rad", low=1e-3, doc="terminal angle error scale")
+    terminal_position_scale: float = param(0.05, unit="m", low=1e-3, doc="terminal heel position error scale")
+    reset_noise_scale: float = param(0.02, unit="rad, rad/s", low=0.0, high=0.2, doc="uniform start noise on the 7 angles and rates")
+    reward_weights: SwingRewardWeights = param(SwingRewardWeights(), doc="weights of the reward terms")
+
+    def validate(self):
+        if len(self.effort_weights) != 2:
+            raise ValueError(f"SwingConfig.effort_weights must be 2 numbers (w_4, w_5), got {self.effort_weights!r}")
+        if len(self.thigh_inertia) != 3:
+            raise ValueError(f"SwingConfig.thigh_inertia must be 3 principal moments (kg m^2), got {self.thigh_inertia!r}")
+        steps = None if self.swing_duration is None else self.swing_duration / self.control_dt
+        if steps is not None and not math.isclose(steps, round(steps), abs_tol=1e-6):
+            raise ValueError(
+                f"SwingConfig.control_dt = {self.control_dt} s must divide swing_duration = {self.swing_duration} s "
+                "(the swing must last an integer multiple of control steps)"
+            )
+
+
+def _window_min(values):
+    p = values["swing_progress"]
+    inside = (p >= CLEARANCE_WINDOW[0]) & (p <= CLEARANCE_WINDOW[1])
+    return values["foot_clearance"][inside].min() if inside.any() else float("nan")
+
+
+class PelvisSwingAssistEnv(GaitEnv):
+    config_class = SwingConfig
+    task_class = SwingTask
+    model_asset = ("pelvis", "pelvis_swing.xml")
+    default_camera = "side"
+    controlled_actuators = ("tilt_motor", "swivel_motor")
+    actuator_units = ("N m", "N m")
+    episode_metrics = (
+        EpisodeMetric("final_position_error", "position_error", "final", "mm", 1e3),
+        EpisodeMetric("final_joint_error", "joint_error", "final", "deg", _DEG),
+        EpisodeMetric("robot_effort", "effort", "sum", "N^2 m^2 s"),
+        EpisodeMetric(
+            "tilt_effort_share",
+            "tilt_moment",
+            lambda v: (v["tilt_moment"] ** 2).sum() / max(float((v["tilt_moment"] ** 2 + v["swivel_moment"] ** 2).sum()), 1e-12),
+            "1",
+            keys=("tilt_moment", "swivel_moment"),
+        ),  # fmt: skip
+        EpisodeMetric("peak_tilt", "pelvis_tilt", "max_abs", "deg", _DEG),
+        EpisodeMetric("peak_swivel", "pelvis_swivel", "max_abs", "deg", _DEG),
+        EpisodeMetric("min_foot_clearance", "foot_clearance", _window_min, "mm", 1e3, keys=("foot_clearance", "swing_progress")),
+        EpisodeMetric("peak_tilt_moment", "tilt_moment", "max_abs", "N m"),
+        EpisodeMetric("peak_swivel_moment", "swivel_moment", "max_abs", "N m"),
+        EpisodeMetric("peak_stance_hip_force", "stance_hip_force", "max_abs", "N"),
+        EpisodeMetric("heel_strike_slip", "heel_slip", "final", "m/s"),
+    )
+    tracked_signals = (
+        TrackedSignal("pelvis_tilt", ("q", 0), ("reference", 0), "deg", _DEG),
+        TrackedSignal("pelvis_swivel", ("q", 1), ("reference", 1), "deg", _DEG),
+        TrackedSignal("hip_flexion", ("q", 2), ("reference", 2), "deg", _DEG),
+        TrackedSignal("knee_flexion", ("q", 5), ("reference", 5), "deg", _DEG),
+        TrackedSignal("ankle_dorsiflexion", ("q", 6), ("reference", 6), "deg", _DEG),
+    )
+    effort_signals = (("tilt_moment", "N m"), ("swivel_moment", "N m"), ("foot_clearance", "m"))
+
+    def build_spec(self, config):
+        spec = mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))
+        spec.body("thigh").inertia = list(config.thigh_inertia)
+        for name in self.controlled_actuators:
+            spec.actuator(name).ctrlrange = [-config.moment_limit, config.moment_limit]
+        check_spec_inertias(spec)
+        return spec
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        belt = self.model.geom("belt")  # drawn where the task placed the belt surface
+        self.model.geom_pos[belt.id, 2] = self.task.belt_height - self.model.geom_size[belt.id, 2]
+
+
+def vector_env(num_envs: int, **kwargs):
+    """Gymnasium vector entry point: ``num_envs`` swing simulations on ``mujoco.batch``."""
+    from envs.core.batch import BatchVectorEnv
+
+    return BatchVectorEnv(PelvisSwingAssistEnv, num_envs, **kwargs)

@@ -1,0 +1,98 @@
+"""Passive moments of the paralyzed swing leg (source Sec. 2, "passive joint properties").
+
+Every joint of the impaired leg carries only passive moments (tau_6..tau_10 = 0):
+
+* an elastic moment, a polynomial of the joint angle fitted to dynamometer data -- 3rd order for
+  the hip (three axes) and the knee, 7th order for the ankle (:data:`POLYNOMIALS`, N m, q in rad);
+* a C^2-continuous spring-damper hard limit beyond each bound q1 < q2 of the range
+  (:func:`limit_moment`): ``tau_sd = -beta(d) (1e4 (q - q_b) + 5e2 q')`` with ``d`` the excursion
+  past the bound ``q_b`` and the blend ``beta(d) = 6e5 d^5 - 1.5e5 d^4 + 1e4 d^3`` for
+  ``0 <= d <= 0.1`` rad, 1 beyond (``beta``, ``beta'`` and ``beta''`` vanish at ``d = 0`` and
+  reach 1, 0, 0 at ``d = 0.1``).
+
+Signs (deviation from the source: the printed coefficients lost their signs in extraction).
+Joint conventions are those of the MJCF: hip flexion, hip adduction, hip internal rotation, knee
+flexion and ankle dorsiflexion positive.  The signs were reconstructed so that every elastic
+moment is restoring -- positive at the lower bound, negative at the upper bound, with one
+equilibrium inside the range -- and strictly decreasing over the range (tested):
+
+* odd powers carry a minus sign (a stiffening restoring spring);
+* the constant term pushes from q = 0 towards the middle of the range (positive for hip flexion,
+  range (-35, 70) deg, and the knee, (0, 140) deg; negative for hip adduction, (-50, 30) deg, and
+  the ankle, (-52, 46) deg); hip rotation has a symmetric range (+-60 deg) and gets the negative
+  sign, which puts its rest angle at about 25 deg of external rotation, where a relaxed hip lies;
+* even powers: the knee's alternate (+q^2), which keeps its flexion moment physiological (about
+  -25 N m at 140 deg instead of -470 N m with -q^2); the hip flexion and adduction ones stiffen
+  the side of the nearer bound (extension: +; adduction: -); the ankle's are negative (the ankle
+  is stiffer in dorsiflexion, Achilles tendon); hip rotation mirrors its constant term (+q^2).
+
+The two polynomials printed under "hip external/internal rotation" are assigned as the source's
+misplaced heading suggests: the first (0.6837, ...) to rotation, the second (0.0542, ...) to
+abduction/adduction.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_moment", "limit_moment", "passive_moment",
+]  # fmt: skip
+
+JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
+
+_DEG = np.pi / 180.0
+# joint ranges (q1, q2) in rad, from the printed (deg) ranges in the MJCF sign conventions
+RANGES = np.array([(-35.0, 70.0), (-50.0, 30.0), (-60.0, 60.0), (0.0, 140.0), (-52.0, 46.0)]) * _DEG
+
+# elastic moment coefficients of q^0 .. q^n (N m / rad^k), signs reconstructed (module docstring)
+POLYNOMIALS = (
+    (1.0863, -1.5721, 6.3488, -23.0405),
+    (-0.0542, -0.8266, -6.0205, -29.0271),
+    (-0.6837, -0.7621, 0.9772, -2.2620),
+    (24.9343, -53.1584, 37.5211, -9.8685),
+    (-0.1305, -3.99564, -1.5596, -4.7881, -2.4229, -6.2372, -5.6802, -19.5304),
+)
+
+LIMIT_STIFFNESS = 1e4  # N m / rad
+LIMIT_DAMPING = 5e2  # N m s / rad
+BLEND_WIDTH = 0.1  # rad
+
+_COEFFS = np.zeros((len(JOINTS), 8))
+for _j, _c in enumerate(POLYNOMIALS):
+    _COEFFS[_j, : len(_c)] = _c
+
+
+def elastic_moment(q):
+    """Elastic moments (N m) of the five leg joints at angles ``q`` (..., 5) in rad."""
+    q = np.asarray(q, dtype=float)
+    out = np.zeros_like(q)
+    for c in _COEFFS.T[::-1]:  # Horner
+        out = out * q + c
+    return out
+
+
+def blend(d):
+    """The source's C^2 blend beta(d) of the excursion ``d`` >= 0 past a bound (0 for d <= 0)."""
+    d = np.clip(np.asarray(d, dtype=float), 0.0, BLEND_WIDTH)
+    return np.where(d >= BLEND_WIDTH, 1.0, d**3 * (1e4 + d * (-1.5e5 + d * 6e5)))
+
+
+def limit_moment(q, q_rate=0.0):
+    """Hard-limit moments as (elastic part (N m), damping coefficient (N m s/rad)), (..., 5) each.
+
+    The total is ``elastic - damping * q_rate``; the simulation integrates the damping part
+    implicitly (joint damping), which its stiffness (5e2 N m s/rad on a 0.01 kg m^2 foot) needs.
+    """
+    q = np.asarray(q, dtype=float)
+    low, high = RANGES[:, 0], RANGES[:, 1]
+    over, under = q - high, low - q
+    beta = blend(over) + blend(under)  # at most one is non-zero
+    bound = np.where(over > 0, high, low)
+    return -beta * LIMIT_STIFFNESS * (q - bound), beta * LIMIT_DAMPING
+
+
+def passive_moment(q, q_rate):
+    """Total passive moment (N m) of the five joints: elastic polynomial + hard limit."""
+    elastic, damping = limit_moment(q, q_rate)
+    return elastic_moment(q) + elastic - damping * np.asarray(q_rate, dtype=float)

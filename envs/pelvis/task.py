@@ -1,0 +1,219 @@
+"""Task logic of gaitgym/PelvisSwingAssist-v0 as batch-ready functions (see ``envs/core/task.py``).
+
+One episode is one swing phase of the paralyzed right leg, toe-off to heel strike, played over
+``swing_duration``.  The episode clock is the swing progress ``p = t / swing_duration`` in [0, 1]
+(not wrapped: the last step is heel strike).  References come from gaitgym's normative gait
+model: at progress p the gait phase is ``s = s_TO + (1 - s_TO) p`` (``s_TO`` = stance fraction,
+toe-off), so that
+
+* the swing-leg joint references are the right leg's hip flexion/adduction/rotation, knee
+  flexion and ankle dorsiflexion at s, their rates scaled by ``(1 - s_TO) / swing_duration``;
+* the pelvis references (tilt = pelvis obliquity, swivel = pelvis rotation) and the prescribed
+  stance hip translations (vertical and lateral pelvis displacement; none fore-aft on the
+  treadmill) are the pelvis signals at s;
+* the start state is the reference at toe-off, the target state the reference at heel strike;
+  the target foot position is the heel's position in the target state.
+
+The belt is placed under the lower of the heel at heel strike and the toe at toe-off, so that
+the reference touches it at both ends.  Foot clearance is the lower of heel and toe above the
+belt; contact before heel strike is penalized by its penetration depth.  The gait model's curves
+do not depend on speed: the treadmill speed sets the belt, and through it the heel's landing
+slip, and -- when ``swing_duration`` is None -- the normative swing duration
+``(1 - s_TO) / stride_frequency(speed)``.
+
+Passive leg moments (envs/pelvis/passive.py) follow the state at every physics step: the
+polynomial springs and the hard limits' stiffness as applied joint forces, the hard limits'
+damping as joint damping (MuJoCo integrates it implicitly; explicitly, 5e2 N m s/rad on the
+foot would need a 50 us step).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from envs.core.layout import Layout
+from envs.core.normative import normative_gait
+from envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
+from envs.core.task import Task
+from envs.pelvis.passive import JOINTS as LEG_JOINTS
+from envs.pelvis.passive import elastic_moment, limit_moment
+
+__all__ = ["ANGLES", "SwingTask"]
+
+PELVIS_JOINTS = ("pelvis_tilt", "pelvis_swivel")
+ANGLES = PELVIS_JOINTS + LEG_JOINTS  # the 7 rotational coordinates q4..q10
+SLIDES = ("stance_hip_x", "stance_hip_y", "stance_hip_z")
+_GAIT_SIGNALS = ("pelvis_obliquity", "pelvis_rotation", "hip_flexion", "hip_adduction", "hip_rotation",
+                 "knee_flexion", "ankle_dorsiflexion", "pelvis_lateral", "pelvis_vertical")  # fmt: skip
+# swing progress window in which the foot must clear the belt (toe-off and heel strike touch it)
+CLEARANCE_WINDOW = (0.1, 0.9)
+
+
+class SwingTask(Task):
+    state_fields = ("qpos", "qvel", "ctrl", "qfrc_applied", "sensordata", "actuator_force")
+    model_fields = ("dof_damping",)
+    has_substep = True
+    reward_terms = ("leg_tracking", "terminal_error", "effort", "pelvis_bound", "ground_contact", "action_rate")
+
+    def __init__(self, config, model, dt, action_scale):
+        super().__init__(config, model, dt, action_scale)
+        gait = normative_gait()
+        self.gait = gait
+        self.toe_off = float(gait.stance_fraction)
+        self.swing_duration = float(config.swing_duration or (1.0 - self.toe_off) / gait.stride_frequency(config.treadmill_speed))
+        self.episode_duration = self.swing_duration
+        self.stride_frequency = 1.0 / self.swing_duration  # progress per second
+        self.belt_speed = float(config.treadmill_speed)
+        self._curves = gait.reference(_GAIT_SIGNALS)
+        self.angle_q = np.array([model.joint(j).qposadr[0] for j in ANGLES])
+        self.angle_v = np.array([model.joint(j).dofadr[0] for j in ANGLES])
+        self.slide_q = np.array([model.joint(j).qposadr[0] for j in SLIDES])
+        self.leg_v = self.angle_v[2:]
+        self.servo_ctrl = np.array([model.actuator(f"{j}_servo").id for j in SLIDES])
+        kp = model.actuator_gainprm[self.servo_ctrl, 0]
+        kv = -model.actuator_biasprm[self.servo_ctrl, 2]
+        self.servo_lead = kv / kp  # ctrl = q_ref + (kv / kp) v_ref: the servo tracks position and rate
+        self.timestep = float(model.opt.timestep)
+        # servo targets at every physics step of the swing (a table: single and batched envs read the same rows)
+        p = np.minimum(np.arange(int(round(self.swing_duration / self.timestep)) + 2) * self.timestep / self.swing_duration, 1.0)
+        self._servo_targets = self.stance_hip(p) + self.servo_lead * self.stance_hip(p, 1)
+        adr = lambda s: model.sensor(s).adr[0]
+        self._heel, self._toe, self._heel_vel = (slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity"))
+        self.motor_index = self.ctrl_index
+        self.moment_limit = action_scale.half_range
+        self.effort_weights = np.asarray(config.effort_weights, dtype=float)
+        self.base_damping = model.dof_damping[self.leg_v].copy()
+        self.qpos0 = model.qpos0.copy()
+        self.nq, self.nv = model.nq, model.nv
+        self.bounds = np.radians([config.tilt_bound, config.swivel_bound])
+        self.target = self.reference(1.0)  # (7,) angles at heel strike
+        self.target_rate = self.reference(1.0, 1)
+        self.heel_target, heel_z, toe_z = self._foot_targets(model)
+        self.belt_height = min(heel_z, toe_z)
+        self.observation_layout = Layout((
+            ("q", 7, "rad"), ("q_rate", 7, "rad/s"), ("stance_hip", 3, "m"), ("progress", 1, "1"),
+            ("time_remaining", 1, "s"), ("reference", 7, "rad"), ("reference_rate", 7, "rad/s"),
+            ("target", 7, "rad"), ("heel_error", 3, "m"), ("foot_clearance", 1, "m"), ("previous_action", 2, "1"),
+        ))  # fmt: skip
+        self._s = self.observation_layout.slices
+        self.scales = (config.tracking_scale, config.terminal_angle_scale, config.terminal_position_scale)
+
+    # -- references ------------------------------------------------------------------------------
+    def phase(self, phase0, step):
+        """Swing progress in [0, 1] after ``step`` control steps (not wrapped: 1 = heel strike)."""
+        return np.minimum(np.asarray(phase0) + np.asarray(step) * (self.dt * self.stride_frequency), 1.0)
+
+    def _gait_phase(self, progress):
+        return self.toe_off + (1.0 - self.toe_off) * np.asarray(progress, dtype=float)
+
+    def reference(self, progress, order: int = 0):
+        """The 7 angle references (tilt, swivel, leg) in rad, or their time derivatives (order 1, 2)."""
+        rate = ((1.0 - self.toe_off) / self.swing_duration) ** order
+        return self._curves.evaluate(self._gait_phase(progress), order)[..., :7] * rate
+
+    def stance_hip(self, progress, order: int = 0):
+        """Prescribed stance hip translation (x, y, z) in m (order 1: m/s) from its mean position."""
+        rate = ((1.0 - self.toe_off) / self.swing_duration) ** order
+        v = self._curves.evaluate(self._gait_phase(progress), order)[..., 7:] * rate
+        return np.stack([np.zeros_like(v[..., 0]), -v[..., 0], v[..., 1]], -1)  # lateral + = right = -y
+
+    def _foot_targets(self, model):
+        data = mujoco.MjData(model)
+        out = []
+        for progress, site in ((1.0, "heel"), (0.0, "toe")):
+            data.qpos[:] = self.qpos0
+            data.qpos[self.angle_q] = self.reference(progress)
+            data.qpos[self.slide_q] = self.stance_hip(progress)
+            mujoco.mj_kinematics(model, data)
+            out.append(data.site(site).xpos.copy())
+        return out[0], float(out[0][2]), float(out[1][2])
+
+    def signals(self, progress):
+        p = np.asarray(progress, dtype=float)
+        return np.concatenate([
+            p[..., None], ((1.0 - p) * self.swing_duration)[..., None], self.reference(p), self.reference(p, 1),
+            self.stance_hip(p), self.stance_hip(p, 1), (p >= 1.0 - 0.5 * self.dt / self.swing_duration)[..., None],
+        ], -1)  # fmt: skip
+
+    # -- actuation and passive moments -----------------------------------------------------------
+    def actuate(self, state, action, signals):
+        ctrl = state["ctrl"]
+        ctrl[..., self.motor_index] = self.action_scale.to_physical(action)
+
+    def substep(self, state, time):
+        # the stance hip servos follow the prescribed translation continuously (not per control step)
+        k = np.minimum(np.rint(np.asarray(time) / self.timestep).astype(np.int64), len(self._servo_targets) - 1)
+        state["ctrl"][..., self.servo_ctrl] = self._servo_targets[k]
+        q = state["qpos"][..., self.angle_q[2:]]
+        stiff, damping = limit_moment(q)
+        state["qfrc_applied"][..., self.leg_v] = elastic_moment(q) + stiff
+        state["dof_damping"][..., self.leg_v] = self.base_damping + damping
+
+    # -- observation, reward, metrics ------------------------------------------------------------
+    def clearance(self, state):
+        s = state["sensordata"]
+        return np.minimum(s[..., self._heel][..., 2], s[..., self._toe][..., 2]) - self.belt_height
+
+    def observe(self, state, signals, previous_action):
+        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
+        shape = q.shape[:-1]
+        return np.concatenate([
+            q[..., self.angle_q], v[..., self.angle_v], q[..., self.slide_q], signals[..., 0:2], signals[..., 2:16],
+            np.broadcast_to(self.target, shape + (7,)), s[..., self._heel] - self.heel_target,
+            self.clearance(state)[..., None], previous_action,
+        ], -1)  # fmt: skip
+
+    def moments(self, action):
+        return self.action_scale.to_physical(action)
+
+    def reward(self, obs, action, previous_action, signals, state):
+        s = self._s
+        track, angle_scale, position_scale = self.scales
+        leg_error = obs[..., s["q"]][..., 2:] - obs[..., s["reference"]][..., 2:]
+        final = signals[..., 22]
+        angle_error = obs[..., s["q"]] - self.target
+        terminal = final * (np.mean(np.square(angle_error / angle_scale), -1)
+                            + np.sum(np.square(obs[..., s["heel_error"]] / position_scale), -1))  # fmt: skip
+        penetration = np.where(final > 0, 0.0, np.maximum(-obs[..., s["foot_clearance"]][..., 0], 0.0))
+        return stack_terms(
+            np.exp(-np.mean(np.square(leg_error / track), -1)),
+            terminal,
+            normalized_effort(action * np.sqrt(self.effort_weights), 1.0),
+            bound_violation(obs[..., s["q"]][..., 0:2], -self.bounds, self.bounds),
+            penetration / 0.01,  # cm
+            action_rate(action, previous_action),
+        )
+
+    def metrics(self, obs, state):
+        s = self._s
+        tau = self.moments(obs[..., s["previous_action"]])
+        q = obs[..., s["q"]]
+        servo = state["actuator_force"][..., self.servo_ctrl]
+        heel_vx = state["sensordata"][..., self._heel_vel][..., 0]
+        return {
+            "swing_progress": obs[..., s["progress"]][..., 0],
+            "tilt_moment": tau[..., 0],
+            "swivel_moment": tau[..., 1],
+            "effort": np.sum(self.effort_weights * tau * tau, -1) * self.dt,  # N^2 m^2 s this step
+            "pelvis_tilt": q[..., 0],
+            "pelvis_swivel": q[..., 1],
+            "position_error": np.linalg.norm(obs[..., s["heel_error"]], axis=-1),
+            "joint_error": np.sqrt(np.mean(np.square(q - self.target), -1)),
+            "foot_clearance": obs[..., s["foot_clearance"]][..., 0],
+            "heel_slip": heel_vx + self.belt_speed,
+            "stance_hip_force": np.linalg.norm(servo, axis=-1),
+        }
+
+    # -- reset -------------------------------------------------------------------------------------
+    def initial_state(self, rng, noise_scale, phase0):
+        """The reference at toe-off (angles, rates, stance hip), plus uniform noise on the 7 angles."""
+        qpos, qvel = self.qpos0.copy(), np.zeros(self.nv)
+        qpos[self.angle_q] = self.reference(0.0)
+        qvel[self.angle_v] = self.reference(0.0, 1)
+        qpos[self.slide_q] = self.stance_hip(0.0)
+        qvel[self.slide_q] = self.stance_hip(0.0, 1)  # slides: qpos and dof addresses coincide
+        if noise_scale > 0:
+            qpos[self.angle_q] += rng.uniform(-noise_scale, noise_scale, 7)
+            qvel[self.angle_v] += rng.uniform(-noise_scale, noise_scale, 7)
+        return qpos, qvel

@@ -1,0 +1,186 @@
+"""The source's effort-minimizing swing: trajectory optimization of the two stance-hip moments.
+
+Problem (source Sec. "optimal control"): minimize ``1/2 int_0^tf sum_i w_i tau_i^2 dt`` subject
+to the dynamics, the start state at toe-off, the end state at heel strike, the stance hip swivel
+within +-30 deg and -- unless ``ground=False`` -- the foot above the belt.  Solved by direct
+single shooting on the MuJoCo model itself (the env's batched simulation, so the passive leg
+moments and the prescribed stance hip motion are exactly those of the env):
+
+* the moments are piecewise linear in time between ``knots`` values per moment (normalized);
+* the end state enters as a stiff penalty ``terminal_weight * E`` -- E the env's terminal error
+  (heel-strike angles and heel position) plus the end rates' error -- so that the optimizer
+  returns the closest reachable state when the exact one is not reachable (the source reports
+  a final position error);
+* swivel bound and ground clearance are inequality constraints at every control step (the
+  clearance inside the mid-swing window of ``envs/pelvis/task.py``);
+* SciPy's SLSQP solves it; gradients by forward differences, all ``1 + 2 knots`` perturbed
+  rollouts stepped together on ``mujoco.batch``.
+
+The initial guess is the PD baseline's moment history.  :func:`optimize_swing` caches solutions
+per (configuration, options).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import minimize
+
+__all__ = ["SwingPlan", "optimize_swing", "rollout"]
+
+_CACHE: dict = {}
+TAU_SCALE = 100.0  # N m: effort normalization of the objective
+
+
+@dataclass(frozen=True)
+class SwingPlan:
+    """An optimized swing: moments per control step (N m), the resulting angle/rate trajectory."""
+
+    moments: np.ndarray  # (steps, 2)
+    angles: np.ndarray  # (steps + 1, 7)
+    rates: np.ndarray  # (steps + 1, 7)
+    effort: float  # sum w tau^2 dt (N^2 m^2 s)
+    tilt_effort: float  # the tilt (tau_4) part
+    final_position_error: float  # m
+    final_joint_error: float  # rad, rms over the 7 angles
+    min_clearance: float  # m, mid-swing window
+    peak_swivel: float  # rad
+    success: bool
+    message: str
+    iterations: int
+    options: dict = field(default_factory=dict)
+
+    @property
+    def steps(self) -> int:
+        return len(self.moments)
+
+
+def _interpolate(z, knots, steps):
+    """Normalized actions (B, steps, 2) from knot values z (B, 2 * knots)."""
+    z = np.asarray(z, dtype=float).reshape(len(z), 2, knots)
+    s = np.linspace(0.0, 1.0, knots)
+    t = np.arange(steps) / max(steps - 1, 1)
+    return np.stack([np.stack([np.interp(t, s, zi[j]) for j in range(2)], -1) for zi in z])
+
+
+def rollout(sim, actions):
+    """Roll out noise-free swings with ``actions`` (B, steps, 2) in ``sim`` (a BatchedSimulation).
+
+    Returns per-step observations (B, steps + 1, n_obs) and unweighted reward terms of the last step.
+    """
+    b, steps, _ = actions.shape
+    obs = np.empty((b, steps + 1, sim.obs.shape[1]))
+    obs[:, 0] = sim.reset()
+    for k in range(steps):
+        obs[:, k + 1] = sim.step(np.clip(actions[:, k], -1.0, 1.0))[0]
+    return obs
+
+
+def _pd_guess(config, steps):
+    import gymnasium as gym
+
+    from policies.pelvis import PelvisPD
+
+    env = gym.make("gaitgym/PelvisSwingAssist-v0", config=config)
+    policy = PelvisPD(env)
+    obs, _ = env.reset(seed=0)
+    actions = []
+    for _ in range(steps):
+        a, _ = policy.predict(obs)
+        actions.append(a)
+        obs, *_ = env.step(a)
+    env.close()
+    return np.array(actions)
+
+
+def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True,
+                   terminal_weight: float = 2.0, maxiter: int = 80, fd_step: float = 1e-4) -> SwingPlan:  # fmt: skip
+    """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached."""
+    from dataclasses import replace
+
+    from envs.core.batch import BatchedSimulation
+    from envs.pelvis.env import PelvisSwingAssistEnv
+    from envs.pelvis.task import CLEARANCE_WINDOW
+
+    if int(knots) < 2:
+        raise ValueError(f"knots must be an integer >= 2, got {knots!r}")
+    options = dict(knots=int(knots), swivel_bounded=bool(swivel_bounded), ground=bool(ground),
+                   terminal_weight=float(terminal_weight), maxiter=int(maxiter), fd_step=float(fd_step))  # fmt: skip
+    config = replace(config, reset_noise_scale=0.0)
+    key = (config, tuple(sorted(options.items())))
+    if key in _CACHE:
+        return _CACHE[key]
+    n = 2 * knots
+    sim = BatchedSimulation(PelvisSwingAssistEnv, n + 1, {"config": config})
+    task = sim.task
+    steps = sim.env._episode_steps
+    s = task.observation_layout.slices
+    limit = task.moment_limit
+    w = task.effort_weights
+    dt = task.dt
+    lo, hi = CLEARANCE_WINDOW
+    progress = np.arange(steps + 1) / steps
+    window = (progress >= lo) & (progress <= hi)
+    angle_scale, position_scale = task.scales[1], task.scales[2]
+
+    def evaluate(z):
+        """Objective and constraints for z and its n forward-difference perturbations."""
+        z = np.asarray(z, dtype=float)
+        batch = np.vstack([z, z + fd_step * np.eye(n)])
+        actions = _interpolate(batch, knots, steps)
+        obs = rollout(sim, actions)
+        tau = actions * limit
+        effort = np.sum(w * tau**2, axis=(1, 2)) * dt
+        final = obs[:, -1]
+        terminal = (np.mean(np.square((final[:, s["q"]] - task.target) / angle_scale), -1)
+                    + np.sum(np.square(final[:, s["heel_error"]] / position_scale), -1)
+                    + np.mean(np.square(final[:, s["q_rate"]] - task.target_rate), -1))  # fmt: skip
+        objective = 0.5 * effort / (TAU_SCALE**2 * task.swing_duration) + terminal_weight * terminal
+        cons = []
+        if swivel_bounded:
+            swivel = obs[:, 1:, s["q"]][..., 1]
+            cons.append(task.bounds[1] ** 2 - swivel**2)
+        if ground:
+            cons.append(obs[:, window, s["foot_clearance"]][..., 0] / 0.01)
+        cons = np.concatenate(cons, -1) if cons else np.zeros((len(batch), 0))
+        return objective, cons, obs
+
+    cache = {}
+
+    def get(z):
+        k = np.asarray(z).tobytes()
+        if k not in cache:
+            cache.clear()
+            obj, cons, obs = evaluate(z)
+            cache[k] = (obj[0], (obj[1:] - obj[0]) / fd_step, cons[0], (cons[1:] - cons[0]).T / fd_step, obs[0])
+        return cache[k]
+
+    guess = _pd_guess(config, steps)
+    idx = np.linspace(0, steps - 1, knots).round().astype(int)
+    z0 = np.clip(guess[idx].T.reshape(-1), -1.0, 1.0)
+    constraints = [{"type": "ineq", "fun": lambda z: get(z)[2], "jac": lambda z: get(z)[3]}] if (swivel_bounded or ground) else []
+    result = minimize(lambda z: get(z)[0], z0, jac=lambda z: get(z)[1], method="SLSQP", bounds=[(-1.0, 1.0)] * n,
+                      constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-6})  # fmt: skip
+    z = result.x
+    actions = _interpolate(z[None], knots, steps)[0]
+    obs = get(z)[4]
+    tau = actions * limit
+    final = obs[-1]
+    plan = SwingPlan(
+        moments=tau,
+        angles=obs[:, s["q"]],
+        rates=obs[:, s["q_rate"]],
+        effort=float(np.sum(w * tau**2) * dt),
+        tilt_effort=float(np.sum(w[0] * tau[:, 0] ** 2) * dt),
+        final_position_error=float(np.linalg.norm(final[s["heel_error"]])),
+        final_joint_error=float(np.sqrt(np.mean(np.square(final[s["q"]] - task.target)))),
+        min_clearance=float(obs[window, s["foot_clearance"]].min()),
+        peak_swivel=float(np.abs(obs[:, s["q"]][:, 1]).max()),
+        success=bool(result.success),
+        message=str(result.message),
+        iterations=int(result.nit),
+        options=options,
+    )
+    _CACHE[key] = plan
+    return plan

@@ -1,0 +1,182 @@
+"""Baselines for gaitgym/PelvisSwingAssist-v0: the robot's two stance-hip moments (tau_4, tau_5).
+
+All controllers read the env's observation and its published model (the MJCF, evaluated in a
+private ``MjData``); the leg is paralyzed, so the pelvis is the only handle on it.
+
+* :class:`PelvisPD` -- PD of tilt and swivel about the normative pelvis references, with the
+  gravity moment of the observed pose as feedforward;
+* :class:`SlidingMode` -- sliding surface ``s = e' + lambda e`` on tilt and swivel with
+  computed-torque equivalent control on the pelvis rows of the model (the leg's coupling is the
+  disturbance the switching term ``eta sat(s / boundary)`` rejects);
+* :class:`FootIKPlayback` -- at every step the pelvis angles that put the heel on its reference
+  path given the leg's observed joint angles (damped least squares on the model's kinematics,
+  swivel and tilt clipped to their bounds), replayed through the PD servo;
+* :class:`OptimalSwing` -- the source's method: the effort-minimizing trajectory optimization of
+  ``envs/pelvis/trajopt.py`` (solved once per configuration and cached), its open-loop moments
+  replayed with light PD feedback on the optimized pelvis trajectory; ``optimal_unbounded`` and
+  ``optimal_no_ground`` drop the swivel bound or the ground constraint (the source's comparisons).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from policies.base import Controller
+
+__all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD", "SlidingMode"]
+
+
+class _SwingController(Controller):
+    def __init__(self, env, wn: float = 15.0, zeta: float = 1.0):
+        """``wn`` (rad/s) and ``zeta`` set the PD loop on tilt and swivel through the model's inertia."""
+        super().__init__(env)
+        u = env.unwrapped
+        self.task = u.task
+        self.model = u.model
+        self.data = mujoco.MjData(self.model)
+        self.wn, self.zeta = float(wn), float(zeta)
+        self.pelvis_v = self.task.angle_v[:2]
+        self.limit = self.task.bounds
+
+    def _load(self, o, i, with_velocity=True):
+        t, d = self.task, self.data
+        d.qpos[:] = t.qpos0
+        d.qpos[t.angle_q] = o["q"][i]
+        d.qpos[t.slide_q] = o["stance_hip"][i]
+        d.qvel[:] = 0.0
+        if with_velocity:
+            d.qvel[t.angle_v] = o["q_rate"][i]
+
+    def dynamics(self, o):
+        """Pelvis rows of the model at the observed state: inertia (n, 2, 2) and bias moment (n, 2)."""
+        n = o["q"].shape[0]
+        inertia, bias = np.empty((n, 2, 2)), np.empty((n, 2))
+        full = np.empty((self.model.nv, self.model.nv))
+        for i in range(n):
+            self._load(o, i)
+            mujoco.mj_forward(self.model, self.data)
+            mujoco.mj_fullM(self.model, self.data, full)
+            inertia[i] = full[np.ix_(self.pelvis_v, self.pelvis_v)]
+            bias[i] = self.data.qfrc_bias[self.pelvis_v] - self.data.qfrc_passive[self.pelvis_v]
+        return inertia, bias
+
+    def pd(self, o, angle_target, rate_target):
+        inertia, bias = self.dynamics(o)
+        v = self.wn**2 * (angle_target - o["q"][:, :2]) + 2 * self.zeta * self.wn * (rate_target - o["q_rate"][:, :2])
+        return np.einsum("nij,nj->ni", inertia, v) + bias
+
+    def progress(self, o):
+        return o["progress"][:, 0]
+
+
+class PelvisPD(_SwingController):
+    """PD of tilt and swivel about the normative pelvis references, model gravity/bias feedforward."""
+
+    name = "pd"
+
+    def command(self, o):
+        return self.pd(o, o["reference"][:, :2], o["reference_rate"][:, :2])
+
+
+class SlidingMode(_SwingController):
+    """Sliding-mode tracking of the pelvis references with a boundary layer."""
+
+    name = "smc"
+
+    def __init__(self, env, lam: float = 15.0, eta: float = 30.0, boundary: float = 0.3):
+        """``lam`` (1/s), ``eta`` (rad/s^2) switching gain, ``boundary`` (rad/s) layer width."""
+        super().__init__(env)
+        self.lam, self.eta, self.boundary = float(lam), float(eta), float(boundary)
+
+    def command(self, o):
+        e = o["reference"][:, :2] - o["q"][:, :2]
+        de = o["reference_rate"][:, :2] - o["q_rate"][:, :2]
+        s = de + self.lam * e
+        acc = self.task.reference(self.progress(o), 2)[:, :2]
+        inertia, bias = self.dynamics(o)
+        v = acc + self.lam * de + self.eta * np.clip(s / self.boundary, -1.0, 1.0)
+        return np.einsum("nij,nj->ni", inertia, v) + bias
+
+
+class FootIKPlayback(_SwingController):
+    """Pelvis angles placing the heel on its reference path (observed leg), through the PD servo."""
+
+    name = "ik_playback"
+
+    def __init__(self, env, iterations: int = 3, damping: float = 0.05, wn: float = 15.0):
+        super().__init__(env, wn=wn)
+        self.iterations, self.damping = int(iterations), float(damping)
+        self.heel = self.model.site("heel").id
+        self._jac = np.empty((3, self.model.nv))
+
+    def heel_reference(self, progress):
+        """Heel position (m) of the reference pose at ``progress``."""
+        t, d = self.task, self.data
+        d.qpos[:] = t.qpos0
+        d.qpos[t.angle_q] = t.reference(progress)
+        d.qpos[t.slide_q] = t.stance_hip(progress)
+        mujoco.mj_kinematics(self.model, d)
+        return d.site_xpos[self.heel].copy()
+
+    def solve(self, o, i):
+        """Pelvis (tilt, swivel) for observation row ``i`` (damped least squares, bounded)."""
+        target = self.heel_reference(self.progress(o)[i])
+        angles = o["reference"][i, :2].copy()
+        t, d = self.task, self.data
+        for _ in range(self.iterations):
+            self._load(o, i, with_velocity=False)
+            d.qpos[t.angle_q[:2]] = angles
+            mujoco.mj_kinematics(self.model, d)
+            mujoco.mj_comPos(self.model, d)
+            mujoco.mj_jacSite(self.model, d, self._jac, None, self.heel)
+            jac = self._jac[:, self.pelvis_v]
+            err = target - d.site_xpos[self.heel]
+            step = np.linalg.solve(jac.T @ jac + self.damping**2 * np.eye(2), jac.T @ err)
+            angles = np.clip(angles + step, -self.limit, self.limit)
+        return angles
+
+    def command(self, o):
+        target = np.array([self.solve(o, i) for i in range(o["q"].shape[0])])
+        return self.pd(o, target, np.zeros_like(target))
+
+
+class OptimalSwing(_SwingController):
+    """The source's effort-minimizing trajectory optimization, replayed with light PD feedback."""
+
+    name = "optimal"
+
+    def __init__(self, env, wn: float = 6.0, **options):
+        """``wn`` (rad/s): feedback on the optimized pelvis trajectory; ``options`` go to
+        :func:`envs.pelvis.trajopt.optimize_swing` (e.g. ``swivel_bounded=False``)."""
+        super().__init__(env, wn=wn)
+        from envs.pelvis.trajopt import optimize_swing
+
+        self.plan = optimize_swing(env.unwrapped.config, **options)
+
+    def command(self, o):
+        k = np.clip(np.rint(self.progress(o) * self.plan.steps).astype(int), 0, self.plan.steps - 1)
+        angles, rates = self.plan.angles[k, :2], self.plan.rates[k, :2]
+        e = angles - o["q"][:, :2]
+        de = rates - o["q_rate"][:, :2]
+        inertia, _ = self.dynamics(o)
+        feedback = np.einsum("nij,nj->ni", inertia, self.wn**2 * e + 2 * self.zeta * self.wn * de)
+        return self.plan.moments[k] + feedback
+
+
+class OptimalSwingUnbounded(OptimalSwing):
+    """:class:`OptimalSwing` without the swivel bound (the source's comparison case)."""
+
+    name = "optimal_unbounded"
+
+    def __init__(self, env, wn: float = 6.0, **options):
+        super().__init__(env, wn=wn, **{"swivel_bounded": False, **options})
+
+
+class OptimalSwingNoGround(OptimalSwing):
+    """:class:`OptimalSwing` with the ground neglected (no clearance constraint)."""
+
+    name = "optimal_no_ground"
+
+    def __init__(self, env, wn: float = 6.0, **options):
+        super().__init__(env, wn=wn, **{"ground": False, **options})
