@@ -77,6 +77,8 @@ def main(argv=None):
     if stats.is_file():
         shutil.copy(stats, out / "vecnormalize.pkl")
 
+    # provisional card: the evaluation below reads the interface env arguments (action mode) from it
+    (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
     policies = [*baseline_names(cfg.env_id), "pretrained"]
     results = evaluate(cfg.env_id, policies, args.seeds, args.episodes, record=False)
     import gymnasium as gym
