@@ -105,19 +105,24 @@ def test_resume_continues_the_step_counter(tmp_path):
 
 
 def test_interrupt_leaves_a_loadable_checkpoint(tmp_path):
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "training.cli", *train_args(tmp_path, "sac", 1_000_000)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    deadline = time.time() + 120
-    while time.time() < deadline and not list((tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip")):
-        time.sleep(0.5)
-    time.sleep(1.0)
-    proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    # the child's output goes to a file, not a pipe: a full pipe would block it
+    log = tmp_path / "train.log"
+    with log.open("w") as sink:
+        proc = subprocess.Popen([sys.executable, "-m", "training.cli", *train_args(tmp_path, "sac", 1_000_000)],
+                                stdout=sink, stderr=subprocess.STDOUT, text=True)  # fmt: skip
+        deadline = time.time() + 180
+        while time.time() < deadline and not list((tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip")):
+            assert proc.poll() is None, f"training exited early ({proc.returncode}):\n{log.read_text()[-3000:]}"
+            time.sleep(0.5)
+        time.sleep(1.0)
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            pytest.fail(f"training did not stop within 120 s of SIGINT; its output:\n{log.read_text()[-3000:]}")
+    err = log.read_text()
+    assert proc.returncode == 130, err[-3000:]
     (run,) = run_dirs(tmp_path)
     status = yaml.safe_load((run / "status.yaml").read_text())
     assert status["status"] == "interrupted" and status["timesteps"] > 0
