@@ -21,8 +21,10 @@ from __future__ import annotations
 import os
 import platform
 import re
+import signal
 import subprocess
 import sys
+import threading
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from importlib import metadata
@@ -202,11 +204,18 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
         evaluation,
     ]
     status = "completed"
+    # SIGINT must interrupt with a checkpoint even where the launching shell ignored it (a
+    # non-interactive shell's background jobs inherit SIGINT ignored, and Python then keeps it so)
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler) if main_thread else None
     try:
         model.learn(total_timesteps=steps, callback=callbacks, progress_bar=progress and not quiet, reset_num_timesteps=reset)
     except KeyboardInterrupt:
         status = "interrupted"
         save_checkpoint(model, run_dir / "checkpoints")
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGINT, previous)
     if status == "completed":
         model.save(run_dir / "final_model.zip")
         venv = model.get_vec_normalize_env()
