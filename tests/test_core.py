@@ -89,3 +89,19 @@ def test_env_refuses_weights_that_do_not_match_its_terms():
 
     with pytest.raises(ValueError, match="has weights .* but BrokenTask computes terms"):
         Broken()
+
+
+def test_every_env_refuses_impossible_inertias_before_compiling():
+    """The base env checks the spec's explicit inertias (triangle inequality) for every robot."""
+    import mujoco
+
+    from envs.core.inertia import check_principal_inertia, check_spec_inertias
+
+    check_principal_inertia("rod", (1.0, 1.0, 1e-6))  # a thin rod is fine
+    with pytest.raises(ValueError, match="'plate'.*physically impossible.*I3 = 2.1"):
+        check_principal_inertia("plate", (1.0, 1.0, 2.1))
+    spec = mujoco.MjSpec()
+    body = spec.worldbody.add_body(name="slab", mass=1.0, inertia=[0.1, 0.1, 0.5], explicitinertial=True)
+    body.add_joint(name="hinge")
+    with pytest.raises(ValueError, match="'slab'"):
+        check_spec_inertias(spec)

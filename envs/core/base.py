@@ -2,7 +2,8 @@
 
 The base owns what all robots share (DESIGN.md, "The shared core"):
 
-* the MJCF, compiled from an ``MjSpec`` so configs may edit the design before compilation;
+* the MJCF, compiled from an ``MjSpec`` so configs may edit the design before compilation
+  (bodies with physically impossible inertias are refused first, ``envs/core/inertia.py``);
 * ``frame_skip = control_dt / timestep`` (non-integer ratios are refused);
 * actions normalized to [-1, 1] and mapped affinely to the actuators' ``ctrlrange``
   (:attr:`action_scale`, :attr:`action_structure`);
@@ -31,6 +32,7 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 from assets import asset_path
 from envs.core.config import configure
 from envs.core.contract import RewardComposer, check_action
+from envs.core.inertia import check_spec_inertias
 from envs.core.layout import ActionScale
 from envs.core.task import Task
 
@@ -119,6 +121,7 @@ class GaitEnv(MujocoEnv):
         return mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))
 
     def _initialize_simulation(self):
+        check_spec_inertias(self._spec)  # a clear error for impossible inertias, before MuJoCo's terse one
         model = self._spec.compile()
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, self.width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, self.height)

@@ -37,7 +37,6 @@ import mujoco
 from assets import asset_path
 from envs.core.base import GaitEnv
 from envs.core.config import Config, RewardWeights, param
-from envs.core.inertia import check_spec_inertias
 from envs.core.metrics import EpisodeMetric, TrackedSignal
 from envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
 
@@ -133,7 +132,6 @@ class PelvisSwingAssistEnv(GaitEnv):
         spec.body("thigh").inertia = list(config.thigh_inertia)
         for name in self.controlled_actuators:
             spec.actuator(name).ctrlrange = [-config.moment_limit, config.moment_limit]
-        check_spec_inertias(spec)
         return spec
 
     def __init__(self, *args, **kwargs):
