@@ -110,18 +110,9 @@ class FootIKPlayback(_SwingController):
         self.heel = self.model.site("heel").id
         self._jac = np.empty((3, self.model.nv))
 
-    def heel_reference(self, progress):
-        """Heel position (m) of the reference pose at ``progress``."""
-        t, d = self.task, self.data
-        d.qpos[:] = t.qpos0
-        d.qpos[t.angle_q] = t.reference(progress)
-        d.qpos[t.slide_q] = t.stance_hip(progress)
-        mujoco.mj_kinematics(self.model, d)
-        return d.site_xpos[self.heel].copy()
-
     def solve(self, o, i):
         """Pelvis (tilt, swivel) for observation row ``i`` (damped least squares, bounded)."""
-        target = self.heel_reference(self.progress(o)[i])
+        target = self.task.site_reference(self.progress(o)[i], "heel")
         angles = o["reference"][i, :2].copy()
         t, d = self.task, self.data
         for _ in range(self.iterations):

@@ -46,6 +46,7 @@ ANGLES = PELVIS_JOINTS + LEG_JOINTS  # the 7 rotational coordinates q4..q10
 SLIDES = ("stance_hip_x", "stance_hip_y", "stance_hip_z")
 _GAIT_SIGNALS = ("pelvis_obliquity", "pelvis_rotation", "hip_flexion", "hip_adduction", "hip_rotation",
                  "knee_flexion", "ankle_dorsiflexion", "pelvis_lateral", "pelvis_vertical")  # fmt: skip
+_OBSERVED_SIGNALS = 16  # progress, time remaining, references and rates; then the heel-strike flag
 # swing progress window in which the foot must clear the belt (toe-off and heel strike touch it)
 CLEARANCE_WINDOW = (0.1, 0.9)
 
@@ -59,7 +60,6 @@ class SwingTask(Task):
     def __init__(self, config, model, dt, action_scale):
         super().__init__(config, model, dt, action_scale)
         gait = normative_gait()
-        self.gait = gait
         self.toe_off = float(gait.stance_fraction)
         self.swing_duration = float(config.swing_duration or (1.0 - self.toe_off) / gait.stride_frequency(config.treadmill_speed))
         self.episode_duration = self.swing_duration
@@ -69,6 +69,7 @@ class SwingTask(Task):
         self.angle_q = np.array([model.joint(j).qposadr[0] for j in ANGLES])
         self.angle_v = np.array([model.joint(j).dofadr[0] for j in ANGLES])
         self.slide_q = np.array([model.joint(j).qposadr[0] for j in SLIDES])
+        self.slide_v = np.array([model.joint(j).dofadr[0] for j in SLIDES])
         self.leg_v = self.angle_v[2:]
         self.servo_ctrl = np.array([model.actuator(f"{j}_servo").id for j in SLIDES])
         kp = model.actuator_gainprm[self.servo_ctrl, 0]
@@ -80,17 +81,16 @@ class SwingTask(Task):
         self._servo_targets = self.stance_hip(p) + self.servo_lead * self.stance_hip(p, 1)
         adr = lambda s: model.sensor(s).adr[0]
         self._heel, self._toe, self._heel_vel = (slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity"))
-        self.motor_index = self.ctrl_index
-        self.moment_limit = action_scale.half_range
         self.effort_weights = np.asarray(config.effort_weights, dtype=float)
         self.base_damping = model.dof_damping[self.leg_v].copy()
         self.qpos0 = model.qpos0.copy()
-        self.nq, self.nv = model.nq, model.nv
+        self.nv = model.nv
         self.bounds = np.radians([config.tilt_bound, config.swivel_bound])
         self.target = self.reference(1.0)  # (7,) angles at heel strike
         self.target_rate = self.reference(1.0, 1)
-        self.heel_target, heel_z, toe_z = self._foot_targets(model)
-        self.belt_height = min(heel_z, toe_z)
+        self._model, self._data = model, mujoco.MjData(model)  # scratch data for reference kinematics
+        self.heel_target = self.site_reference(1.0, "heel")
+        self.belt_height = min(self.heel_target[2], self.site_reference(0.0, "toe")[2])
         self.observation_layout = Layout((
             ("q", 7, "rad"), ("q_rate", 7, "rad/s"), ("stance_hip", 3, "m"), ("progress", 1, "1"),
             ("time_remaining", 1, "s"), ("reference", 7, "rad"), ("reference_rate", 7, "rad/s"),
@@ -118,28 +118,27 @@ class SwingTask(Task):
         v = self._curves.evaluate(self._gait_phase(progress), order)[..., 7:] * rate
         return np.stack([np.zeros_like(v[..., 0]), -v[..., 0], v[..., 1]], -1)  # lateral + = right = -y
 
-    def _foot_targets(self, model):
-        data = mujoco.MjData(model)
-        out = []
-        for progress, site in ((1.0, "heel"), (0.0, "toe")):
-            data.qpos[:] = self.qpos0
-            data.qpos[self.angle_q] = self.reference(progress)
-            data.qpos[self.slide_q] = self.stance_hip(progress)
-            mujoco.mj_kinematics(model, data)
-            out.append(data.site(site).xpos.copy())
-        return out[0], float(out[0][2]), float(out[1][2])
+    def site_reference(self, progress: float, site: str) -> np.ndarray:
+        """World position (m) of ``site`` in the reference pose at swing ``progress``."""
+        data = self._data
+        data.qpos[:] = self.qpos0
+        data.qpos[self.angle_q] = self.reference(progress)
+        data.qpos[self.slide_q] = self.stance_hip(progress)
+        mujoco.mj_kinematics(self._model, data)
+        return data.site(site).xpos.copy()
 
     def signals(self, progress):
+        """progress, time remaining, the 7 references and rates (the observed ones), heel-strike flag."""
         p = np.asarray(progress, dtype=float)
         return np.concatenate([
             p[..., None], ((1.0 - p) * self.swing_duration)[..., None], self.reference(p), self.reference(p, 1),
-            self.stance_hip(p), self.stance_hip(p, 1), (p >= 1.0 - 0.5 * self.dt / self.swing_duration)[..., None],
+            (p >= 1.0 - 0.5 * self.dt / self.swing_duration)[..., None],
         ], -1)  # fmt: skip
 
     # -- actuation and passive moments -----------------------------------------------------------
     def actuate(self, state, action, signals):
         ctrl = state["ctrl"]
-        ctrl[..., self.motor_index] = self.action_scale.to_physical(action)
+        ctrl[..., self.ctrl_index] = self.action_scale.to_physical(action)
 
     def substep(self, state, time):
         # the stance hip servos follow the prescribed translation continuously (not per control step)
@@ -159,22 +158,25 @@ class SwingTask(Task):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
         shape = q.shape[:-1]
         return np.concatenate([
-            q[..., self.angle_q], v[..., self.angle_v], q[..., self.slide_q], signals[..., 0:2], signals[..., 2:16],
+            q[..., self.angle_q], v[..., self.angle_v], q[..., self.slide_q], signals[..., :_OBSERVED_SIGNALS],
             np.broadcast_to(self.target, shape + (7,)), s[..., self._heel] - self.heel_target,
             self.clearance(state)[..., None], previous_action,
         ], -1)  # fmt: skip
 
-    def moments(self, action):
-        return self.action_scale.to_physical(action)
+    def terminal_error(self, obs):
+        """Heel-strike error of ``obs``: mean squared angle error over ``terminal_angle_scale`` plus
+        squared heel position error over ``terminal_position_scale`` (dimensionless)."""
+        s = self._s
+        _, angle_scale, position_scale = self.scales
+        angles = np.mean(np.square((obs[..., s["q"]] - self.target) / angle_scale), -1)
+        return angles + np.sum(np.square(obs[..., s["heel_error"]] / position_scale), -1)
 
     def reward(self, obs, action, previous_action, signals, state):
         s = self._s
-        track, angle_scale, position_scale = self.scales
+        track = self.scales[0]
         leg_error = obs[..., s["q"]][..., 2:] - obs[..., s["reference"]][..., 2:]
-        final = signals[..., 22]
-        angle_error = obs[..., s["q"]] - self.target
-        terminal = final * (np.mean(np.square(angle_error / angle_scale), -1)
-                            + np.sum(np.square(obs[..., s["heel_error"]] / position_scale), -1))  # fmt: skip
+        final = signals[..., _OBSERVED_SIGNALS]
+        terminal = final * self.terminal_error(obs)
         penetration = np.where(final > 0, 0.0, np.maximum(-obs[..., s["foot_clearance"]][..., 0], 0.0))
         return stack_terms(
             np.exp(-np.mean(np.square(leg_error / track), -1)),
@@ -187,7 +189,7 @@ class SwingTask(Task):
 
     def metrics(self, obs, state):
         s = self._s
-        tau = self.moments(obs[..., s["previous_action"]])
+        tau = self.action_scale.to_physical(obs[..., s["previous_action"]])
         q = obs[..., s["q"]]
         servo = state["actuator_force"][..., self.servo_ctrl]
         heel_vx = state["sensordata"][..., self._heel_vel][..., 0]
@@ -212,7 +214,7 @@ class SwingTask(Task):
         qpos[self.angle_q] = self.reference(0.0)
         qvel[self.angle_v] = self.reference(0.0, 1)
         qpos[self.slide_q] = self.stance_hip(0.0)
-        qvel[self.slide_q] = self.stance_hip(0.0, 1)  # slides: qpos and dof addresses coincide
+        qvel[self.slide_v] = self.stance_hip(0.0, 1)
         if noise_scale > 0:
             qpos[self.angle_q] += rng.uniform(-noise_scale, noise_scale, 7)
             qvel[self.angle_v] += rng.uniform(-noise_scale, noise_scale, 7)

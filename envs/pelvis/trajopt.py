@@ -67,7 +67,7 @@ def _interpolate(z, knots, steps):
 def rollout(sim, actions):
     """Roll out noise-free swings with ``actions`` (B, steps, 2) in ``sim`` (a BatchedSimulation).
 
-    Returns per-step observations (B, steps + 1, n_obs) and unweighted reward terms of the last step.
+    Returns the observations at every control step, (B, steps + 1, n_obs).
     """
     b, steps, _ = actions.shape
     obs = np.empty((b, steps + 1, sim.obs.shape[1]))
@@ -116,13 +116,11 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     task = sim.task
     steps = sim.env._episode_steps
     s = task.observation_layout.slices
-    limit = task.moment_limit
     w = task.effort_weights
     dt = task.dt
     lo, hi = CLEARANCE_WINDOW
     progress = np.arange(steps + 1) / steps
     window = (progress >= lo) & (progress <= hi)
-    angle_scale, position_scale = task.scales[1], task.scales[2]
 
     def evaluate(z):
         """Objective and constraints for z and its n forward-difference perturbations."""
@@ -130,12 +128,10 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         batch = np.vstack([z, z + fd_step * np.eye(n)])
         actions = _interpolate(batch, knots, steps)
         obs = rollout(sim, actions)
-        tau = actions * limit
+        tau = task.action_scale.to_physical(actions)
         effort = np.sum(w * tau**2, axis=(1, 2)) * dt
         final = obs[:, -1]
-        terminal = (np.mean(np.square((final[:, s["q"]] - task.target) / angle_scale), -1)
-                    + np.sum(np.square(final[:, s["heel_error"]] / position_scale), -1)
-                    + np.mean(np.square(final[:, s["q_rate"]] - task.target_rate), -1))  # fmt: skip
+        terminal = task.terminal_error(final) + np.mean(np.square(final[:, s["q_rate"]] - task.target_rate), -1)
         objective = 0.5 * effort / (TAU_SCALE**2 * task.swing_duration) + terminal_weight * terminal
         cons = []
         if swivel_bounded:
@@ -165,7 +161,7 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     z = result.x
     actions = _interpolate(z[None], knots, steps)[0]
     obs = get(z)[4]
-    tau = actions * limit
+    tau = task.action_scale.to_physical(actions)
     final = obs[-1]
     plan = SwingPlan(
         moments=tau,
