@@ -80,6 +80,13 @@ def test_simulation_applies_the_passive_moments(env):
     np.testing.assert_allclose(u.model.dof_damping[u.task.leg_v], damping)
     mujoco.mj_forward(u.model, u.data)
     np.testing.assert_allclose(u.data.qfrc_damper[u.task.leg_v], -damping * u.data.qvel[u.task.leg_v], atol=1e-9)
+    # stepping applies them at every physics step: after a step the applied moments are those of
+    # the last physics step's angles, within the angle change of one 1 ms step (< 1 N m here)
+    env.reset(seed=0)
+    env.step(np.zeros(2))
+    q = u.data.qpos[leg_q]
+    assert np.all(u.data.qfrc_applied[u.task.leg_v] != 0)
+    np.testing.assert_allclose(u.data.qfrc_applied[u.task.leg_v], passive.elastic_moment(q) + passive.limit_moment(q)[0], atol=1.0)
 
 
 # -- model --------------------------------------------------------------------------------------
@@ -125,8 +132,14 @@ def test_start_and_target_follow_the_gait_model(env):
     obs, _ = env.reset(seed=0)
     t = u.task
     s = u.observation_structure
-    np.testing.assert_allclose(obs[s["q"]], t.reference(0.0))
-    np.testing.assert_allclose(obs[s["target"]], t.reference(1.0))
+    # start = the gait model at toe-off (end of stance), target = at heel strike (phase 0 = 1)
+    from envs.core.normative import normative_gait
+
+    gait = normative_gait()
+    names = ["pelvis_obliquity", "pelvis_rotation", "hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion"]
+    curves = gait.reference(names)
+    np.testing.assert_allclose(obs[s["q"]], curves(gait.stance_fraction), atol=1e-12)
+    np.testing.assert_allclose(obs[s["target"]], curves(0.0), atol=1e-12)
     # rates are time derivatives of the references (chain rule through the swing duration)
     h = 1e-6
     numeric = (t.reference(0.5 + h) - t.reference(0.5 - h)) / (2 * h) / t.swing_duration
