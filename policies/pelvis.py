@@ -12,7 +12,7 @@ private ``MjData``); the leg is paralyzed, so the pelvis is the only handle on i
   path given the leg's observed joint angles (damped least squares on the model's kinematics,
   swivel and tilt clipped to their bounds), replayed through the PD servo;
 * :class:`OptimalSwing` -- the source's method: the effort-minimizing trajectory optimization of
-  ``envs/pelvis/trajopt.py`` (solved once per configuration and cached), its open-loop moments
+  ``policies/swing_optimization.py`` (solved once per configuration and cached), its open-loop moments
   replayed with light PD feedback on the optimized pelvis trajectory; ``optimal_unbounded`` and
   ``optimal_no_ground`` drop the swivel bound or the ground constraint (the source's comparisons).
 """
@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 
 from policies.base import Controller
+from policies.swing_optimization import optimize_swing
 
 __all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD", "SlidingMode"]
 
@@ -139,10 +140,8 @@ class OptimalSwing(_SwingController):
 
     def __init__(self, env, wn: float = 6.0, **options):
         """``wn`` (rad/s): feedback on the optimized pelvis trajectory; ``options`` go to
-        :func:`envs.pelvis.trajopt.optimize_swing` (e.g. ``swivel_bounded=False``)."""
+        :func:`policies.swing_optimization.optimize_swing` (e.g. ``swivel_bounded=False``)."""
         super().__init__(env, wn=wn)
-        from envs.pelvis.trajopt import optimize_swing
-
         self.plan = optimize_swing(env.unwrapped.config, **options)
 
     def command(self, o):

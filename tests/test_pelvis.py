@@ -203,7 +203,7 @@ def test_pd_tracks_the_pelvis_references(env):
 
 
 def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
-    from envs.pelvis.trajopt import optimize_swing
+    from policies.swing_optimization import optimize_swing
 
     plan = optimize_swing(env.unwrapped.config)
     assert plan.final_position_error < 0.02  # m
@@ -222,7 +222,7 @@ def test_optimal_swing_reproduces_the_source_findings():
     """At the source's 0.60 s swing: effort dominated by the stance-hip tilt (abduction against
     gravity), a mid-swing collision only when the ground is neglected; a binding swivel bound
     raises the final position error (ours binds at 10 deg: the unbounded optimum peaks near 23)."""
-    from envs.pelvis.trajopt import optimize_swing
+    from policies.swing_optimization import optimize_swing
 
     slow = SwingConfig(swing_duration=0.6)
     plan = optimize_swing(slow)

@@ -22,10 +22,15 @@ per (configuration, options).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
+import gymnasium as gym
 import numpy as np
 from scipy.optimize import minimize
+
+from envs.core.batch import BatchedSimulation
+from envs.pelvis.env import PelvisSwingAssistEnv
+from envs.pelvis.task import CLEARANCE_WINDOW
 
 __all__ = ["SwingPlan", "optimize_swing", "rollout"]
 
@@ -78,9 +83,7 @@ def rollout(sim, actions):
 
 
 def _pd_guess(config, steps):
-    import gymnasium as gym
-
-    from policies.pelvis import PelvisPD
+    from policies.pelvis import PelvisPD  # policies.pelvis imports this module
 
     env = gym.make("gaitgym/PelvisSwingAssist-v0", config=config)
     policy = PelvisPD(env)
@@ -97,12 +100,6 @@ def _pd_guess(config, steps):
 def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True,
                    terminal_weight: float = 2.0, maxiter: int = 80, fd_step: float = 1e-4) -> SwingPlan:  # fmt: skip
     """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached."""
-    from dataclasses import replace
-
-    from envs.core.batch import BatchedSimulation
-    from envs.pelvis.env import PelvisSwingAssistEnv
-    from envs.pelvis.task import CLEARANCE_WINDOW
-
     if int(knots) < 2:
         raise ValueError(f"knots must be an integer >= 2, got {knots!r}")
     options = dict(knots=int(knots), swivel_bounded=bool(swivel_bounded), ground=bool(ground),
