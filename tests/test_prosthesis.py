@@ -5,6 +5,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
+from scipy.signal import find_peaks
 
 from assets import asset_path
 from envs.prosthesis.model import RigModel, RigParameters
@@ -133,7 +134,7 @@ def test_vertical_stage_free_fall_follows_the_papers_equation():
 
 
 def test_belt_deck_has_the_configured_stiffness_and_moves_at_belt_speed():
-    env = gym.make(ID, belt_stiffness=5e4, belt_speed=1.1).unwrapped
+    env = gym.make(ID, belt_stiffness=5e4, belt_speed=1.1, contact=False).unwrapped  # unloaded belt
     m = env.model
     deck = m.joint("belt_deck")
     assert m.jnt_stiffness[deck.id] == 5e4
@@ -163,24 +164,80 @@ def test_smc_tracks_in_the_air(runs):
     assert runs[False, "smc"][0]["rmse_hip"] < runs[False, "pd"][0]["rmse_hip"]
 
 
-def test_landed_smc_loads_the_belt_near_the_target_without_slipping(runs):
-    m, trace = runs[True, "smc"]
-    env = gym.make(ID).unwrapped
-    f = env.task.stride_frequency
+def stance_samples(trace, env, cycle):
+    """Phase, belt force and knee flexion of one gait cycle's stance (phase < 0.6)."""
+    f = env.unwrapped.task.stride_frequency
     t = trace["time"][1:]
     phase = np.mod(t * f, 1.0)
+    window = (t > cycle / f) & (t < (cycle + 1) / f)
+    return phase, window, window & (phase < 0.6)
+
+
+def test_landed_smc_loads_the_belt_with_a_double_peak_near_the_target(runs):
+    """Sec. 6: landed on the treadmill, SMC keeps tracking within the amplifier limits and the belt
+    force shows two peaks near the 450 N target; the foot lands at heel strike and moves with the belt."""
+    m, trace = runs[True, "smc"]
+    env = gym.make(ID)
     force = trace["vertical_grf"]
-    for cycle in (1, 2):  # steady cycles: one stance loading each, near the 450 N target
-        window = (t > cycle / f) & (t < (cycle + 1) / f)
-        stance = window & (phase < 0.6)
-        assert 0.8 * 450 < force[stance].max() < 1.3 * 450
-        assert force[window & (phase > 0.6)].max() < 20  # no contact in swing: the foot clears the belt
+    for cycle in (1, 2):  # steady cycles
+        phase, window, stance = stance_samples(trace, env, cycle)
+        on_belt = phase[stance][force[stance] > 5.0]
+        assert on_belt.min() < 0.03 and 0.4 < on_belt.max() < 0.55  # heel strike to push-off
+        assert force[window & (phase > 0.6)].max() < 20  # the foot clears the belt in swing
+        peaks, props = find_peaks(force[stance], prominence=20.0)
+        assert len(peaks) == 2, peaks  # loading and push-off peaks with a midstance dip
+        assert np.all(np.abs(force[stance][peaks] - 450) < 0.15 * 450)
+        assert 0.1 < phase[stance][peaks[0]] < 0.25 and 0.25 < phase[stance][peaks[1]] < 0.45
+    loaded = force > 100
+    assert not trace["saturated"][loaded].any()  # no amplifier at its rail while the belt is loaded
+    assert m["saturated_share"] < 5 and m["peak_hip_voltage"] < 8  # %: brief thigh rail at the knee's terminal impact
+    assert np.abs(trace["foot_slip"][loaded]).max() < 0.05  # m/s: the loaded foot moves with the belt
     knee = np.rad2deg(trace["knee_flexion"])
     assert knee.min() > -1 and knee.max() < 65
-    loaded = (force > 200) & (t > 1 / f)  # steady cycles, foot well loaded
-    assert loaded.sum() > 20
-    assert np.abs(trace["foot_slip"][loaded]).max() < 0.05  # m/s: the loaded foot moves with the belt
-    assert m["rmse_hip"] < 2.0
+    assert m["rmse_hip"] < 1.0 and m["rmse_thigh"] < 0.5  # mm, deg
+
+
+def test_stance_knee_follows_the_no_slip_geometry(runs):
+    """While the belt is loaded the passive knee takes the angle that the stage and the belt leave
+    it (RigModel.no_slip_knee along the reference): a stance flexion wave of about 12 deg."""
+    _, trace = runs[True, "smc"]
+    env = gym.make(ID)
+    task = env.unwrapped.task
+    t = trace["time"][1:]
+    phase = np.mod(t * task.stride_frequency, 1.0)
+    loaded = (trace["vertical_grf"] > 100) & (t > 1 / task.stride_frequency)
+    path_phase = np.linspace(0.0, task.stance_fraction, 500)
+    q2 = task.joint_reference(path_phase)[:, 1]
+    flexion, _ = task.stance_path(path_phase, q2, task.belt_speed)
+    predicted = np.interp(phase[loaded], path_phase, flexion)
+    error = np.rad2deg(trace["knee_flexion"][loaded] - predicted)
+    assert np.sqrt(np.mean(error**2)) < 2.5 and np.abs(error).max() < 5  # deg: the 2 cm foot sphere rolls
+    assert 10 < np.rad2deg(flexion[path_phase < 0.3].max()) < 16
+
+
+def test_belt_slower_than_the_compatible_speed_locks_the_knee_and_fights_the_thigh():
+    """Below the default belt speed the no-slip stance would need a hyperextended knee: the knee
+    locks at its stop, the belt overpowers the rotary stage and the thigh voltage saturates."""
+    env = gym.make(ID)
+    slow = gym.make(ID, belt_speed=env.unwrapped.task.belt_speed - 0.15)
+    m, trace = run_episode(slow, make_policy("smc", slow), 0, record=True)
+    loaded = trace["vertical_grf"] > 100
+    assert trace["saturated"][loaded].mean() > 0.3
+    assert m["rmse_thigh"] > 1.5  # deg, against < 0.5 at the compatible speed
+
+
+def test_no_slip_knee_puts_the_mujoco_foot_where_asked():
+    env = gym.make(ID).unwrapped
+    m, d = env.model, env.data
+    q2 = np.array([-1.2, -1.5, -1.8])
+    foot_x = np.array([0.25, 0.05, -0.2])
+    q3 = env.rig.no_slip_knee(q2, foot_x, env.task.foot_offset)
+    hip_x = d.xpos[m.body("carriage").id][0]
+    for a, b, x in zip(q2, q3, foot_x):
+        d.qpos[:3] = 0.0, a, b
+        mujoco.mj_kinematics(m, d)
+        assert d.site("foot_tip").xpos[0] - hip_x == pytest.approx(x, abs=1e-9)
+    assert np.isnan(env.rig.no_slip_knee(-1.5, 2.0))  # out of reach
 
 
 def test_zero_voltage_lets_the_robot_sag(runs):

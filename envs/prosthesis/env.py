@@ -48,7 +48,7 @@ class ProsthesisConfig(Config):
     n_cycles: int = param(3, low=1, high=8, doc="gait cycles per episode (the belt is 24 m long)")
     walking_speed: float = param(1.2, unit="m/s", low=0.5, high=1.8, doc="sets the cadence of the references (normative model)")
     belt_speed: float | None = param(None, unit="m/s", low=0.0, high=2.5, optional=True,
-                                     doc="None: the straight leg's mean stance foot speed (no-slip compatible)")  # fmt: skip
+                                     doc="None: the slowest belt on which the no-slip stance needs no knee hyperextension")  # fmt: skip
     contact: bool = param(True, doc="landed on the belt (True) or swinging in the air (False)")
     target_peak_force: float = param(450.0, unit="N", low=50.0, high=1500.0, doc="peak belt force the landing bias aims at")
     belt_stiffness: float = param(2.0e4, unit="N/m", low=5.0e3, high=1.0e6, doc="vertical stiffness of the belt deck")
@@ -89,6 +89,7 @@ class ProsthesisRigEnv(GaitEnv):
         EpisodeMetric("rms_hip_voltage", "hip_voltage", "rms", "V"),
         EpisodeMetric("rms_thigh_voltage", "thigh_voltage", "rms", "V"),
         EpisodeMetric("max_foot_slip", "foot_slip", "max_abs", "m/s"),
+        EpisodeMetric("saturated_share", "saturated", "mean", "%", 100.0),
     )
     tracked_signals = (
         TrackedSignal("hip_height", ("q", 0), ("reference", 0), "mm", 1e3),

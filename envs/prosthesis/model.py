@@ -218,6 +218,21 @@ class RigModel:
         across = np.stack([-np.sin(q23), np.cos(q23)], -1)
         return knee, knee + p.l3 * along + offset * across
 
+    def no_slip_knee(self, q2, foot_x, offset: float = 0.0) -> np.ndarray:
+        """Knee angle q3 (rad) that puts the foot tip at ``foot_x`` (m, forward of the hip axis).
+
+        In stance the belt holds the foot (no slip) while the stage sets q2: the passive knee is
+        what the constraint leaves free.  Solves ``l2 cos q2 + l3 cos q23 - offset sin q23 =
+        foot_x`` on the branch with the shank below the knee; NaN where the foot is out of reach.
+        """
+        p = self.p
+        q2 = np.asarray(q2, dtype=float)
+        reach = np.hypot(p.l3, offset)
+        cosine = (np.asarray(foot_x) - p.l2 * np.cos(q2)) / reach
+        with np.errstate(invalid="ignore"):
+            q23 = -np.arccos(np.where(np.abs(cosine) <= 1.0, cosine, np.nan)) - np.arctan2(offset, p.l3)
+        return q23 - q2
+
     def bias(self, q, qd) -> np.ndarray:
         """C q' + g, the velocity-product and gravity forces (MuJoCo's qfrc_bias)."""
         return self.coriolis(q, qd) + self.gravity(q)

@@ -5,17 +5,27 @@ pelvis_vertical(phase)``, thigh ``q2 = thigh_angle(phase) - pi/2``; for comparis
 able-bodied knee flexion and, when landed, the vertical GRF profile scaled to
 ``target_peak_force``.
 
+No-slip stance (Sec. 3: in stance the foot moves with the belt, -V_H): with the stage on the hip
+and thigh references and the foot held by the belt, the passive knee takes the one angle the
+constraint leaves (:meth:`stance_path`, from :meth:`RigModel.no_slip_knee`).  The able-bodied
+thigh turns faster in early stance than in late stance, so on a constant-speed belt a locked
+straight leg cannot follow it: the belt (friction up to ~500 N at a 0.93 m lever) overpowers the
+150 N m stage and the thigh voltage saturates.  The default belt speed is therefore the slowest
+one for which that stance never asks the knee to hyperextend (1.40 m/s at 1.2 m/s walking): the
+knee then yields to ~12 deg in loading and re-extends by midstance -- the stance flexion wave of
+the able-bodied knee -- and the thigh tracks with unsaturated voltages.  Slower belts lock the
+knee and fight the thigh (tested).
+
 Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
-450 N.  Here the bias is solved in closed form before the episode: from heel strike to full
-thigh extension the loaded knee stays at its extension stop, so the foot is rigidly fixed to the
-thigh, and the bias puts its deepest position in that window ``target_peak_force /
-belt_stiffness - 5 mm`` below the unloaded belt surface.  The 5 mm margin keeps the landing in
-the regime where the knee stays locked in stance: a deeper landing makes the passive knee yield
-and the gait turns bistable (locked and buckled stances alternate).  With SMC the steady peak
-comes out 510-530 N for the 450 N default (the thigh lags its reference against the belt).  In
-the air (``contact=False``) the same foot stays 5 cm above the belt.  The belt speed defaults to
-the mean backward speed of that foot while it is on the belt, so that the no-slip stance the
-paper assumes is kinematically possible.
+450 N.  Here the bias is solved in closed form before the episode: the deepest foot position of
+the no-slip stance (landing with the knee straight at heel strike) goes ``target_peak_force /
+belt_stiffness`` below the unloaded belt surface.  The foot then lands just after heel strike
+(:attr:`landing_phase`, where episodes start, with the knee and the deck on the stance path),
+and the force rises and falls twice -- loading and push-off peaks around a midstance dip, from
+the hip rising over the leg -- peaking 6-10 % under the target (the deck's damping and the foot's
+2 cm rolling sphere are not in the closed form).  Softer belts or larger targets land deeper
+and the foot scuffs in swing (the passive knee flexes only ~40 deg).  In the air
+(``contact=False``) the straight leg clears the belt by 5 cm all cycle.
 
 The knee damper's valve is a check valve: the task sets the damper actuator's gain to the flexion
 coefficient while the knee flexes and to the extension coefficient otherwise (switched at the
@@ -25,6 +35,7 @@ control rate).
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import brentq
 
 from envs.core.layout import Layout
 from envs.core.normative import normative_gait
@@ -35,9 +46,6 @@ from envs.prosthesis.model import JOINTS, RigModel
 __all__ = ["ProsthesisTask"]
 
 CLEARANCE = 0.05  # m, foot above the belt when swinging in the air
-# m: the landing errs on the high side; 5 mm deeper the passive knee yields in stance and the
-# gait becomes bistable (locked / buckled stance), see the module docstring
-LANDING_MARGIN = 0.005
 
 
 class ProsthesisTask(Task):
@@ -82,32 +90,30 @@ class ProsthesisTask(Task):
         self._grf_shape = gait.vertical_grf
         grid = np.linspace(0, 1, 2000, endpoint=False)
         self._grf_peak = float(np.max(gait.vertical_grf(grid)))
-        leg = p.l2 + p.l3
         values = angles(grid)
-        foot_z = values[:, 0] + leg * np.sin(values[:, 1] - np.pi / 2)  # straight leg, relative to the hip bias
+        q1, q2 = values[:, 0], values[:, 1] - np.pi / 2  # references without the hip bias
         stance = grid < self.stance_fraction
-        extended = int(np.argmin(np.where(stance, values[:, 1], np.inf)))
-        loading = grid <= grid[extended]
-        # with the knee at its extension stop the foot is fixed to the thigh
-        q2 = values[:, 1] - np.pi / 2
-        _, foot = self.rig.knee_foot(np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1), self.foot_offset)
-        stance_z = values[:, 0] + foot[:, 1]
-        if config.standoff is not None:
-            self.hip_bias = config.standoff - self.hip_height
-        elif config.contact:
-            depth = config.target_peak_force / config.belt_stiffness - LANDING_MARGIN
-            self.hip_bias = -self.hip_height - stance_z[loading].min() - depth
-        else:
-            self.hip_bias = -self.hip_height - foot_z.min() + CLEARANCE
-        if abs(self.hip_bias) + np.ptp(values[:, 0]) > 0.1524:
-            raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
         if config.belt_speed is not None:
             self.belt_speed = float(config.belt_speed)
-        else:  # mean backward speed of the straight leg's foot where it is on the belt (or in the loading window)
-            foot_x = leg * np.sin(values[:, 1])
-            speed = -np.gradient(foot_x, grid) * self.stride_frequency
-            window = loading & (-(self.hip_height + self.hip_bias + stance_z) > 0)
-            self.belt_speed = float(np.mean(speed[window if window.any() else loading]))
+        else:
+            self.belt_speed = self._compatible_belt_speed(grid[stance], q2[stance])
+        flexion, foot_z = self.stance_path(grid[stance], q2[stance], self.belt_speed)
+        if config.standoff is not None:
+            self.hip_bias = config.standoff - self.hip_height
+        elif config.contact:  # the deepest point of the no-slip stance at target_peak_force / k_b
+            depth = config.target_peak_force / config.belt_stiffness
+            self.hip_bias = -self.hip_height - np.nanmin(q1[stance] + foot_z) - depth
+        else:  # the straight leg clears the belt by CLEARANCE all cycle
+            straight = np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1)
+            self.hip_bias = -self.hip_height - np.min(q1 + self.rig.knee_foot(straight, self.foot_offset)[1][:, 1]) + CLEARANCE
+        if abs(self.hip_bias) + np.ptp(q1) > 0.1524:
+            raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
+        # where the no-slip stance has the foot on the belt: the landing and the starting knee
+        penetration = self.deck_rest - (self.hip_height + self.hip_bias + q1[stance] + foot_z)
+        on_belt = np.flatnonzero(penetration >= 0.0) if config.contact else np.array([], int)
+        self._path = (grid[stance], flexion, np.gradient(flexion, grid[stance]), penetration)
+        self.landing_phase = float(grid[on_belt[0]]) if on_belt.size else 0.0
+        self._path_window = (self.landing_phase, float(grid[on_belt[-1]]) if on_belt.size else -1.0)
         n = len(config.preview_times)
         self.preview = np.asarray(config.preview_times) * self.stride_frequency
         self.observation_layout = Layout((
@@ -122,9 +128,35 @@ class ProsthesisTask(Task):
         self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
         self.grf_target = config.target_peak_force if config.contact else 0.0
 
+    # -- no-slip stance (belt speed and landing) --------------------------------------------------
+    def stance_path(self, phase, q2, belt_speed):
+        """Knee flexion (rad) and foot-tip height (m, relative to the hip axis) of a no-slip stance.
+
+        The foot lands at heel strike (phase 0) with the knee straight and then moves with the
+        belt while the stage follows the thigh reference ``q2``; the knee takes the angle the
+        constraint leaves (:meth:`RigModel.no_slip_knee`).
+        """
+        straight = np.array([0.0, q2[0], 0.0])
+        landing_x = self.rig.knee_foot(straight, self.foot_offset)[1][0]
+        q3 = self.rig.no_slip_knee(q2, landing_x - belt_speed * phase / self.stride_frequency, self.foot_offset)
+        _, foot = self.rig.knee_foot(np.stack([np.zeros_like(q2), q2, q3], -1), self.foot_offset)
+        return -q3, foot[:, 1]
+
+    def _compatible_belt_speed(self, phase, q2):
+        """The slowest belt on which the no-slip stance never asks the knee to hyperextend (m/s)."""
+
+        def least_flexion(speed):
+            return np.nanmin(self.stance_path(phase, q2, speed)[0][1:])
+
+        try:
+            return float(brentq(least_flexion, 0.2, 3.0, xtol=1e-6))
+        except ValueError as err:
+            raise ValueError("no belt speed in 0.2-3 m/s makes the thigh reference compatible with a no-slip stance") from err
+
     # -- references ------------------------------------------------------------------------------
     def start_phase(self, rng):
-        return float(rng.uniform()) if self.config.random_start_phase else 0.0
+        """Uniform if ``random_start_phase``, else the landing (heel strike in the air)."""
+        return float(rng.uniform()) if self.config.random_start_phase else self.landing_phase
 
     def joint_reference(self, phase, order: int = 0):
         """(q1, q2) reference (m, rad) or its phase derivative, (..., 2)."""
@@ -204,6 +236,7 @@ class ProsthesisTask(Task):
         touching = s[..., self._grf] > 1.0
         volts = state["ctrl"][..., self.ctrl_index]
         slip = np.where(touching, s[..., self._foot_vx] - v[..., self.belt_v], 0.0)
+        at_rail = np.abs(volts - self._centre) >= self._gain * (1.0 - 1e-6)
         return {
             "hip_error": err[..., 0],
             "thigh_error": err[..., 1],
@@ -212,18 +245,27 @@ class ProsthesisTask(Task):
             "hip_voltage": volts[..., 0],
             "thigh_voltage": volts[..., 1],
             "foot_slip": slip,
+            "saturated": np.any(at_rail, axis=-1).astype(float),
         }
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
-        """On the reference at ``phase0`` with the knee straight; belt running, deck at rest."""
+        """On the reference at ``phase0``, belt running.  Where the no-slip stance has the foot on
+        the belt, the knee starts on it and the deck carries its load; elsewhere the knee is
+        straight and the deck at rest."""
         qpos, qvel = self.qpos0.copy(), np.zeros(self.nv)
         qpos[0:2] = self.joint_reference(phase0)
         qvel[0:2] = self.joint_reference(phase0, 1) * self.stride_frequency
+        qpos[self.deck_q] = self.deck_rest
+        phase = phase0 % 1.0
+        if self._path_window[0] <= phase <= self._path_window[1]:
+            path_phase, flexion, flexion_rate, penetration = self._path
+            qpos[2] = -np.interp(phase, path_phase, flexion)
+            qvel[2] = -np.interp(phase, path_phase, flexion_rate) * self.stride_frequency
+            qpos[self.deck_q] -= np.interp(phase, path_phase, penetration)
         if noise_scale > 0:
             qpos[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
             qvel[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
-            qpos[2] = -rng.uniform(0.0, noise_scale)  # the knee cannot hyperextend
-        qpos[self.deck_q] = self.deck_rest
+            qpos[2] = min(qpos[2] - rng.uniform(0.0, noise_scale), 0.0)  # the knee cannot hyperextend
         qvel[self.belt_v] = -self.belt_speed
         return qpos, qvel
