@@ -183,11 +183,13 @@ def test_landed_smc_loads_the_belt_with_a_double_peak_near_the_target(runs):
         phase, window, stance = stance_samples(trace, env, cycle)
         on_belt = phase[stance][force[stance] > 5.0]
         assert on_belt.min() < 0.03 and 0.4 < on_belt.max() < 0.55  # heel strike to push-off
-        assert force[window & (phase > 0.6)].max() < 20  # the foot clears the belt in swing
-        peaks, props = find_peaks(force[stance], prominence=20.0)
+        assert force[window & (phase > 0.6) & (phase < 0.95)].max() < 20  # the foot clears the belt in swing
+        peaks, _ = find_peaks(force[stance], prominence=20.0)
         assert len(peaks) == 2, peaks  # loading and push-off peaks with a midstance dip
-        assert np.all(np.abs(force[stance][peaks] - 450) < 0.15 * 450)
-        assert 0.1 < phase[stance][peaks[0]] < 0.25 and 0.25 < phase[stance][peaks[1]] < 0.45
+        assert np.all(np.abs(force[stance][peaks] - 450) < 0.1 * 450)
+        assert phase[stance][peaks[0]] < 0.25 < phase[stance][peaks[1]] < 0.45
+        dip = force[stance][peaks[0] : peaks[1]].min()
+        assert dip < 0.9 * force[stance][peaks].min()
     loaded = force > 100
     assert not trace["saturated"][loaded].any()  # no amplifier at its rail while the belt is loaded
     assert m["saturated_share"] < 5 and m["peak_hip_voltage"] < 8  # %: brief thigh rail at the knee's terminal impact
@@ -205,7 +207,7 @@ def test_stance_knee_follows_the_no_slip_geometry(runs):
     task = env.unwrapped.task
     t = trace["time"][1:]
     phase = np.mod(t * task.stride_frequency, 1.0)
-    loaded = (trace["vertical_grf"] > 100) & (t > 1 / task.stride_frequency)
+    loaded = (trace["vertical_grf"] > 100) & (t > 1 / task.stride_frequency) & (phase < task.stance_fraction)
     path_phase = np.linspace(0.0, task.stance_fraction, 500)
     q2 = task.joint_reference(path_phase)[:, 1]
     flexion, _ = task.stance_path(path_phase, q2, task.belt_speed)

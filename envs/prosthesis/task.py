@@ -19,13 +19,13 @@ knee and fight the thigh (tested).
 Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
 450 N.  Here the bias is solved in closed form before the episode: the deepest foot position of
 the no-slip stance (landing with the knee straight at heel strike) goes ``target_peak_force /
-belt_stiffness`` below the unloaded belt surface.  The foot then lands just after heel strike
-(:attr:`landing_phase`, where episodes start, with the knee and the deck on the stance path),
-and the force rises and falls twice -- loading and push-off peaks around a midstance dip, from
-the hip rising over the leg -- peaking 6-10 % under the target (the deck's damping and the foot's
-2 cm rolling sphere are not in the closed form).  Softer belts or larger targets land deeper
-and the foot scuffs in swing (the passive knee flexes only ~40 deg).  In the air
-(``contact=False``) the straight leg clears the belt by 5 cm all cycle.
+belt_stiffness`` into the belt (resting on its deck).  Episodes start where that stance meets
+the belt (:attr:`landing_phase`, with the knee and the deck on it); in steady cycles the knee
+ends its swing a few degrees flexed and the foot touches down just before heel strike.  The
+force then rises and falls twice -- landing/loading and push-off peaks around a midstance dip,
+from the hip rising over the leg -- and peaks within 5 % of the target (SMC).  Softer belts or
+larger targets land deeper and the foot scuffs in swing (the passive knee flexes only ~40 deg).
+In the air (``contact=False``) the straight leg clears the belt by 5 cm all cycle.
 
 The knee damper's valve is a check valve: the task sets the damper actuator's gain to the flexion
 coefficient while the knee flexes and to the extension coefficient otherwise (switched at the
@@ -100,9 +100,9 @@ class ProsthesisTask(Task):
         flexion, foot_z = self.stance_path(grid[stance], q2[stance], self.belt_speed)
         if config.standoff is not None:
             self.hip_bias = config.standoff - self.hip_height
-        elif config.contact:  # the deepest point of the no-slip stance at target_peak_force / k_b
+        elif config.contact:  # the deepest point of the no-slip stance target_peak_force / k_b into the belt
             depth = config.target_peak_force / config.belt_stiffness
-            self.hip_bias = -self.hip_height - np.nanmin(q1[stance] + foot_z) - depth
+            self.hip_bias = self.deck_rest - self.hip_height - np.nanmin(q1[stance] + foot_z) - depth
         else:  # the straight leg clears the belt by CLEARANCE all cycle
             straight = np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1)
             self.hip_bias = -self.hip_height - np.min(q1 + self.rig.knee_foot(straight, self.foot_offset)[1][:, 1]) + CLEARANCE
