@@ -256,16 +256,18 @@ class ProsthesisTask(Task):
         qpos, qvel = self.qpos0.copy(), np.zeros(self.nv)
         qpos[0:2] = self.joint_reference(phase0)
         qvel[0:2] = self.joint_reference(phase0, 1) * self.stride_frequency
-        qpos[self.deck_q] = self.deck_rest
         phase = phase0 % 1.0
-        if self._path_window[0] <= phase <= self._path_window[1]:
-            path_phase, flexion, flexion_rate, penetration = self._path
+        on_path = self._path_window[0] <= phase <= self._path_window[1]
+        if on_path:
+            path_phase, flexion, flexion_rate, _ = self._path
             qpos[2] = -np.interp(phase, path_phase, flexion)
             qvel[2] = -np.interp(phase, path_phase, flexion_rate) * self.stride_frequency
-            qpos[self.deck_q] -= np.interp(phase, path_phase, penetration)
         if noise_scale > 0:
             qpos[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
             qvel[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
             qpos[2] = min(qpos[2] - rng.uniform(0.0, noise_scale), 0.0)  # the knee cannot hyperextend
+        foot_z = self.hip_height + qpos[0] + self.rig.knee_foot(qpos[0:3], self.foot_offset)[1][1]
+        # the deck under the foot, its spring carrying the load: no start-up impact through the contact
+        qpos[self.deck_q] = min(foot_z, self.deck_rest) if on_path else self.deck_rest
         qvel[self.belt_v] = -self.belt_speed
         return qpos, qvel
