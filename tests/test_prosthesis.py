@@ -228,6 +228,21 @@ def test_belt_slower_than_the_compatible_speed_locks_the_knee_and_fights_the_thi
     assert m["rmse_thigh"] > 1.5  # deg, against < 0.5 at the compatible speed
 
 
+@pytest.mark.parametrize(
+    "knee",
+    [dict(knee_flexion_damping=2776.6, knee_extension_damping=427.7), dict(knee_extension_spring=0.0)],
+    ids=["stiff_flexion", "no_extension_spring"],
+)
+def test_other_knee_settings_scuff_the_belt_in_swing(knee):
+    """The damper assignment and the extension-assist spring (envs/prosthesis/model.py): with stiff
+    flexion or without the spring the knee extends too late and the foot hits the belt in swing."""
+    env = gym.make(ID, **knee)
+    _, trace = run_episode(env, make_policy("smc", env), 0, record=True)
+    swing = [stance_samples(trace, env, c) for c in (1, 2)]
+    scuff = max(trace["vertical_grf"][w & (p > 0.6) & (p < 0.95)].max() for p, w, _ in swing)
+    assert scuff > 100  # N, against < 20 with the defaults
+
+
 def test_no_slip_knee_puts_the_mujoco_foot_where_asked():
     env = gym.make(ID).unwrapped
     m, d = env.model, env.data

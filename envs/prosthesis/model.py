@@ -30,10 +30,9 @@ Knee damper (Rayleigh dissipation R = 1/2 b_k xd'^2 along the damper)::
 
 with ``b_k`` = 427.7 N s/m while the knee flexes (q3' < 0, the damper extends) and 2776.6 N s/m
 while it extends.  The source gives the two values without saying which is which.  With the
-able-bodied thigh profile the other assignment (stiff flexion) lets the knee flex only ~40 deg in
-swing and extend too late: the foot scuffs the belt in terminal swing and the knee buckles in the
-next stance (simulated; see the tests).  Free flexion with damped extension swings the knee to
-~50 deg and, with the extension-assist spring, reliably extends it before heel strike.
+able-bodied thigh profile the other assignment (stiff flexion) extends the knee too late: the foot
+hits the belt in terminal swing (simulated; ``test_other_knee_settings_scuff_the_belt_in_swing``).
+Free flexion with damped extension and the extension-assist spring extends it before heel strike.
 
 Corrections and the one consistent actuator set (documented in the MJCF too):
 
