@@ -10,7 +10,8 @@ its two amplifier voltages, in the air (``contact=False``) or landed on the belt
 Action (normalized to [-1, 1]): hip-slide and rotary-stage amplifier voltages (+-8 V, +-10 V).
 Observation: q, q', load-cell force (axial, shear), phase sin/cos, reference now, its rate and a
 preview, previous action.  Reward terms: hip and thigh tracking (exp kernels), effort (mean
-squared normalized voltage), action rate, and -- weight 0 by default -- knee fidelity to the
+squared normalized voltage), action rate, foot slip (squared foot-belt speed while touching),
+and -- weight 0 by default -- knee fidelity to the
 able-bodied knee angle and belt-force fidelity to the normative GRF profile.
 """
 
@@ -38,6 +39,7 @@ class ProsthesisRewardWeights(RewardWeights):
     thigh_tracking: float = param(0.5, low=0.0, doc="exp-kernel tracking of the thigh angle")
     effort: float = param(-0.05, high=0.0, doc="mean squared normalized voltage")
     action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized voltages")
+    foot_slip: float = param(-0.1, high=0.0, doc="squared foot-belt speed while touching (no-slip stance, no scuffing in swing)")
     knee_fidelity: float = param(0.0, low=0.0, doc="exp kernel of the knee angle vs the able-bodied knee")
     grf_profile: float = param(0.0, low=0.0, doc="exp kernel of the belt force vs the normative GRF profile")
 

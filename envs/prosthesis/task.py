@@ -50,7 +50,7 @@ CLEARANCE = 0.05  # m, foot above the belt when swinging in the air
 
 class ProsthesisTask(Task):
     state_fields = ("qpos", "qvel", "ctrl", "sensordata")
-    reward_terms = ("hip_tracking", "thigh_tracking", "effort", "action_rate", "knee_fidelity", "grf_profile")
+    reward_terms = ("hip_tracking", "thigh_tracking", "effort", "action_rate", "foot_slip", "knee_fidelity", "grf_profile")
 
     def __init__(self, config, model, dt, action_scale):
         super().__init__(config, model, dt, action_scale)
@@ -220,6 +220,7 @@ class ProsthesisTask(Task):
             exp_tracking(err[..., 1:2], thigh_s),
             normalized_effort(action, 1.0),
             action_rate(action, previous_action),
+            self.foot_slip(state) ** 2,
             exp_tracking(knee_err[..., None], knee_s),
             exp_tracking(grf_err[..., None], grf_s),
         )
@@ -229,13 +230,17 @@ class ProsthesisTask(Task):
         q, v = state["qpos"], state["qvel"]
         return -self.deck_stiffness * (q[..., self.deck_q] - self.deck_rest) - self.deck_damping * v[..., self.deck_v]
 
+    def foot_slip(self, state):
+        """Foot minus belt speed while the foot touches the belt (m/s), else 0."""
+        s = state["sensordata"]
+        touching = s[..., self._grf] > 1.0
+        return np.where(touching, s[..., self._foot_vx] - state["qvel"][..., self.belt_v], 0.0)
+
     def metrics(self, obs, state):
-        s, v = state["sensordata"], state["qvel"]
         err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
         grf = self.belt_force(state)
-        touching = s[..., self._grf] > 1.0
         volts = state["ctrl"][..., self.ctrl_index]
-        slip = np.where(touching, s[..., self._foot_vx] - v[..., self.belt_v], 0.0)
+        slip = self.foot_slip(state)
         at_rail = np.abs(volts - self._centre) >= self._gain * (1.0 - 1e-6)
         return {
             "hip_error": err[..., 0],
