@@ -90,7 +90,24 @@ class ProsthesisTask(Task):
         self._grf_shape = gait.vertical_grf
         grid = np.linspace(0, 1, 2000, endpoint=False)
         self._grf_peak = float(np.max(gait.vertical_grf(grid)))
-        values = angles(grid)
+        self._place_rig(config, grid, angles(grid))
+        n = len(config.preview_times)
+        self.preview = np.asarray(config.preview_times) * self.stride_frequency
+        self.observation_layout = Layout((
+            ("q", 3, "m, rad, rad"), ("q_rate", 3, "m/s, rad/s, rad/s"), ("load_cell", 2, "N"),
+            ("phase", 2, "sin, cos"), ("reference", 2, "m, rad"), ("reference_rate", 2, "m/s, rad/s"),
+            ("reference_preview", 2 * n, "m, rad"), ("previous_action", 2, "1"),
+        ))  # fmt: skip
+        s = self.observation_layout.slices
+        self._q, self._ref = s["q"], s["reference"]
+        self._n_obs_signals = 6 + 2 * n  # phase .. preview
+        self._gain, self._centre = action_scale.half_range, action_scale.centre
+        self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
+        self.grf_target = config.target_peak_force if config.contact else 0.0
+
+    # -- no-slip stance (belt speed and landing) --------------------------------------------------
+    def _place_rig(self, config, grid, values):
+        """Belt speed, hip bias and landing from the no-slip stance (see the module docstring)."""
         q1, q2 = values[:, 0], values[:, 1] - np.pi / 2  # references without the hip bias
         stance = grid < self.stance_fraction
         if config.belt_speed is not None:
@@ -114,21 +131,7 @@ class ProsthesisTask(Task):
         self._path = (grid[stance], flexion, np.gradient(flexion, grid[stance]), penetration)
         self.landing_phase = float(grid[on_belt[0]]) if on_belt.size else 0.0
         self._path_window = (self.landing_phase, float(grid[on_belt[-1]]) if on_belt.size else -1.0)
-        n = len(config.preview_times)
-        self.preview = np.asarray(config.preview_times) * self.stride_frequency
-        self.observation_layout = Layout((
-            ("q", 3, "m, rad, rad"), ("q_rate", 3, "m/s, rad/s, rad/s"), ("load_cell", 2, "N"),
-            ("phase", 2, "sin, cos"), ("reference", 2, "m, rad"), ("reference_rate", 2, "m/s, rad/s"),
-            ("reference_preview", 2 * n, "m, rad"), ("previous_action", 2, "1"),
-        ))  # fmt: skip
-        s = self.observation_layout.slices
-        self._q, self._ref = s["q"], s["reference"]
-        self._n_obs_signals = 6 + 2 * n  # phase .. preview
-        self._gain, self._centre = action_scale.half_range, action_scale.centre
-        self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
-        self.grf_target = config.target_peak_force if config.contact else 0.0
 
-    # -- no-slip stance (belt speed and landing) --------------------------------------------------
     def stance_path(self, phase, q2, belt_speed):
         """Knee flexion (rad) and foot-tip height (m, relative to the hip axis) of a no-slip stance.
 
