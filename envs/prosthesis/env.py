@@ -39,7 +39,7 @@ class ProsthesisRewardWeights(RewardWeights):
     thigh_tracking: float = param(0.5, low=0.0, doc="exp-kernel tracking of the thigh angle")
     effort: float = param(-0.05, high=0.0, doc="mean squared normalized voltage")
     action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized voltages")
-    foot_slip: float = param(-1.0, high=0.0, doc="squared foot-belt speed while touching (no-slip stance, no scuffing in swing)")
+    foot_slip: float = param(-0.3, high=0.0, doc="squared foot-belt speed while touching (no-slip stance, no scuffing in swing)")
     knee_fidelity: float = param(0.0, low=0.0, doc="exp kernel of the knee angle vs the able-bodied knee")
     grf_profile: float = param(0.0, low=0.0, doc="exp kernel of the belt force vs the normative GRF profile")
 
