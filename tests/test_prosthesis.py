@@ -193,7 +193,8 @@ def test_landed_smc_loads_the_belt_with_a_double_peak_near_the_target(runs):
     loaded = force > 100
     assert not trace["saturated"][loaded].any()  # no amplifier at its rail while the belt is loaded
     assert m["saturated_share"] < 5 and m["peak_hip_voltage"] < 8  # %: brief thigh rail at the knee's terminal impact
-    assert np.abs(trace["foot_slip"][loaded]).max() < 0.05  # m/s: the loaded foot moves with the belt
+    held = loaded & np.roll(loaded, 1)  # after the touchdown step (its impact may slide the foot briefly)
+    assert np.abs(trace["foot_slip"][held]).max() < 0.05  # m/s: the loaded foot moves with the belt
     knee = np.rad2deg(trace["knee_flexion"])
     assert knee.min() > -1 and knee.max() < 65
     assert m["rmse_hip"] < 1.0 and m["rmse_thigh"] < 0.5  # mm, deg

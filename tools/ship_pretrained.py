@@ -97,6 +97,7 @@ def main(argv=None):
         "eval_during_training": eval_history(args.run),
         "machine": {k: versions.get(k) for k in ("platform", "machine", "cpus", "python", "torch", "stable-baselines3", "mujoco")},
         "git_commit": versions.get("git_commit"),
+        "git_dirty": versions.get("git_dirty"),
         "hyperparameters": cfg.to_dict(),
         "note": args.note,
         "evaluation": {"seeds": args.seeds, "episodes_per_seed": args.episodes, "deterministic": True, "metrics": mine},

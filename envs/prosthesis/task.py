@@ -87,6 +87,8 @@ class ProsthesisTask(Task):
         angles = gait.reference(["pelvis_vertical", "thigh_angle", "knee_flexion"])
         self._angles = angles
         self.foot_offset = float(model.geom_pos[model.geom("foot_blade").id][2])
+        blade = model.geom("foot_blade")  # the contact sphere, its centre behind the foot tip along the shank
+        self._sphere = (float(model.site("foot_tip").pos[0] - blade.pos[0]), float(blade.size[0]))
         self._grf_shape = gait.vertical_grf
         grid = np.linspace(0, 1, 2000, endpoint=False)
         self._grf_peak = float(np.max(gait.vertical_grf(grid)))
@@ -122,7 +124,7 @@ class ProsthesisTask(Task):
             self.hip_bias = self.deck_rest - self.hip_height - np.nanmin(q1[stance] + foot_z) - depth
         else:  # the straight leg clears the belt by CLEARANCE all cycle
             straight = np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1)
-            self.hip_bias = -self.hip_height - np.min(q1 + self.rig.knee_foot(straight, self.foot_offset)[1][:, 1]) + CLEARANCE
+            self.hip_bias = -self.hip_height - np.min(q1 + self.sole_height(straight)) + CLEARANCE
         if abs(self.hip_bias) + np.ptp(q1) > 0.1524:
             raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
         # where the no-slip stance has the foot on the belt: the landing and the starting knee
@@ -133,7 +135,7 @@ class ProsthesisTask(Task):
         self._path_window = (self.landing_phase, float(grid[on_belt[-1]]) if on_belt.size else -1.0)
 
     def stance_path(self, phase, q2, belt_speed):
-        """Knee flexion (rad) and foot-tip height (m, relative to the hip axis) of a no-slip stance.
+        """Knee flexion (rad) and sole height (m, :meth:`sole_height`) of a no-slip stance.
 
         The foot lands at heel strike (phase 0) with the knee straight and then moves with the
         belt while the stage follows the thigh reference ``q2``; the knee takes the angle the
@@ -142,8 +144,13 @@ class ProsthesisTask(Task):
         straight = np.array([0.0, q2[0], 0.0])
         landing_x = self.rig.knee_foot(straight, self.foot_offset)[1][0]
         q3 = self.rig.no_slip_knee(q2, landing_x - belt_speed * phase / self.stride_frequency, self.foot_offset)
-        _, foot = self.rig.knee_foot(np.stack([np.zeros_like(q2), q2, q3], -1), self.foot_offset)
-        return -q3, foot[:, 1]
+        return -q3, self.sole_height(np.stack([np.zeros_like(q2), q2, q3], -1))
+
+    def sole_height(self, q):
+        """Height of the foot sphere's lowest point above the hip axis at q1 = 0 (m), (...,)."""
+        _, tip = self.rig.knee_foot(q, self.foot_offset)
+        behind, radius = self._sphere
+        return tip[..., 1] - behind * np.sin(q[..., 1] + q[..., 2]) - radius
 
     def _compatible_belt_speed(self, phase, q2):
         """The slowest belt on which the no-slip stance never asks the knee to hyperextend (m/s)."""
@@ -273,8 +280,9 @@ class ProsthesisTask(Task):
         if noise_scale > 0:
             qpos[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
             qvel[0:2] += rng.uniform(-noise_scale, noise_scale, 2)
-            qpos[2] = min(qpos[2] - rng.uniform(0.0, noise_scale), 0.0)  # the knee cannot hyperextend
-        foot_z = self.hip_height + qpos[0] + self.rig.knee_foot(qpos[0:3], self.foot_offset)[1][1]
+            qpos[2] -= rng.uniform(0.0, noise_scale)
+        qpos[2] = min(qpos[2], 0.0)  # the knee cannot hyperextend
+        foot_z = self.hip_height + qpos[0] + self.sole_height(qpos[0:3])
         # the deck under the foot, its spring carrying the load: no start-up impact through the contact
         qpos[self.deck_q] = min(foot_z, self.deck_rest) if on_path else self.deck_rest
         qvel[self.belt_v] = -self.belt_speed
