@@ -165,7 +165,7 @@ def test_smc_tracks_in_the_air(runs):
 
 
 def stance_samples(trace, env, cycle):
-    """Phase, belt force and knee flexion of one gait cycle's stance (phase < 0.6)."""
+    """Phase of every step, and the masks of one gait cycle and of its stance (phase < 0.6)."""
     f = env.unwrapped.task.stride_frequency
     t = trace["time"][1:]
     phase = np.mod(t * f, 1.0)
@@ -183,7 +183,7 @@ def test_landed_smc_loads_the_belt_with_a_double_peak_near_the_target(runs):
         phase, window, stance = stance_samples(trace, env, cycle)
         on_belt = phase[stance][force[stance] > 5.0]
         assert on_belt.min() < 0.03 and 0.4 < on_belt.max() < 0.55  # heel strike to push-off
-        assert force[window & (phase > 0.6) & (phase < 0.95)].max() < 20  # the foot clears the belt in swing
+        assert force[window & (phase > 0.6) & (phase < 0.985)].max() < 20  # the foot clears the belt until heel strike
         peaks, _ = find_peaks(force[stance], prominence=20.0)
         assert len(peaks) == 2, peaks  # loading and push-off peaks with a midstance dip
         assert np.all(np.abs(force[stance][peaks] - 450) < 0.1 * 450)
@@ -248,16 +248,40 @@ def test_no_slip_knee_puts_the_mujoco_foot_where_asked():
     env = gym.make(ID).unwrapped
     m, d = env.model, env.data
     q2 = np.array([-1.2, -1.5, -1.8])
-    foot_x = np.array([0.25, 0.05, -0.2])
+    foot_x = np.array([0.25, 0.05, -0.26])
     q3 = env.rig.no_slip_knee(q2, foot_x, env.task.foot_offset)
+    assert np.all((q3 <= 0) & (q3 > -2.1))  # flexed, inside the joint range
     hip_x = d.xpos[m.body("carriage").id][0]
     for a, b, x in zip(q2, q3, foot_x):
         d.qpos[:3] = 0.0, a, b
         mujoco.mj_kinematics(m, d)
-        assert d.site("foot_tip").xpos[0] - hip_x == pytest.approx(x, abs=1e-9)
+        tip = d.site("foot_tip").xpos
+        assert tip[0] - hip_x == pytest.approx(x, abs=1e-9)
+        assert tip[2] < d.xpos[m.body("shank").id][2]  # the branch with the foot below the knee
+        sphere = d.geom("foot_blade")
+        sole = sphere.xpos[2] - m.geom("foot_blade").size[0]
+        assert env.task.sole_height(np.array([0.0, a, b])) + d.xpos[m.body("carriage").id][2] == pytest.approx(sole, abs=1e-9)
     assert np.isnan(env.rig.no_slip_knee(-1.5, 2.0))  # out of reach
 
 
 def test_zero_voltage_lets_the_robot_sag(runs):
     m, _ = runs[False, "zero"]
     assert m["rmse_hip"] > 50  # the carriage falls through its friction
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_landed_episode_starts_with_the_foot_resting_on_the_belt(seed):
+    """The deck starts under the (noisy) foot, carrying it: no start-up impact or bounce."""
+    env = gym.make(ID)
+    policy = make_policy("smc", env)
+    obs, _ = env.reset(seed=seed)
+    forces = []
+    for _ in range(5):
+        obs, *_, info = env.step(policy.predict(obs)[0])
+        forces.append(info["vertical_grf"])
+    assert 100 < min(forces) and max(forces) < 450  # N: loading towards the stance peak, no spike
+
+
+def test_a_landing_deeper_than_the_stage_travel_is_refused():
+    with pytest.raises(ValueError, match=r"mm of belt deflection .* at most .* mm fits"):
+        gym.make(ID, belt_stiffness=1.2e4)

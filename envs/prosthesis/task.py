@@ -12,19 +12,20 @@ thigh turns faster in early stance than in late stance, so on a constant-speed b
 straight leg cannot follow it: the belt (friction up to ~500 N at a 0.93 m lever) overpowers the
 150 N m stage and the thigh voltage saturates.  The default belt speed is therefore the slowest
 one for which that stance never asks the knee to hyperextend (1.40 m/s at 1.2 m/s walking): the
-knee then yields to ~12 deg in loading and re-extends by midstance -- the stance flexion wave of
-the able-bodied knee -- and the thigh tracks with unsaturated voltages.  Slower belts lock the
+knee then yields to ~12 deg in loading and re-extends by terminal stance (~40 % of the cycle) --
+the stance flexion wave of the able-bodied knee -- and the thigh tracks with unsaturated voltages.  Slower belts lock the
 knee and fight the thigh (tested).
 
 Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
 450 N.  Here the bias is solved in closed form before the episode: the deepest foot position of
-the no-slip stance (landing with the knee straight at heel strike) goes ``target_peak_force /
+the no-slip stance (the foot held from heel strike, knee straight) goes ``target_peak_force /
 belt_stiffness`` into the belt (resting on its deck).  Episodes start where that stance meets
 the belt (:attr:`landing_phase`, with the knee and the deck on it); in steady cycles the knee
 ends its swing a few degrees flexed and the foot touches down just before heel strike.  The
 force then rises and falls twice -- landing/loading and push-off peaks around a midstance dip,
-from the hip rising over the leg -- and peaks within 5 % of the target (SMC).  Softer belts or
-larger targets land deeper and the foot scuffs in swing (the passive knee flexes only ~40 deg).
+from the hip rising over the leg -- and peaks at 455-475 N for 450 N (SMC).  Softer belts or
+larger targets land deeper and the foot hits the belt in swing (the passive knee flexes only ~42
+deg: ~2 mm of mid-swing clearance); deflections that do not fit the stage travel are refused.
 In the air (``contact=False``) the straight leg clears the belt by 5 cm all cycle.
 
 The knee damper's valve is a check valve: the task sets the damper actuator's gain to the flexion
@@ -46,6 +47,7 @@ from envs.prosthesis.model import JOINTS, RigModel
 __all__ = ["ProsthesisTask"]
 
 CLEARANCE = 0.05  # m, foot above the belt when swinging in the air
+TRAVEL = 0.1524  # m, half the 12 in ballscrew stroke (q1 = 0 at mid travel)
 
 
 class ProsthesisTask(Task):
@@ -121,11 +123,18 @@ class ProsthesisTask(Task):
             self.hip_bias = config.standoff - self.hip_height
         elif config.contact:  # the deepest point of the no-slip stance target_peak_force / k_b into the belt
             depth = config.target_peak_force / config.belt_stiffness
-            self.hip_bias = self.deck_rest - self.hip_height - np.nanmin(q1[stance] + foot_z) - depth
+            touching = self.deck_rest - self.hip_height - np.nanmin(q1[stance] + foot_z)  # bias at zero depth
+            fits = touching + TRAVEL - np.ptp(q1)
+            if depth > fits:
+                raise ValueError(
+                    f"target_peak_force / belt_stiffness = {depth * 1e3:.1f} mm of belt deflection puts the hip reference "
+                    f"below the 12 in stage travel; at most {fits * 1e3:.1f} mm fits (raise belt_stiffness or lower target_peak_force)"
+                )
+            self.hip_bias = touching - depth
         else:  # the straight leg clears the belt by CLEARANCE all cycle
             straight = np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1)
             self.hip_bias = -self.hip_height - np.min(q1 + self.sole_height(straight)) + CLEARANCE
-        if abs(self.hip_bias) + np.ptp(q1) > 0.1524:
+        if abs(self.hip_bias) + np.ptp(q1) > TRAVEL:
             raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
         # where the no-slip stance has the foot on the belt: the landing and the starting knee
         penetration = self.deck_rest - (self.hip_height + self.hip_bias + q1[stance] + foot_z)
