@@ -1,14 +1,14 @@
 env_id: gaitgym/ProsthesisRig-v0
 algo: ppo
-command: gaitgym train --env gaitgym/ProsthesisRig-v0 --algo ppo --seed 1 --timesteps
+command: gaitgym train --env gaitgym/ProsthesisRig-v0 --algo ppo --seed 0 --timesteps
   2000000 --eval-freq 50000 --n-envs 8 --vec-env batch
-model: best_model.zip of ProsthesisRig-v0__ppo__1__20261216T160233Z
+model: best_model.zip of ProsthesisRig-v0__ppo__0__20261216T163249Z
 timesteps: 2002944
-wall_clock_s: 935.0
+wall_clock_s: 959.0
 eval_during_training:
-  best_return: 562.73
-  best_at_timesteps: 2000000
-  last_return: 562.73
+  best_return: 600.71
+  best_at_timesteps: 1650000
+  last_return: 392.78
   last_at_timesteps: 2000000
 machine:
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -18,11 +18,12 @@ machine:
   torch: 2.13.0+cpu
   stable-baselines3: 2.9.2
   mujoco: 4.1.0
-git_commit: 13867c0fbd7393f497a612c1462eccabced58076
+git_commit: b335c8832b04c9b6538f292ca31a0d3bcec2d070
+git_dirty: false
 hyperparameters:
   env_id: gaitgym/ProsthesisRig-v0
   algo: ppo
-  seed: 1
+  seed: 0
   n_timesteps: 2000000
   policy: MlpPolicy
   n_envs: 8
@@ -50,12 +51,10 @@ hyperparameters:
   eval_freq: 50000
   n_eval_episodes: 3
   checkpoint_freq: 50000
-note: 'Seed 1 of two runs (seed 0 slipped its foot up to 2 m/s in swing). The passive
-  knee leaves the reference only ~2 mm of mid-swing clearance (SMC); PPO keeps the
-  foot off the belt in mid-swing at the cost of thigh tracking (1.2 deg rms against
-  SMC''s 0.19) and lands early: at ~90 % of the cycle instead of at heel strike, the
-  belt force peaking at ~630 N just before heel strike. It never drives an amplifier
-  to its limit (SMC: 2.4 % of the time, at the knee''s terminal impact).'
+note: 'Seed 0 of two runs (seed 1 tracks as well but slides its foot 0.9 m/s at touchdown).
+  Tracks like SMC (thigh 0.18 deg rms) without ever driving an amplifier to its limit
+  (SMC: 2.4 % of the time, at the knee''s terminal impact), and loads the belt to
+  ~540 N (SMC ~470 N for the 450 N target).'
 evaluation:
   seeds:
   - 0
@@ -67,54 +66,54 @@ evaluation:
   deterministic: true
   metrics:
     rmse_hip:
-      mean: 0.5981781416469472
-      ci_low: 0.5364807616803304
-      ci_high: 0.683227485715405
+      mean: 0.4333917196381597
+      ci_low: 0.35320177646726963
+      ci_high: 0.52173811847355
       unit: mm
     rmse_thigh:
-      mean: 1.193456619388074
-      ci_low: 1.1792133139575216
-      ci_high: 1.2044113880854632
+      mean: 0.17866082570694783
+      ci_low: 0.17711791504223676
+      ci_high: 0.18142415029877196
       unit: deg
     max_knee_flexion:
-      mean: 41.77748051949637
-      ci_low: 41.55362272422596
-      ci_high: 42.047243979664145
+      mean: 41.90660972397306
+      ci_low: 41.689961781895484
+      ci_high: 42.18807710971591
       unit: deg
     min_knee_flexion:
-      mean: -0.7039032667406427
-      ci_low: -0.7382334093721412
-      ci_high: -0.6562656266859406
+      mean: -0.5002467445021812
+      ci_low: -0.5167460330191538
+      ci_high: -0.48214919037613635
       unit: deg
     peak_grf:
-      mean: 636.5822780138194
-      ci_low: 633.8080085732669
-      ci_high: 639.7045885031712
+      mean: 537.3603176748899
+      ci_low: 537.3150104535416
+      ci_high: 537.3850846577698
       unit: N
     peak_hip_voltage:
-      mean: 2.1351207971572874
-      ci_low: 2.000591349601746
-      ci_high: 2.331347393989563
+      mean: 2.2246598482131956
+      ci_low: 1.931381392478943
+      ci_high: 2.5319837093353272
       unit: V
     peak_thigh_voltage:
-      mean: 8.886493444442749
-      ci_low: 8.84843909740448
-      ci_high: 8.927146792411804
+      mean: 7.121381402015686
+      ci_low: 7.121086001396179
+      ci_high: 7.121788263320923
       unit: V
     rms_hip_voltage:
-      mean: 0.7403093412995417
-      ci_low: 0.737872067475229
-      ci_high: 0.7440505079757365
+      mean: 0.7373729830334996
+      ci_low: 0.7358671997514727
+      ci_high: 0.739176537463918
       unit: V
     rms_thigh_voltage:
-      mean: 4.116936463175188
-      ci_low: 4.105428107988992
-      ci_high: 4.1277557375264795
+      mean: 3.4897104115006217
+      ci_low: 3.482092847126198
+      ci_high: 3.497327975875046
       unit: V
     max_foot_slip:
-      mean: 0.5900304392206912
-      ci_low: 0.2900292269543442
-      ci_high: 0.7876504455175668
+      mean: 0.07475058988662746
+      ci_low: 0.07471670486927073
+      ci_high: 0.07481450091773452
       unit: m/s
     saturated_share:
       mean: 0.0
@@ -122,9 +121,9 @@ evaluation:
       ci_high: 0.0
       unit: '%'
     return:
-      mean: 558.3361626819406
-      ci_low: 556.979590458994
-      ci_high: 559.794563221097
+      mean: 601.3903992946924
+      ci_low: 600.6374971185099
+      ci_high: 602.0613543471121
       unit: '1'
     steps:
       mean: 608.0
