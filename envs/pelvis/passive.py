@@ -74,11 +74,11 @@ def elastic_moment(q):
 
 def blend(d):
     """The source's C^2 blend beta(d) of the excursion ``d`` >= 0 past a bound (0 for d <= 0)."""
-    d = np.clip(np.asarray(d, dtype=float), 0.0, BLEND_WIDTH)
+    d = np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), BLEND_WIDTH)  # (np.clip is slower on small arrays)
     return np.where(d >= BLEND_WIDTH, 1.0, d**3 * (1e4 + d * (-1.5e5 + d * 6e5)))
 
 
-def limit_moment(q, q_rate=0.0):
+def limit_moment(q):
     """Hard-limit moments as (elastic part (N m), damping coefficient (N m s/rad)), (..., 5) each.
 
     The total is ``elastic - damping * q_rate``; the simulation integrates the damping part
@@ -86,13 +86,13 @@ def limit_moment(q, q_rate=0.0):
     """
     q = np.asarray(q, dtype=float)
     low, high = RANGES[:, 0], RANGES[:, 1]
-    over, under = q - high, low - q
-    beta = blend(over) + blend(under)  # at most one is non-zero
+    over = q - high
+    beta = blend(np.maximum(over, low - q))  # the excursion past the nearer bound (low < high)
     bound = np.where(over > 0, high, low)
     return -beta * LIMIT_STIFFNESS * (q - bound), beta * LIMIT_DAMPING
 
 
 def passive_moment(q, q_rate):
     """Total passive moment (N m) of the five joints: elastic polynomial + hard limit."""
-    elastic, damping = limit_moment(q, q_rate)
+    elastic, damping = limit_moment(q)
     return elastic_moment(q) + elastic - damping * np.asarray(q_rate, dtype=float)
