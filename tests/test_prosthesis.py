@@ -215,7 +215,8 @@ def test_stance_knee_follows_the_no_slip_geometry(runs):
     predicted = np.interp(phase[loaded], path_phase, flexion)
     error = np.rad2deg(trace["knee_flexion"][loaded] - predicted)
     assert np.sqrt(np.mean(error**2)) < 2.5 and np.abs(error).max() < 5  # deg: the 2 cm foot sphere rolls
-    assert 10 < np.rad2deg(flexion[path_phase < 0.3].max()) < 16
+    early = loaded & (phase < 0.3)  # the loading-response flexion MuJoCo's knee shows (able-bodied: 15-20 deg)
+    assert 10 < np.rad2deg(trace["knee_flexion"][early].max()) < 16
 
 
 def test_belt_slower_than_the_compatible_speed_locks_the_knee_and_fights_the_thigh():

@@ -11,8 +11,8 @@ Action (normalized to [-1, 1]): hip-slide and rotary-stage amplifier voltages (+
 Observation: q, q', load-cell force (axial, shear), phase sin/cos, reference now, its rate and a
 preview, previous action.  Reward terms: hip and thigh tracking (exp kernels), effort (mean
 squared normalized voltage), action rate, foot slip (squared foot-belt speed while touching),
-and -- weight 0 by default -- knee fidelity to the
-able-bodied knee angle and belt-force fidelity to the normative GRF profile.
+and -- weight 0 by default -- knee fidelity to the able-bodied knee angle and belt-force
+fidelity to the normative GRF profile.
 """
 
 from __future__ import annotations

@@ -13,8 +13,8 @@ straight leg cannot follow it: the belt (friction up to ~500 N at a 0.93 m lever
 150 N m stage and the thigh voltage saturates.  The default belt speed is therefore the slowest
 one for which that stance never asks the knee to hyperextend (1.40 m/s at 1.2 m/s walking): the
 knee then yields to ~12 deg in loading and re-extends by terminal stance (~40 % of the cycle) --
-the stance flexion wave of the able-bodied knee -- and the thigh tracks with unsaturated voltages.  Slower belts lock the
-knee and fight the thigh (tested).
+the stance flexion wave of the able-bodied knee -- and the thigh tracks with unsaturated
+voltages.  Slower belts lock the knee and fight the thigh (tested).
 
 Landing (``contact=True``): the paper biased the vertical stage until the peak belt force reached
 450 N.  Here the bias is solved in closed form before the episode: the deepest foot position of
