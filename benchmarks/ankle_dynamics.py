@@ -15,7 +15,7 @@ import time
 import gymnasium as gym
 import numpy as np
 
-import envs  # noqa: F401
+import gaitgym  # noqa: F401
 
 
 def per_call(fn, repeat: int) -> float:

@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.envs.registration import load_env_creator
 
-import envs  # noqa: F401
+import gaitgym  # noqa: F401
 
 
 def rate(step, n_envs: int, seconds: float) -> float:
@@ -36,7 +36,7 @@ def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
-    from envs.core.batch import BatchVecEnv
+    from gaitgym.training.vec_env import BatchVecEnv
 
     env_class = load_env_creator(gym.spec(env_id).entry_point)
     rng = np.random.default_rng(0)
@@ -59,12 +59,12 @@ def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str
 
     out["raw batch physics"] = rate(physics, n, seconds)
     batch.close()
-    dummy = make_vec_env(f"envs:{env_id}", n_envs=n, seed=0)
+    dummy = make_vec_env(f"gaitgym:{env_id}", n_envs=n, seed=0)
     dummy.reset()
     out["DummyVecEnv"] = rate(lambda: dummy.step(actions), n, seconds)
     dummy.close()
     if n <= max_subproc:
-        sub = make_vec_env(f"envs:{env_id}", n_envs=n, seed=0, vec_env_cls=SubprocVecEnv)
+        sub = make_vec_env(f"gaitgym:{env_id}", n_envs=n, seed=0, vec_env_cls=SubprocVecEnv)
         sub.reset()
         out["SubprocVecEnv"] = rate(lambda: sub.step(actions), n, seconds)
         sub.close()
@@ -80,8 +80,8 @@ def ppo_rate(env_id: str, vec_env: str, steps: int) -> float:
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from training.run_config import resolve
-    from training.train import make_venv
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.train import make_venv
 
     torch.set_num_threads(1)
     cfg = resolve(env_id, "ppo", vec_env=vec_env)

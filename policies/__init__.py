@@ -9,15 +9,15 @@ from pathlib import Path
 
 from gymnasium.envs.registration import load_env_creator
 
-from policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
-from policies.base import Controller, ZeroPolicy
-from policies.biped import BalancePD
-from policies.biped import IKPlayback as BipedIKPlayback
-from policies.compass import HipSwingPolicy
-from policies.pelvis import FootIKPlayback, OptimalSwing, OptimalSwingNoGround, OptimalSwingUnbounded, PelvisPD
-from policies.pelvis import SlidingMode as PelvisSlidingMode
-from policies.prosthesis import IndependentPD, ServoPlayback
-from policies.prosthesis import SlidingMode as RigSlidingMode
+from gaitgym.policies.ankle import ComputedTorque, IKPlayback, SlidingMode, TaskSpacePD
+from gaitgym.policies.base import Controller, ZeroPolicy
+from gaitgym.policies.biped import BalancePD
+from gaitgym.policies.biped import IKPlayback as BipedIKPlayback
+from gaitgym.policies.compass import HipSwingPolicy
+from gaitgym.policies.pelvis import FootIKPlayback, OptimalSwing, OptimalSwingNoGround, OptimalSwingUnbounded, PelvisPD
+from gaitgym.policies.pelvis import SlidingMode as PelvisSlidingMode
+from gaitgym.policies.prosthesis import IndependentPD, ServoPlayback
+from gaitgym.policies.prosthesis import SlidingMode as RigSlidingMode
 
 __all__ = [
     "BASELINES",
@@ -69,7 +69,7 @@ PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
 
 
 def canonical_id(env_id: str) -> str:
-    """``envs:gaitgym/X-v0`` -> ``gaitgym/X-v0``."""
+    """``gaitgym:gaitgym/X-v0`` -> ``gaitgym/X-v0``."""
     return env_id.split(":", 1)[1] if ":" in env_id else env_id
 
 
@@ -110,7 +110,7 @@ def model_path(spec: str, env_id: str) -> Path | None:
 def _config_class(env_id: str):
     import gymnasium as gym
 
-    import envs  # noqa: F401  (registers the ids)
+    import gaitgym  # noqa: F401  (registers the ids)
 
     entry = gym.spec(env_id).entry_point
     return getattr(load_env_creator(entry) if isinstance(entry, str) else entry, "config_class", None)
@@ -120,8 +120,8 @@ def interface_kwargs(spec: str, env_id: str) -> dict:
     """The env arguments a trained policy depends on (config fields declared ``interface=True``,
     such as an action mode), as it was trained; ``{}`` for baselines.  Evaluate it in an env made
     with these."""
-    from envs.core.config import interface_fields
-    from policies.sb3 import trained_env_kwargs
+    from gaitgym.envs.core.config import interface_fields
+    from gaitgym.policies.sb3 import trained_env_kwargs
 
     path = model_path(spec, env_id)
     cls = _config_class(canonical_id(env_id))
@@ -140,8 +140,8 @@ def make_policy(spec: str, env, env_id: str | None = None):
     baselines = BASELINES.get(env_id, {})
     if spec in baselines:
         return baselines[spec](env)
-    from envs.core.config import as_dict
-    from policies.sb3 import SB3Policy
+    from gaitgym.envs.core.config import as_dict
+    from gaitgym.policies.sb3 import SB3Policy
 
     path = model_path(spec, env_id)
     config = getattr(env.unwrapped, "config", None)

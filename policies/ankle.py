@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from policies.base import Controller
+from gaitgym.policies.base import Controller
 
 __all__ = ["ComputedTorque", "IKPlayback", "SlidingMode", "TaskSpacePD"]
 

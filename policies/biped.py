@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from policies.base import Controller
+from gaitgym.policies.base import Controller
 
 __all__ = ["BalancePD", "IKPlayback"]
 
-# joint indices (envs.biped.kinematics.JOINTS): 1-5 left, 6-10 right leg
+# joint indices (gaitgym.envs.biped.kinematics.JOINTS): 1-5 left, 6-10 right leg
 ANKLE_PITCH, ANKLE_ROLL = [4, 9], [5, 10]
 ROLL_SIGN = np.array([-1.0, 1.0])  # the ankle roll axes are -x (left) and +x (right)
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.biped.limit_cycle import FLAT_HIPSWING
-from policies.base import Controller
+from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING
+from gaitgym.policies.base import Controller
 
 __all__ = ["HipSwingPolicy"]
 

@@ -22,8 +22,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from policies.base import Controller
-from policies.swing_optimization import optimize_swing
+from gaitgym.policies.base import Controller
+from gaitgym.policies.swing_optimization import optimize_swing
 
 __all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD", "SlidingMode"]
 
@@ -140,7 +140,7 @@ class OptimalSwing(_SwingController):
 
     def __init__(self, env, wn: float = 6.0, **options):
         """``wn`` (rad/s): feedback on the optimized pelvis trajectory; ``options`` go to
-        :func:`policies.swing_optimization.optimize_swing` (e.g. ``swivel_bounded=False``)."""
+        :func:`gaitgym.policies.swing_optimization.optimize_swing` (e.g. ``swivel_bounded=False``)."""
         super().__init__(env, wn=wn)
         self.plan = optimize_swing(env.unwrapped.config, **options)
 

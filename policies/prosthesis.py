@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from policies.base import Controller
+from gaitgym.policies.base import Controller
 
 __all__ = ["IndependentPD", "ServoPlayback", "SlidingMode"]
 

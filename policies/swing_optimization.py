@@ -28,9 +28,9 @@ import gymnasium as gym
 import numpy as np
 from scipy.optimize import minimize
 
-from envs.core.batch import BatchedSimulation
-from envs.pelvis.env import PelvisSwingAssistEnv
-from envs.pelvis.task import CLEARANCE_WINDOW
+from gaitgym.envs.core.batch import BatchedSimulation
+from gaitgym.envs.pelvis.env import PelvisSwingAssistEnv
+from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW
 
 __all__ = ["SwingPlan", "optimize_swing", "rollout"]
 
@@ -83,7 +83,7 @@ def rollout(sim, actions):
 
 
 def _pd_guess(config, steps):
-    from policies.pelvis import PelvisPD  # policies.pelvis imports this module
+    from gaitgym.policies.pelvis import PelvisPD  # gaitgym.policies.pelvis imports this module
 
     env = gym.make("gaitgym/PelvisSwingAssist-v0", config=config)
     policy = PelvisPD(env)

@@ -5,10 +5,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from envs.ankle.reference import PHASE_SHIFT, ankle_reference
-from envs.core.normative import normative_gait
-from policies import make_policy
-from training.evaluate import run_episode
+from gaitgym.envs.ankle.reference import PHASE_SHIFT, ankle_reference
+from gaitgym.envs.core.normative import normative_gait
+from gaitgym.policies import make_policy
+from gaitgym.training.evaluate import run_episode
 
 ID = "gaitgym/BionicAnkle-v0"
 G = 9.81

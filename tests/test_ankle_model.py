@@ -7,9 +7,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from assets import asset_path
-from envs.ankle.model import JOINTS, WORKSPACE, AnkleDynamics, AnkleGeometry, performance_index
-from envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
+from gaitgym.assets import asset_path
+from gaitgym.envs.ankle.model import JOINTS, WORKSPACE, AnkleDynamics, AnkleGeometry, performance_index
+from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
 
 DEG = np.pi / 180
 

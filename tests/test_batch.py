@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 from gymnasium.envs.registration import load_env_creator
 
-from envs import ALL_ENV_IDS
-from envs.core.batch import BatchedSimulation, BatchVecEnv, BatchVectorEnv
+from gaitgym.envs import ALL_ENV_IDS
+from gaitgym.envs.core.batch import BatchedSimulation, BatchVectorEnv
+from gaitgym.training.vec_env import BatchVecEnv
 
 BATCHABLE = [i for i in ALL_ENV_IDS if getattr(load_env_creator(gym.spec(i).entry_point), "task_class", None)]
 KW = {"n_cycles": 1, "random_start_phase": True, "reset_noise_scale": 0.05}
@@ -48,37 +49,70 @@ def test_sb3_batch_vec_env_equals_single_envs(env_id):
 
 
 @pytest.mark.parametrize("env_id", BATCHABLE)
-def test_gymnasium_make_vec_gives_the_batched_env(env_id):
+def test_gymnasium_make_vec_equals_sync_vector_env_through_resets(env_id):
+    """``make_vec`` gives the batched env with Gymnasium's next-step autoreset: step for step equal
+    to ``vectorization_mode="sync"`` (single envs in Gymnasium's loop), across episode ends."""
     n, kw = 2, short(env_id)
     vec = gym.make_vec(env_id, num_envs=n, **kw)
     assert isinstance(vec.unwrapped, BatchVectorEnv)
+    assert vec.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
     sync = gym.make_vec(env_id, num_envs=n, vectorization_mode="sync", **kw)
-    obs, _ = vec.reset(seed=5)
-    sync_obs, _ = sync.reset(seed=5)
+    obs, info = vec.reset(seed=5)
+    sync_obs, sync_info = sync.reset(seed=5)
     np.testing.assert_array_equal(obs, sync_obs)
-    for _ in range(20):
-        actions = vec.action_space.sample() * 0.3
-        obs, reward, terminated, truncated, info = vec.step(actions)
-        sync_obs, sync_reward, *_ = sync.step(actions)
-        done = terminated | truncated
-        np.testing.assert_array_equal(obs[~done], sync_obs[~done])  # a done env shows its next start (same-step autoreset)
-        np.testing.assert_array_equal(reward, sync_reward)
-        if np.any(done):
-            np.testing.assert_array_equal(np.stack(info["final_obs"][done]), sync_obs[done])
-            break  # Gymnasium's sync env resets on the next step, the batched env at once
-    assert set(info) >= {f"reward/{t}" for t in vec.unwrapped.sim.task.reward_terms}
+    np.testing.assert_array_equal(info["sim_unstable"], sync_info["sim_unstable"])
+    rng = np.random.default_rng(1)
+    episode_ends = 0
+    for _ in range(vec.unwrapped.sim.env._episode_steps + 5):
+        actions = rng.uniform(-0.3, 0.3, vec.action_space.shape)
+        out, expected = vec.step(actions), sync.step(actions)
+        for got, want in zip(out[:4], expected[:4]):
+            np.testing.assert_array_equal(got, want)
+        for key, want in expected[4].items():  # reward terms, metrics, flags, where sync has them
+            if not key.startswith("_"):
+                mask = expected[4][f"_{key}"]
+                np.testing.assert_array_equal(out[4][key][mask], want[mask], err_msg=key)
+        episode_ends += int(np.sum(expected[2] | expected[3]))
+    assert episode_ends >= n  # every env ended an episode and went on with the next one
+    assert set(out[4]) >= {f"reward/{t}" for t in vec.unwrapped.sim.task.reward_terms}
 
 
-def test_same_step_autoreset_reports_final_observation():
+def test_next_step_autoreset_ends_then_restarts():
     env_id = BATCHABLE[0]
     vec = gym.make_vec(env_id, num_envs=2, **short(env_id))
-    vec.reset(seed=0)
+    first, _ = vec.reset(seed=0)
     steps = vec.unwrapped.sim.env._episode_steps
     for _ in range(steps):
-        obs, _, terminated, truncated, info = vec.step(np.zeros(vec.action_space.shape))
-    assert np.all(truncated) and "final_obs" in info and info["_final_obs"].all()
-    assert info["final_obs"][0].shape == vec.single_observation_space.shape
-    assert not np.array_equal(info["final_obs"][0], obs[0])  # obs is already the next episode's start
+        obs, _, terminated, truncated, _ = vec.step(np.zeros(vec.action_space.shape))
+    assert np.all(truncated) and not np.any(terminated)
+    assert not np.array_equal(obs, first)  # the episode's last observation, not a new start
+    restart, reward, terminated, truncated, info = vec.step(np.ones(vec.action_space.shape))  # action ignored
+    assert not np.any(truncated | terminated) and np.all(reward == 0)
+    single = gym.make(env_id, **short(env_id))
+    single.reset(seed=0)
+    np.testing.assert_array_equal(restart[0], single.reset()[0])  # the next start from the seeded stream
+
+
+def test_gymnasium_vector_wrappers_accept_the_batched_env():
+    from gymnasium.wrappers.vector import NormalizeObservation, TransformObservation
+
+    vec = NormalizeObservation(gym.make_vec("gaitgym/BionicAnkle-v0", num_envs=4, n_cycles=1))
+    obs, _ = vec.reset(seed=0)
+    for _ in range(300):  # past the episode end (237 steps)
+        obs, *_ = vec.step(vec.action_space.sample())
+    assert np.isfinite(obs).all() and obs.shape == (4, vec.single_observation_space.shape[0])
+    vec = TransformObservation(gym.make_vec("gaitgym/BionicAnkle-v0", num_envs=2), lambda o: 2 * o)
+    assert vec.reset(seed=0)[0].shape == (2, 22)
+
+
+@pytest.mark.parametrize("env_id", ALL_ENV_IDS)
+def test_make_vec_resets_and_steps_every_id(env_id):
+    vec = gym.make_vec(env_id, num_envs=2)
+    obs, _ = vec.reset(seed=0)
+    assert obs.shape == (2,) + vec.single_observation_space.shape
+    obs, reward, *_ = vec.step(np.zeros(vec.action_space.shape))
+    assert np.isfinite(obs).all() and reward.shape == (2,)
+    vec.close()
 
 
 def test_divergence_in_one_simulation_is_flagged_and_contained():
@@ -128,8 +162,8 @@ def test_sb3_vecnormalize_and_ppo_run_on_the_batch():
 def test_envs_without_a_batch_task_fall_back_to_dummy_vec_env(capsys):
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from training.run_config import resolve
-    from training.train import make_venv
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.train import make_venv
 
     venv = make_venv(resolve("gaitgym/CompassGait-v0", "ppo", vec_env="batch"), 2, seed=0)
     assert isinstance(venv, DummyVecEnv)

@@ -5,11 +5,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from assets import asset_path
-from envs.biped.gait import WalkingParameters, WalkingPattern
-from envs.biped.kinematics import JOINTS, LEG_JOINTS, BipedKinematics
-from policies import make_policy
-from training.evaluate import run_episode
+from gaitgym.assets import asset_path
+from gaitgym.envs.biped.gait import WalkingParameters, WalkingPattern
+from gaitgym.envs.biped.kinematics import JOINTS, LEG_JOINTS, BipedKinematics
+from gaitgym.policies import make_policy
+from gaitgym.training.evaluate import run_episode
 
 
 @pytest.fixture(scope="module")

@@ -3,10 +3,11 @@
 import csv
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
-from training.cli import main, parse_env_kwargs
+from gaitgym.training.cli import main, parse_env_kwargs
 
 ID = "gaitgym/BionicAnkle-v0"
 BASELINES = ["zero", "ik_playback", "pd", "smc", "computed_torque"]
@@ -28,7 +29,9 @@ def test_compare_writes_markdown_csv_and_plots(tmp_path, capsys):
     smc = {r["metric"]: r for r in rows if r["policy"] == "smc"}
     assert float(smc["rmse_theta_y"]["ci_low"]) <= float(smc["rmse_theta_y"]["mean"]) <= float(smc["rmse_theta_y"]["ci_high"])
     assert int(smc["return"]["n"]) == 2
-    assert "compare.md" not in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "compare.md" not in err
+    assert "BionicAnkle-v0: 100%" in err and "12/12" in err  # progress over the 6 policies x 2 seeds
 
 
 def test_eval_one_baseline(tmp_path, capsys):
@@ -61,5 +64,24 @@ def test_env_kwargs_parse_yaml_values_and_nesting():
 
 
 def test_list_runs_as_a_module():
-    out = subprocess.run([sys.executable, "-m", "training.cli", "list"], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([sys.executable, "-m", "gaitgym.training.cli", "list"], capture_output=True, text=True, check=True).stdout
     assert ID in out and "smc" in out
+
+
+def test_hyperparams_path_points_at_the_installed_yaml(capsys):
+    assert main(["hyperparams", "ppo", "--path"]) == 0
+    path = Path(capsys.readouterr().out.strip())
+    assert path.is_file() and path.name == "ppo.yml" and "gaitgym/BionicAnkle-v0:" in path.read_text()
+    assert main(["hyperparams", "sac"]) == 0
+    assert "gaitgym/BionicAnkle-v0:" in capsys.readouterr().out
+
+
+def test_video_without_the_video_extra_fails_before_evaluating(tmp_path, capsys, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name.startswith("imageio") else real(name, *a))
+    code = main(["eval", "--env", ID, "--policy", "pd", "--seeds", "0", "--out", str(tmp_path), "--video", str(tmp_path / "v.mp4")])
+    assert code == 2
+    assert "pip install 'gaitgym[video]'" in capsys.readouterr().err
+    assert not (tmp_path / "BionicAnkle-v0").exists()  # nothing was evaluated

@@ -6,11 +6,18 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker, HipSwing
-from envs.biped.compass_env import START
-from envs.biped.limit_cycle import FLAT_HIPSWING, basin_samples, find_limit_cycle, flat_hipswing_cycle, passive_slope_cycle, return_map
-from policies import make_policy
-from training.evaluate import run_episode
+from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker, HipSwing
+from gaitgym.envs.biped.compass_env import START
+from gaitgym.envs.biped.limit_cycle import (
+    FLAT_HIPSWING,
+    basin_samples,
+    find_limit_cycle,
+    flat_hipswing_cycle,
+    passive_slope_cycle,
+    return_map,
+)
+from gaitgym.policies import make_policy
+from gaitgym.training.evaluate import run_episode
 
 
 @pytest.fixture(scope="module")

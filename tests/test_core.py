@@ -5,11 +5,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from envs.ankle.env import AnkleConfig, AnkleRewardWeights, BionicAnkleEnv
-from envs.core import rewards
-from envs.core.config import as_dict, configure, describe
-from envs.core.layout import ActionScale, Layout
-from envs.core.metrics import EpisodeMetric
+from gaitgym.envs.ankle.env import AnkleConfig, AnkleRewardWeights, BionicAnkleEnv
+from gaitgym.envs.core import rewards
+from gaitgym.envs.core.config import as_dict, configure, describe
+from gaitgym.envs.core.layout import ActionScale, Layout
+from gaitgym.envs.core.metrics import EpisodeMetric
 
 
 def test_configure_applies_nested_overrides_and_validates():
@@ -79,7 +79,7 @@ def test_episode_metric_reductions():
 
 
 def test_env_refuses_weights_that_do_not_match_its_terms():
-    from envs.ankle.task import AnkleTask
+    from gaitgym.envs.ankle.task import AnkleTask
 
     class BrokenTask(AnkleTask):
         reward_terms = ("tracking", "effort")
@@ -95,7 +95,7 @@ def test_every_env_refuses_impossible_inertias_before_compiling():
     """The base env checks the spec's explicit inertias (triangle inequality) for every robot."""
     import mujoco
 
-    from envs.core.inertia import check_principal_inertia, check_spec_inertias
+    from gaitgym.envs.core.inertia import check_principal_inertia, check_spec_inertias
 
     check_principal_inertia("rod", (1.0, 1.0, 1e-6))  # a thin rod is fine
     with pytest.raises(ValueError, match="'plate'.*physically impossible.*I3 = 2.1"):

@@ -7,7 +7,7 @@ import gymnasium as gym
 import pytest
 from gymnasium.envs.registration import load_env_creator
 
-from envs import ALL_ENV_IDS
+from gaitgym.envs import ALL_ENV_IDS
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
 
@@ -25,3 +25,30 @@ def test_every_argument_and_observation_is_documented(env_id):
         assert f"`{f.name}`" in section, f"argument {f.name} of {env_id} is not documented"
     for name in cls().observation_structure:
         assert f"`{name}`" in section, f"observation {name} of {env_id} is not documented"
+
+
+SECTIONS = ("## Description", "## Action Space", "## Observation Space", "## Rewards", "## Starting State", "## Episode End",
+            "## Arguments", "## Version History")  # fmt: skip
+
+
+@pytest.mark.parametrize("env_id", ALL_ENV_IDS)
+def test_help_shows_a_gymnasium_style_env_docstring(env_id):
+    """``help(env_class)``: every section, every argument with its default, every observation name."""
+    import pydoc
+
+    cls = load_env_creator(gym.spec(env_id).entry_point)
+    text = pydoc.render_doc(cls, renderer=pydoc.plaintext)
+    positions = [text.find(s) for s in SECTIONS]
+    assert -1 not in positions and positions == sorted(positions), dict(zip(SECTIONS, positions))
+    arguments = text.split("## Arguments", 1)[1].split("## Version History", 1)[0]
+    for f in dataclasses.fields(cls.config_class):
+        assert f"`{f.name}`" in arguments, f"argument {f.name} of {env_id} is not in help()"
+    observations = text.split("## Observation Space", 1)[1].split("## Rewards", 1)[0]
+    env = cls()
+    for name in env.observation_structure:
+        assert f"`{name}`" in observations, f"observation {name} of {env_id} is not in help()"
+    assert f"({env.observation_space.shape[0]},)" in observations  # the stated size is the default's
+    actions = text.split("## Action Space", 1)[1].split("## Observation Space", 1)[0]
+    assert f"({env.action_space.shape[0]},)" in actions
+    for name in env.action_structure:
+        assert f"`{name}" in actions or env_id.endswith("Biped-v0"), f"actuator {name} of {env_id} is not in help()"

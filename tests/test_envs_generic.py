@@ -9,7 +9,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-from envs import ALL_ENV_IDS
+from gaitgym.envs import ALL_ENV_IDS
 
 IDS = pytest.mark.parametrize("env_id", ALL_ENV_IDS)
 # MuJoCo-based envs (the compass walker is analytic): model, data and keyframe checks
@@ -43,7 +43,7 @@ def test_sb3_env_checker(env_id):
 
 @IDS
 def test_registered_both_ways(env_id):
-    assert gym.make(f"envs:{env_id}").unwrapped.__class__ is gym.make(env_id).unwrapped.__class__
+    assert gym.make(f"gaitgym:{env_id}").unwrapped.__class__ is gym.make(env_id).unwrapped.__class__
 
 
 @IDS

@@ -7,7 +7,7 @@ PeerJ 6:e4640, and textbook gait curves); tolerances beyond them are stated wher
 import numpy as np
 import pytest
 
-from envs.core.normative import SIGNALS, NormativeGait, normative_gait
+from gaitgym.envs.core.normative import SIGNALS, NormativeGait, normative_gait
 
 PHASE = np.linspace(0.0, 1.0, 2000, endpoint=False)
 

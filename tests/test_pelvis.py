@@ -5,9 +5,9 @@ import mujoco
 import numpy as np
 import pytest
 
-import envs  # noqa: F401
-from envs.pelvis import passive
-from envs.pelvis.env import SwingConfig
+import gaitgym  # noqa: F401
+from gaitgym.envs.pelvis import passive
+from gaitgym.envs.pelvis.env import SwingConfig
 
 ID = "gaitgym/PelvisSwingAssist-v0"
 
@@ -119,7 +119,7 @@ def test_axes_map_the_source_frame_to_z_up(env):
 def test_impossible_inertias_are_refused():
     with pytest.raises(ValueError, match="'thigh'.*physically impossible.*30.16 exceeds"):
         gym.make(ID, thigh_inertia=(30.16, 1.15, 0.035))
-    spec = mujoco.MjSpec.from_file(str(__import__("assets").asset_path("pelvis", "pelvis_swing.xml")))
+    spec = mujoco.MjSpec.from_file(str(__import__("gaitgym.assets", fromlist=["asset_path"]).asset_path("pelvis", "pelvis_swing.xml")))
     spec.body("thigh").inertia = [30.16, 1.15, 0.035]
     with pytest.raises(ValueError):  # MuJoCo itself rejects the printed table
         spec.compile()
@@ -133,7 +133,7 @@ def test_start_and_target_follow_the_gait_model(env):
     t = u.task
     s = u.observation_structure
     # start = the gait model at toe-off (end of stance), target = at heel strike (phase 0 = 1)
-    from envs.core.normative import normative_gait
+    from gaitgym.envs.core.normative import normative_gait
 
     gait = normative_gait()
     names = ["pelvis_obliquity", "pelvis_rotation", "hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion"]
@@ -152,7 +152,7 @@ def test_start_and_target_follow_the_gait_model(env):
 
 
 def test_stance_hip_is_prescribed_and_its_force_reported(env):
-    from policies.pelvis import PelvisPD
+    from gaitgym.policies.pelvis import PelvisPD
 
     u = env.unwrapped
     policy = PelvisPD(env)
@@ -195,7 +195,7 @@ def run(env, policy):
 
 
 def test_pd_tracks_the_pelvis_references(env):
-    from policies.pelvis import PelvisPD
+    from gaitgym.policies.pelvis import PelvisPD
 
     info, peak = run(env, PelvisPD(env))
     assert peak < np.radians(2.0)
@@ -203,7 +203,7 @@ def test_pd_tracks_the_pelvis_references(env):
 
 
 def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
-    from policies.swing_optimization import optimize_swing
+    from gaitgym.policies.swing_optimization import optimize_swing
 
     plan = optimize_swing(env.unwrapped.config)
     assert plan.final_position_error < 0.02  # m
@@ -211,7 +211,7 @@ def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
     assert plan.peak_swivel <= np.radians(30.0) + 1e-3
     assert plan.min_clearance > 0.0  # no mid-swing collision with the ground constraint
     # replayed through the env with light feedback it does as well
-    from policies.pelvis import OptimalSwing
+    from gaitgym.policies.pelvis import OptimalSwing
 
     info, _ = run(env, OptimalSwing(env))
     assert info["position_error"] < 0.03
@@ -222,7 +222,7 @@ def test_optimal_swing_reproduces_the_source_findings():
     """At the source's 0.60 s swing: effort dominated by the stance-hip tilt (abduction against
     gravity), a mid-swing collision only when the ground is neglected; a binding swivel bound
     raises the final position error (ours binds at 10 deg: the unbounded optimum peaks near 23)."""
-    from policies.swing_optimization import optimize_swing
+    from gaitgym.policies.swing_optimization import optimize_swing
 
     slow = SwingConfig(swing_duration=0.6)
     plan = optimize_swing(slow)

@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from policies import PRETRAINED_DIR
-from training.evaluate import evaluate
+from gaitgym.policies import PRETRAINED_DIR
+from gaitgym.training.evaluate import evaluate
 
 CARDS = sorted(PRETRAINED_DIR.glob("*/card.yaml"))
 
@@ -49,8 +49,8 @@ def test_trained_policy_carries_its_action_mode(residual_run):
     """Only the interface arguments travel with a policy (the action mode, not training aids)."""
     import gymnasium as gym
 
-    from policies import interface_kwargs, make_policy
-    from training.evaluate import policy_env_kwargs
+    from gaitgym.policies import interface_kwargs, make_policy
+    from gaitgym.training.evaluate import policy_env_kwargs
 
     assert interface_kwargs(str(residual_run), "gaitgym/Biped-v0") == {"action_mode": "residual"}
     assert interface_kwargs("pd", "gaitgym/Biped-v0") == {}

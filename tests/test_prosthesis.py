@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from scipy.signal import find_peaks
 
-from assets import asset_path
-from envs.prosthesis.model import RigModel, RigParameters
-from policies import make_policy
-from training.evaluate import run_episode
+from gaitgym.assets import asset_path
+from gaitgym.envs.prosthesis.model import RigModel, RigParameters
+from gaitgym.policies import make_policy
+from gaitgym.training.evaluate import run_episode
 
 ID = "gaitgym/ProsthesisRig-v0"
 G = 9.81

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from envs.core.references import FourierReference, GaitReference
+from gaitgym.envs.core.references import FourierReference, GaitReference
 
 MEAN = np.array([0.3, -1.0])
 COS = np.array([[0.5, 0.1], [-0.2, 0.0], [0.05, 0.3]])

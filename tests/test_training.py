@@ -35,7 +35,7 @@ TINY = {
 
 
 def cli(*args, check=True, **kwargs):
-    return subprocess.run([sys.executable, "-m", "training.cli", *args], capture_output=True, text=True, check=check, **kwargs)
+    return subprocess.run([sys.executable, "-m", "gaitgym.training.cli", *args], capture_output=True, text=True, check=check, **kwargs)
 
 
 def tiny_yaml(tmp_path, algo) -> Path:
@@ -108,7 +108,7 @@ def test_interrupt_leaves_a_loadable_checkpoint(tmp_path):
     # the child's output goes to a file, not a pipe: a full pipe would block it
     log = tmp_path / "train.log"
     with log.open("w") as sink:
-        proc = subprocess.Popen([sys.executable, "-m", "training.cli", *train_args(tmp_path, "sac", 1_000_000)],
+        proc = subprocess.Popen([sys.executable, "-m", "gaitgym.training.cli", *train_args(tmp_path, "sac", 1_000_000)],
                                 stdout=sink, stderr=subprocess.STDOUT, text=True)  # fmt: skip
         deadline = time.time() + 180
         while time.time() < deadline and not list((tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip")):
@@ -128,7 +128,7 @@ def test_interrupt_leaves_a_loadable_checkpoint(tmp_path):
     assert status["status"] == "interrupted" and status["timesteps"] > 0
     from stable_baselines3 import SAC
 
-    from training.train import latest_checkpoint
+    from gaitgym.training.train import latest_checkpoint
 
     checkpoint, stats = latest_checkpoint(run)
     assert checkpoint.name == f"model_{status['timesteps']}_steps.zip" and stats is not None
@@ -225,3 +225,18 @@ def test_batched_training_reproduces_dummy_vec_env_training(tmp_path):
     assert weights[0].keys() == weights[1].keys()
     for name, value in weights[0].items():
         assert torch.equal(value, weights[1][name]), name
+
+
+def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
+    """The README's rl-baselines3-zoo recipe: ``--gym-packages gaitgym`` and the installed YAML."""
+    pytest.importorskip("rl_zoo3", reason="the [zoo] extra is not installed")
+    from gaitgym.training.run_config import hyperparams_path
+
+    args = ["--algo", "ppo", "--env", ID, "--gym-packages", "gaitgym", "--conf-file", str(hyperparams_path("ppo")), "-n", "256",
+            "--hyperparams", "n_envs:2", "n_steps:128", "batch_size:64", "n_epochs:1", "--env-kwargs", "n_cycles:1",
+            "--eval-freq", "-1", "-f", str(tmp_path / "logs"), "--seed", "0"]  # fmt: skip
+    out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", *args], cwd=tmp_path, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-3000:]
+    (run,) = (tmp_path / "logs" / "ppo").glob("gaitgym-BionicAnkle-v0_*")
+    assert (run / "gaitgym-BionicAnkle-v0.zip").is_file()
+    assert "gaitgym" in (run / "gaitgym-BionicAnkle-v0" / "args.yml").read_text()  # the package rl-zoo3 imported

@@ -3,8 +3,8 @@
 import imageio.v2 as imageio
 import pytest
 
-from training.cli import main
-from training.video import choose_gl_backend, record_video
+from gaitgym.training.cli import main
+from gaitgym.training.video import choose_gl_backend, record_video
 
 
 @pytest.mark.parametrize("suffix", [".gif", ".mp4"])

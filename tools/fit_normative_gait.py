@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from envs.core.references import FourierReference
+from gaitgym.envs.core.references import FourierReference
 
 STANCE_FRACTION = 0.62  # Fukuchi et al. 2018: swing from about 62 % of the cycle
 GRF_PEAKS = ((0.14, 1.03), (0.46, 1.03))  # (phase, BW): Fukuchi et al. 2018, 1.0-1.05 BW

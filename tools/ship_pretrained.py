@@ -22,9 +22,9 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from policies import PRETRAINED_DIR, baseline_names  # noqa: E402
-from training.evaluate import evaluate, markdown_table, metric_units, summarize  # noqa: E402
-from training.run_config import RunConfig  # noqa: E402
+from gaitgym.policies import PRETRAINED_DIR, baseline_names  # noqa: E402
+from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize  # noqa: E402
+from gaitgym.training.run_config import RunConfig  # noqa: E402
 
 
 def wall_clock(run: Path) -> float:

@@ -14,7 +14,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 
 def main() -> int:
     sys.path.insert(0, str(ROOT))
-    from envs import ALL_ENV_IDS
+    from gaitgym.envs import ALL_ENV_IDS
 
     parts = []
     for env_id in ALL_ENV_IDS:

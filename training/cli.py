@@ -8,6 +8,7 @@ Examples::
     gaitgym sweep --env gaitgym/BionicAnkle-v0 --algo sac --trials 20
     gaitgym eval --env gaitgym/BionicAnkle-v0 --policy smc --video results/smc.mp4
     gaitgym compare --env gaitgym/BionicAnkle-v0 --policies smc pd "runs/BionicAnkle-v0__sac__*"
+    gaitgym hyperparams ppo --path       # the installed YAML (e.g. for rl-zoo3's --conf-file)
     gaitgym demo
 """
 
@@ -19,7 +20,7 @@ from pathlib import Path
 
 import yaml
 
-from training.evaluate import policy_label
+from gaitgym.training.evaluate import policy_label
 
 __all__ = ["main", "parse_env_kwargs"]
 
@@ -46,17 +47,25 @@ def _env_name(env_id: str) -> str:
 
 def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str) -> str:
     import gymnasium as gym
+    from tqdm.auto import tqdm
 
-    from training.evaluate import evaluate, metric_units, summarize, write_csv, write_markdown
+    from gaitgym.training.evaluate import count_episodes, evaluate, metric_units, summarize, write_csv, write_markdown
 
-    results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots)
+    total = count_episodes(policies, seeds, episodes)
+    with tqdm(total=total, desc=_env_name(env_id), unit="episode", file=sys.stderr, leave=False) as bar:
+
+        def advance(policy, seed, episode):
+            bar.set_postfix_str(f"{policy} seed {seed}", refresh=False)
+            bar.update()
+
+        results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance)
     env = gym.make(env_id, **env_kwargs)
     rows = summarize(results, metric_units(env))
     folder = out / _env_name(env_id)
     text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, env_kwargs)
     write_csv(folder / f"{stem}.csv", rows)
     if plots:
-        from training.plots import plot_trace
+        from gaitgym.training.plots import plot_trace
 
         for r in results:
             if r.trace is not None:
@@ -66,8 +75,8 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
 
 
 def _cmd_list(args) -> int:
-    from envs import ALL_ENV_IDS
-    from policies import baseline_names, pretrained_path
+    from gaitgym.envs import ALL_ENV_IDS
+    from gaitgym.policies import baseline_names, pretrained_path
 
     for env_id in ALL_ENV_IDS:
         extra = " + pretrained" if pretrained_path(env_id) else ""
@@ -77,19 +86,23 @@ def _cmd_list(args) -> int:
 
 def _cmd_eval(args) -> int:
     kwargs = parse_env_kwargs(args.env_kwargs)
+    if args.video:
+        from gaitgym.training.video import check_video_support
+
+        check_video_support(args.video)  # before the evaluation, not after it
     text = _compare(
         args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, f"eval_{policy_label(args.policy)}"
     )
     print(text)
     if args.video:
-        from training.video import record_video
+        from gaitgym.training.video import record_video
 
         print(f"video: {record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=kwargs)}")
     return 0
 
 
 def _cmd_compare(args) -> int:
-    from policies import baseline_names, pretrained_path
+    from gaitgym.policies import baseline_names, pretrained_path
 
     policies = args.policies or baseline_names(args.env) + (["pretrained"] if pretrained_path(args.env) else [])
     if not policies:
@@ -104,18 +117,19 @@ def _cmd_compare(args) -> int:
 
 def _cmd_demo(args) -> int:
     """Compare every registered env's baselines (and shipped trained policies) on default settings."""
-    from envs import ALL_ENV_IDS
-    from policies import baseline_names, pretrained_path
+    from gaitgym.envs import ALL_ENV_IDS
+    from gaitgym.policies import baseline_names, pretrained_path
 
-    for env_id in ALL_ENV_IDS:
+    for n, env_id in enumerate(ALL_ENV_IDS, 1):
         policies = baseline_names(env_id) + (["pretrained"] if pretrained_path(env_id) else [])
+        print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies x {len(args.seeds)} seeds", file=sys.stderr, flush=True)
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
     print(f"tables and plots written under {args.out}/")
     return 0
 
 
 def _cmd_train(args) -> int:
-    from training.train import resume, train
+    from gaitgym.training.train import resume, train
 
     if args.resume:
         _torch_threads(args.torch_threads)
@@ -126,7 +140,7 @@ def _cmd_train(args) -> int:
     seeds = args.seeds or [args.seed]
     if len(seeds) > 1:
         return _train_seeds(args, seeds)
-    from training.run_config import resolve
+    from gaitgym.training.run_config import resolve
 
     _torch_threads(args.torch_threads)
     cfg = resolve(
@@ -173,7 +187,7 @@ def _train_seeds(args, seeds) -> int:
     while pending or running:
         while pending and len(running) < parallel:
             seed = pending.pop(0)
-            cmd = [sys.executable, "-m", "training.cli", *base, "--seed", str(seed), "--quiet", "--torch-threads", "1"]
+            cmd = [sys.executable, "-m", "gaitgym.training.cli", *base, "--seed", str(seed), "--quiet", "--torch-threads", "1"]
             running.append(subprocess.Popen(cmd))
         time.sleep(0.5)
         for proc in [p for p in running if p.poll() is not None]:
@@ -197,7 +211,7 @@ def _strip_option(argv, option):
 
 
 def _cmd_sweep(args) -> int:
-    from training.sweep import sweep
+    from gaitgym.training.sweep import sweep
 
     study = sweep(
         args.env,
@@ -220,6 +234,18 @@ def _cmd_sweep(args) -> int:
     return 0
 
 
+def _cmd_hyperparams(args) -> int:
+    """Where the installed hyperparameter YAMLs are (or one of them, printed)."""
+    from gaitgym.training.run_config import HYPERPARAMS_DIR, hyperparams_path
+
+    if args.algo is None:
+        print(HYPERPARAMS_DIR if args.path else "\n".join(str(p) for p in sorted(HYPERPARAMS_DIR.glob("*.yml"))))
+        return 0
+    path = hyperparams_path(args.algo)
+    print(path if args.path else path.read_text(), end="\n" if args.path else "")
+    return 0
+
+
 def _add_train_settings(p):
     p.add_argument("--timesteps", type=int, help="total environment steps (default: from the hyperparameter YAML)")
     p.add_argument("--eval-freq", type=int, help="environment steps between evaluations")
@@ -232,8 +258,8 @@ def _cmd_limit_cycle(args) -> int:
     """Period-1 limit cycles of the compass-gait presets: fixed point, eigenvalues, stability."""
     from dataclasses import replace
 
-    from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, HipSwing
-    from envs.biped.limit_cycle import FLAT_HIPSWING, find_limit_cycle
+    from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, HipSwing
+    from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING, find_limit_cycle
 
     rows = []
     if args.model in ("passive_slope", "both"):
@@ -311,6 +337,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--D", type=float, default=0.1, help="Hipswing damping")
     p.add_argument("--q3ref", type=float, default=0.4, help="Hipswing reference inter-leg angle (rad)")
     p.set_defaults(func=_cmd_limit_cycle)
+    p = sub.add_parser("hyperparams", help="the installed hyperparameter YAMLs (paths or contents)")
+    p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")
+    p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
+    p.set_defaults(func=_cmd_hyperparams)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env")
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     p.add_argument("--episodes", type=int, default=1)

@@ -17,10 +17,20 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
-import envs  # noqa: F401  (registers the ids)
-from policies import canonical_id, interface_kwargs, interface_mismatch, make_policy
+import gaitgym  # noqa: F401  (registers the ids)
+from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy
 
-__all__ = ["EpisodeResult", "Summary", "evaluate", "metric_units", "policy_label", "summarize", "write_csv", "write_markdown"]
+__all__ = [
+    "EpisodeResult",
+    "Summary",
+    "count_episodes",
+    "evaluate",
+    "metric_units",
+    "policy_label",
+    "summarize",
+    "write_csv",
+    "write_markdown",
+]
 
 
 @dataclass
@@ -123,6 +133,11 @@ def evaluate(
                         progress(name, seed, episode)
             env.close()
     return results
+
+
+def count_episodes(policies, seeds, episodes: int) -> int:
+    """How many episodes :func:`evaluate` runs (a glob counts its matches)."""
+    return sum(len(_expand(spec)) for spec in policies) * len(seeds) * episodes
 
 
 def _is_glob(spec) -> bool:

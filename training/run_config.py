@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-__all__ = ["ALGORITHMS", "RunConfig", "load_hyperparams", "resolve"]
+__all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "load_hyperparams", "resolve"]
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc")
@@ -67,11 +67,19 @@ class RunConfig:
         return cls(**data)
 
 
+def hyperparams_path(algo: str) -> Path:
+    """The installed ``<algo>.yml`` (``sweep`` for the search spaces); also what rl-zoo3's
+    ``--conf-file`` takes (``gaitgym hyperparams ppo --path``)."""
+    if algo not in (*ALGORITHMS, "sweep"):
+        raise ValueError(f"unknown algorithm {algo!r}; allowed: {[*ALGORITHMS, 'sweep']}")
+    return HYPERPARAMS_DIR / f"{algo}.yml"
+
+
 def load_hyperparams(algo: str, env_id: str, path: Path | None = None) -> dict:
     """The entry for ``env_id`` (or ``default``) in ``<algo>.yml``."""
     if algo not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algo!r}; allowed: {list(ALGORITHMS)}")
-    path = Path(path) if path else HYPERPARAMS_DIR / f"{algo}.yml"
+    path = Path(path) if path else hyperparams_path(algo)
     try:
         table = yaml.safe_load(path.read_text()) or {}
     except (OSError, yaml.YAMLError) as exc:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import yaml
 
-from training.run_config import HYPERPARAMS_DIR, RunConfig, resolve
+from gaitgym.training.run_config import HYPERPARAMS_DIR, RunConfig, resolve
 
 __all__ = ["sample", "sweep"]
 
@@ -60,8 +60,8 @@ def _objective(cfg_for, root: Path):
     def objective(trial):
         from stable_baselines3.common.vec_env import VecNormalize
 
-        from training.callbacks import EpisodeInfoCallback, TrialEvalCallback
-        from training.train import _algo_kwargs, _eval_env, _policy_kwargs, algorithm_class, make_venv
+        from gaitgym.training.callbacks import EpisodeInfoCallback, TrialEvalCallback
+        from gaitgym.training.train import _algo_kwargs, _eval_env, _policy_kwargs, algorithm_class, make_venv
 
         cfg: RunConfig = cfg_for(trial)
         run_dir = root / f"trial_{trial.number}"
@@ -109,6 +109,7 @@ def sweep(
     root: Path | str = "runs",
     seed: int = 0,
     space: Path | None = None,
+    progress: bool = True,
     **settings,
 ):
     """Run ``n_trials`` trials of a (possibly shared) study; returns the Optuna study."""
@@ -130,7 +131,7 @@ def sweep(
     def cfg_for(trial):
         return resolve(env_id, algo, seed=seed, timesteps=timesteps, overrides=sample(trial, space, net_arch), **settings)
 
-    study.optimize(_objective(cfg_for, folder / study_name), n_trials=n_trials, gc_after_trial=True)
+    study.optimize(_objective(cfg_for, folder / study_name), n_trials=n_trials, gc_after_trial=True, show_progress_bar=progress)
     completed = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     if completed:
         best = {"value": study.best_value, "params": study.best_params, "trial": study.best_trial.number}

@@ -2,8 +2,8 @@
 
 ``runs/<EnvName>__<algo>__<seed>__<UTC time>/`` holds:
 
-* ``config.yaml`` (resolved :class:`~training.run_config.RunConfig`), ``versions.yaml``
-  (python, library versions, git commit), ``status.yaml`` (completed / interrupted, steps);
+* ``config.yaml`` (resolved :class:`~gaitgym.training.run_config.RunConfig`), ``versions.yaml``
+  (python, library versions, gaitgym's own commit: :mod:`gaitgym.training.provenance`), ``status.yaml`` (completed / interrupted, steps);
 * ``logs/from_<step>/`` -- TensorBoard events and ``progress.csv`` (SB3 scalars plus the
   per-episode ``episode/reward/*`` terms and physical metrics), one folder per (re)start;
 * ``monitor/from_<step>/`` -- SB3 Monitor CSVs; ``eval/from_<step>/evaluations.npz``;
@@ -18,26 +18,21 @@ latest checkpoint with the same config and normalization statistics.
 
 from __future__ import annotations
 
-import os
-import platform
 import re
 import signal
-import subprocess
 import sys
 import threading
 from dataclasses import dataclass
 from datetime import datetime, timezone
-from importlib import metadata
 from pathlib import Path
 
 import yaml
 
-from training.callbacks import EpisodeInfoCallback, RollingCheckpointCallback, SaveVecNormalizeCallback, save_checkpoint
-from training.run_config import RunConfig
+from gaitgym.training.callbacks import EpisodeInfoCallback, RollingCheckpointCallback, SaveVecNormalizeCallback, save_checkpoint
+from gaitgym.training.provenance import versions
+from gaitgym.training.run_config import RunConfig
 
 __all__ = ["TrainResult", "algorithm_class", "latest_checkpoint", "make_venv", "new_run_dir", "resume", "train", "versions"]
-
-REPO_ROOT = Path(__file__).resolve().parents[1]
 
 
 @dataclass(frozen=True)
@@ -92,7 +87,7 @@ def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
     """SB3 VecEnv of ``cfg.env_id``: ``dummy``, ``subproc`` or ``batch`` (``mujoco.batch`` physics).
 
-    Subprocess workers get the ``envs:`` form of the id so that they register it themselves.  An
+    Subprocess workers get the ``gaitgym:`` form of the id so that they register it themselves.  An
     env without a batch-ready task (no ``task_class``) falls back to DummyVecEnv, saying so.
     """
     import gymnasium as gym
@@ -100,13 +95,13 @@ def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None =
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
 
-    import envs  # noqa: F401
+    import gaitgym  # noqa: F401
 
-    env_id = cfg.env_id if ":" in cfg.env_id else f"envs:{cfg.env_id}"
+    env_id = cfg.env_id if ":" in cfg.env_id else f"gaitgym:{cfg.env_id}"
     if cfg.vec_env == "batch":
         env_class = load_env_creator(gym.spec(env_id.split(":", 1)[1]).entry_point)
         if getattr(env_class, "task_class", None) is not None:
-            from envs.core.batch import BatchVecEnv
+            from gaitgym.training.vec_env import BatchVecEnv
 
             venv = BatchVecEnv(env_class, n_envs, cfg.env_kwargs, seed=seed)
             if monitor_dir is not None:
@@ -137,23 +132,6 @@ def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:
         except FileExistsError:
             continue
     raise RuntimeError(f"cannot create a new run directory next to {base}")
-
-
-def versions() -> dict:
-    out = {"python": sys.version.split()[0], "platform": platform.platform(), "machine": platform.machine(), "cpus": os.cpu_count()}
-    for dist in ("gaitgym", "numpy", "mujoco", "gymnasium", "stable-baselines3", "sb3-contrib", "torch"):
-        try:
-            out[dist] = metadata.version(dist)
-        except metadata.PackageNotFoundError:
-            out[dist] = None
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10)
-        out["git_commit"] = commit.stdout.strip() or None
-        out["git_dirty"] = bool(dirty.stdout.strip()) if commit.returncode == 0 else None
-    except (OSError, subprocess.SubprocessError):
-        out["git_commit"] = None
-    return out
 
 
 def _write_status(run_dir: Path, status: str, model, best: float) -> None:

@@ -6,7 +6,7 @@ import ctypes.util
 import os
 from pathlib import Path
 
-__all__ = ["choose_gl_backend", "record_video"]
+__all__ = ["check_video_support", "choose_gl_backend", "record_video"]
 
 
 def choose_gl_backend() -> str:
@@ -21,20 +21,32 @@ def choose_gl_backend() -> str:
     raise RuntimeError("no headless OpenGL library found: install libegl1 or libosmesa6 (the Makefile does this with apt-get)")
 
 
+def check_video_support(path: Path | str) -> None:
+    """Refuse, before any work, a video file type we cannot write or a missing ``[video]`` extra."""
+    import importlib.util
+
+    path = Path(path)
+    if path.suffix not in (".mp4", ".gif"):
+        raise ValueError(f"video file must end in .mp4 or .gif, got {path.name}")
+    needed = ["imageio"] + (["imageio_ffmpeg"] if path.suffix == ".mp4" else [])
+    missing = [name for name in needed if importlib.util.find_spec(name) is None]
+    if missing:
+        raise ValueError(f"--video needs {' and '.join(missing)}, which are not installed: pip install 'gaitgym[video]'")
+
+
 def record_video(
     env_id: str, policy_spec: str, path: Path | str, seed: int = 0, env_kwargs: dict | None = None, fps: int = 50, size: int = 480
 ) -> Path:
     """Render one deterministic episode of ``policy_spec`` to ``path`` (.mp4 or .gif)."""
     path = Path(path)
-    if path.suffix not in (".mp4", ".gif"):
-        raise ValueError(f"video file must end in .mp4 or .gif, got {path.name}")
+    check_video_support(path)
     os.environ["MUJOCO_GL"] = choose_gl_backend()
     import gymnasium as gym
     import imageio.v2 as imageio
 
-    import envs  # noqa: F401
-    from policies import make_policy
-    from training.evaluate import policy_env_kwargs
+    import gaitgym  # noqa: F401
+    from gaitgym.policies import make_policy
+    from gaitgym.training.evaluate import policy_env_kwargs
 
     env_kwargs = policy_env_kwargs(policy_spec, env_id, env_kwargs)
     env = gym.make(env_id, render_mode="rgb_array", width=size, height=size, **env_kwargs)

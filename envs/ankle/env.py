@@ -1,17 +1,9 @@
 """gaitgym/BionicAnkle-v0: the UP+R+S spherical parallel ankle tracking human ankle gait under load.
 
-The foot plate must follow the dissertation's ankle gait reference (:mod:`envs.ankle.reference`)
-while carrying the stance load of a humanoid robot: a vertical ground reaction force with the
-normative double hump (``robot_mass`` x g x GRF in body weights, :mod:`envs.core.normative`)
-applied at the centre of pressure, which moves along the sole from heel to toe during stance and
-vanishes in swing.  The load is evaluated at the control rate and held over each control period.
-
-Action (normalized to [-1, 1]): arc-motor torque (+-40 N m) and slider force (+-2500 N).
-Observation: see ``observation_structure`` (ankle angles and actuator coordinates with rates,
-phase sin/cos, reference now/rate/preview, measured foot load, previous action).
-Reward terms: ``tracking`` exp(-|theta - theta_ref|^2 / tracking_scale^2), ``effort`` (mean
-squared normalized actuator force), ``action_rate``.  Episode: ``n_cycles`` strides; no
-termination (joint limits hold the mechanism), truncation at the end.
+Source: the dissertation on a three-branch UP+R+S bionic ankle (kinematics, Lagrangian dynamics,
+sliding-mode control).  The env is documented in :class:`BionicAnkleEnv` (``help()`` shows it);
+the analytic models and their deviations from the source are in :mod:`gaitgym.envs.ankle.model`,
+the reference in :mod:`gaitgym.envs.ankle.reference`, the load in :mod:`gaitgym.envs.ankle.load`.
 """
 
 from __future__ import annotations
@@ -19,11 +11,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from envs.ankle.mjcf import ankle_spec
-from envs.ankle.task import AnkleTask
-from envs.core.base import GaitEnv
-from envs.core.config import Config, RewardWeights, param
-from envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.ankle.mjcf import ankle_spec
+from gaitgym.envs.ankle.task import AnkleTask
+from gaitgym.envs.core.base import GaitEnv
+from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
 
 __all__ = ["AnkleConfig", "AnkleRewardWeights", "BionicAnkleEnv"]
 
@@ -55,7 +48,78 @@ class AnkleConfig(Config):
     reward_weights: AnkleRewardWeights = param(AnkleRewardWeights(), doc="weights of the reward terms")
 
 
+@document_arguments
 class BionicAnkleEnv(GaitEnv):
+    """A humanoid's ankle as a 2-DOF spherical parallel mechanism tracks human ankle gait under load.
+
+    ## Description
+
+    Three branches carry the foot plate about the spherical centre O: a curved arc driven by a
+    gear motor about the arc axis X (the lateral muscle group), a sliding rod driven by a linear
+    actuator (the Achilles tendon group), and the central ball joint.  The plate must follow the
+    dissertation's ankle gait reference (Fourier series, :mod:`gaitgym.envs.ankle.reference`) while
+    carrying the stance load of a humanoid of ``robot_mass``: a vertical ground reaction force with
+    the normative double hump (peak 1.03 body weights) at a centre of pressure that moves from heel
+    to toe during stance and vanishes in swing, evaluated at the control rate.
+
+    Frame OXYZ at O, X backwards, Y right, Z up; foot orientation R = Rot(x, theta_x) Rot(y, theta_y),
+    theta_y > 0 is dorsiflexion.  Geometry r = r2 = 6 cm, L = 11 cm, steel parts; the drives'
+    reflected rotor inertias and friction are joint armature and damping.  0.5 ms timestep,
+    ``implicitfast``; the rod loop is closed by a weld (2 ms time constant), its residual is
+    reported (``info["loop_residual"]``, < 0.1 mm under the full stance load).
+
+    ## Action Space
+
+    ``Box(-1, 1, (2,), float32)``, mapped affinely to the actuators' ranges and held for one
+    control period (``env.unwrapped.action_scale``):
+
+    | index | actuator | unit | range |
+    |---|---|---|---|
+    | 0 | `arc_motor`: torque about X on the arc | N m | -40 ... 40 |
+    | 1 | `slider_motor`: force along Z on the slider | N | -2500 ... 2500 |
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (22,), float64)`` with the default two preview horizons; the named layout is
+    ``env.unwrapped.observation_structure``:
+
+    | name | size | unit | content |
+    |---|---|---|---|
+    | `theta` | 2 | rad | theta_x, theta_y |
+    | `theta_rate` | 2 | rad/s | their rates |
+    | `actuator_position` | 2 | rad, m | arc angle alpha, slider height l |
+    | `actuator_velocity` | 2 | rad/s, m/s | their rates |
+    | `phase` | 2 | – | sin, cos of the gait phase (0 = heel strike) |
+    | `reference` | 2 | rad | reference theta now |
+    | `reference_rate` | 2 | rad/s | reference rate now |
+    | `reference_preview` | 2 per horizon | rad | reference at each of `preview_times` |
+    | `foot_load` | 2 | N, m | measured vertical load and centre-of-pressure x on the plate |
+    | `previous_action` | 2 | – | last normalized action |
+
+    ## Rewards
+
+    ``tracking`` exp(-|theta - theta_ref|^2 / tracking_scale^2) (weight 1), ``effort`` mean squared
+    normalized actuator force (-0.1), ``action_rate`` mean squared action change (-0.05).  Each
+    weighted term is ``info["reward/<term>"]``; their sum is the reward.  Physical metrics in
+    ``info``: ``tracking_error_x``, ``tracking_error_y`` (rad), ``arc_torque`` (N m),
+    ``slider_force`` (N), ``loop_residual`` (m), ``foot_load`` (N).
+
+    ## Starting State
+
+    At heel strike (or a uniformly random phase with ``random_start_phase=True``) on the
+    reference, plus uniform noise of ``reset_noise_scale`` on the angles (rad) and rates (rad/s),
+    applied in the independent coordinates; the loop is closed by inverse kinematics.
+
+    ## Episode End
+
+    Truncation after ``n_cycles`` gait cycles (default 3 x 1.186 s).  No termination: the joint
+    limits hold the mechanism.  A diverging simulation truncates with ``info["sim_unstable"]``.
+
+    ## Version History
+
+    - v0: initial version (gaitgym 0.1).
+    """
+
     config_class = AnkleConfig
     task_class = AnkleTask
     model_asset = ("ankle", "ankle.xml")
@@ -103,6 +167,6 @@ class BionicAnkleEnv(GaitEnv):
 
 def vector_env(num_envs: int, **kwargs):
     """Gymnasium vector entry point: ``num_envs`` ankles on ``mujoco.batch`` (envs/core/batch.py)."""
-    from envs.core.batch import BatchVectorEnv
+    from gaitgym.envs.core.batch import BatchVectorEnv
 
     return BatchVectorEnv(BionicAnkleEnv, num_envs, **kwargs)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from envs.core.normative import NormativeGait, normative_gait
+from gaitgym.envs.core.normative import NormativeGait, normative_gait
 
 __all__ = ["FootLoad"]
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from assets import asset_path
+from gaitgym.assets import asset_path
 
 __all__ = ["ankle_spec"]
 

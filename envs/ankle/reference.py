@@ -7,7 +7,7 @@ Inertial motion capture of normal walking, fitted with two harmonics of w = 5.3 
 
 The source gives no time origin.  gaitgym indexes every reference by gait phase (0 = heel
 strike), so the series is shifted by ``PHASE_SHIFT`` strides: the shift that maximises the
-correlation of theta_y with the normative ankle dorsiflexion curve (``envs.core.normative``),
+correlation of theta_y with the normative ankle dorsiflexion curve (``gaitgym.envs.core.normative``),
 which also confirms the sign: theta_y > 0 is dorsiflexion, as in the MJCF.  Other cadences scale
 the fundamental frequency (the curve is indexed by phase; ``stride_frequency`` sets the speed).
 """
@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.core.references import FourierReference
+from gaitgym.envs.core.references import FourierReference
 
 __all__ = ["PHASE_SHIFT", "SOURCE_OMEGA", "SOURCE_STRIDE_FREQUENCY", "ankle_reference"]
 

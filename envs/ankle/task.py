@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.ankle.load import FootLoad
-from envs.ankle.model import JOINTS, AnkleDynamics
-from envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
-from envs.core.layout import Layout
-from envs.core.normative import normative_gait
-from envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from envs.core.task import Task
+from gaitgym.envs.ankle.load import FootLoad
+from gaitgym.envs.ankle.model import JOINTS, AnkleDynamics
+from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
+from gaitgym.envs.core.layout import Layout
+from gaitgym.envs.core.normative import normative_gait
+from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
+from gaitgym.envs.core.task import Task
 
 __all__ = ["AnkleTask"]
 

@@ -28,12 +28,13 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
-from envs.core.config import Config, RewardWeights, configure, param
-from envs.core.contract import RewardComposer, check_action
-from envs.core.layout import ActionScale, Layout
-from envs.core.metrics import EpisodeMetric
-from envs.core.rewards import exp_tracking, normalized_effort
+from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
+from gaitgym.envs.core.config import Config, RewardWeights, configure, param
+from gaitgym.envs.core.contract import RewardComposer, check_action
+from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.layout import ActionScale, Layout
+from gaitgym.envs.core.metrics import EpisodeMetric
+from gaitgym.envs.core.rewards import exp_tracking, normalized_effort
 
 __all__ = ["CompassConfig", "CompassGaitEnv", "CompassRewardWeights"]
 
@@ -65,7 +66,60 @@ class CompassConfig(Config):
     reward_weights: CompassRewardWeights = param(CompassRewardWeights(), doc="weights of the reward terms")
 
 
+@document_arguments
 class CompassGaitEnv(gym.Env):
+    """The compass-gait walker, hip-actuated on flat ground or passive on a slope (analytic model).
+
+    ## Description
+
+    Hip mass M, legs of mass m (centre of mass c from the hip, inertia I), leg length l, round
+    feet of radius r, slope gamma; nondimensional units g = l = 1.  Single-stance equations of
+    motion are integrated with heel-strike events and the inelastic heel-strike jump map
+    (:mod:`gaitgym.envs.biped.compass`).  Presets (``model``): ``flat_hip`` (M = 1, m = 0.5,
+    I = 0.02, c = 0.5, r = 0.2, flat ground, needs the hip motor) and ``passive_slope`` (the
+    simplest walking model, M = 1000, m = 1, point feet, a 0.009 rad slope, walks with zero torque).
+
+    ## Action Space
+
+    ``Box(-1, 1, (1,), float32)``: the hip torque between the legs, held over a control tick:
+
+    | index | actuator | unit | range |
+    |---|---|---|---|
+    | 0 | `hip_motor` | M g l | -max_torque ... max_torque (0.5) |
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (6,), float64)`` (``env.unwrapped.observation_structure``):
+
+    | name | size | unit | content |
+    |---|---|---|---|
+    | `theta` | 2 | rad | stance and swing leg angles from the slope normal |
+    | `theta_rate` | 2 | rad / sqrt(l/g) | their rates |
+    | `time_in_step` | 1 | sqrt(l/g) | time since the last heel strike |
+    | `hip_height` | 1 | l | hip height above the slope |
+
+    ## Rewards
+
+    ``speed`` (hip velocity along the slope, weight 1), ``periodicity`` (at each heel strike,
+    exp(-|z_k - z_{k-1}|^2 / 0.01^2) of successive post-impact states, 1), ``effort`` (squared
+    normalized torque, -0.1), ``alive`` (0.1).  Metrics in ``info``: ``speed``, ``step_length``,
+    ``step_period``, ``distance``, ``heel_strikes``, ``cost_of_transport``, ``hip_torque``.
+
+    ## Starting State
+
+    On the preset's period-1 limit cycle just after a heel strike, times (1 + uniform noise of
+    relative size ``reset_noise_scale``).
+
+    ## Episode End
+
+    Termination on a fall; truncation after ``n_steps`` heel strikes.  A failed integration
+    truncates with ``info["sim_unstable"]``.
+
+    ## Version History
+
+    - v0: initial version (gaitgym 0.1).
+    """
+
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
     config_class = CompassConfig
     reward_terms = ("speed", "periodicity", "effort", "alive")

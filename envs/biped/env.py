@@ -6,7 +6,7 @@ targets, normalized to the joint ranges (``action_mode="position"``), the servo 
 normalized to the 1.5 N m limit (``action_mode="torque"``), or position targets as offsets of
 up to ``residual_scale`` from the walking pattern (``action_mode="residual"``: zero action
 replays it).  The reference is the ZMP walking pattern for the configured walking parameters
-(:mod:`envs.biped.gait`).  Metrics: speed, distance, torso height,
+(:mod:`gaitgym.envs.biped.gait`).  Metrics: speed, distance, torso height,
 joint tracking error, servo power; per episode also step length and period from the foot
 touchdowns and the cost of transport.
 """
@@ -19,12 +19,13 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from assets import asset_path
-from envs.biped.task import BipedTask
-from envs.core.base import GaitEnv
-from envs.core.config import Config, RewardWeights, param
-from envs.core.layout import ActionScale
-from envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.assets import asset_path
+from gaitgym.envs.biped.task import BipedTask
+from gaitgym.envs.core.base import GaitEnv
+from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.layout import ActionScale
+from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
 
 __all__ = ["BipedConfig", "BipedEnv", "BipedRewardWeights", "vector_env"]
 
@@ -87,7 +88,70 @@ def _step_length(values):
     return float(np.mean(np.abs(np.diff(x)))) if len(x) > 2 else float("nan")
 
 
+@document_arguments
 class BipedEnv(GaitEnv):
+    """An 11-DOF hobby-servo biped walks on flat ground (floating base).
+
+    ## Description
+
+    Torso, pelvis on a waist joint, and per leg hip roll and pitch, knee, ankle pitch and roll,
+    driven by position servos (kp 20 N m/rad, 1.5 N m limit): a 1.3 kg robot of human proportions
+    with acrylic links.  The reference is the ZMP walking pattern of the configured walking
+    parameters (:mod:`gaitgym.envs.biped.gait`: preview control of the cart-table model, joint
+    angles from the analytic IK of the source's DH model, :mod:`gaitgym.envs.biped.kinematics`).
+
+    ## Action Space
+
+    ``Box(-1, 1, (11,), float32)`` in the order waist, left hip roll, hip pitch, knee, ankle pitch,
+    ankle roll, right leg likewise.  By ``action_mode``:
+
+    | mode | meaning of the normalized action | unit |
+    |---|---|---|
+    | `position` | servo position targets over the joint ranges | rad |
+    | `torque` | servo torques over the 1.5 N m limit | N m |
+    | `residual` | position targets as offsets of up to `residual_scale` from the pattern (0 replays it) | rad |
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (76,), float64)`` with the default two preview horizons
+    (``env.unwrapped.observation_structure``):
+
+    | name | size | unit | content |
+    |---|---|---|---|
+    | `joint_angles` | 11 | rad | joint angles |
+    | `joint_rates` | 11 | rad/s | joint rates |
+    | `gravity` | 3 | – | gravity direction in the torso frame (tilt) |
+    | `angular_velocity` | 3 | rad/s | torso gyro |
+    | `linear_velocity` | 3 | m/s | torso velocimeter |
+    | `foot_contact` | 2 | – | left, right sole in contact |
+    | `phase` | 2 | – | sin, cos of the gait cycle (two steps) |
+    | `reference` | 10 | rad | the pattern's leg joint angles now |
+    | `reference_preview` | 10 per horizon | rad | at the `preview_times` horizons |
+    | `previous_action` | 11 | – | last normalized action |
+
+    ## Rewards
+
+    ``velocity`` (exp kernel of the forward speed vs the pattern's COM speed, weight 1),
+    ``tracking`` (exp kernel of the joint errors, 0.5), ``effort`` (squared normalized servo
+    torque, -0.05), ``action_rate`` (-0.05), ``alive`` (0.5).  Metrics in ``info``: ``speed``
+    (m/s), ``torso_x``, ``torso_height`` (m), ``tracking_error`` (rad rms), ``power`` (W), foot
+    contacts and positions; per episode also distance, step length and period, cost of transport.
+
+    ## Starting State
+
+    Standing on the pattern's first posture, plus uniform noise of ``reset_noise_scale`` on the
+    joint angles.
+
+    ## Episode End
+
+    Termination when the torso falls below ``fall_height`` or tilts past 45 deg; truncation at the
+    end of the walking pattern (``n_steps`` steps of ``step_period``).
+
+    ## Version History
+
+    - v0: initial version (gaitgym 0.1).
+    """
+
     config_class = BipedConfig
     task_class = BipedTask
     model_asset = ("biped", "biped.xml")
@@ -149,6 +213,6 @@ class BipedEnv(GaitEnv):
 
 def vector_env(num_envs: int, **kwargs):
     """Gymnasium vector entry point: ``num_envs`` bipeds on ``mujoco.batch`` (envs/core/batch.py)."""
-    from envs.core.batch import BatchVectorEnv
+    from gaitgym.envs.core.batch import BatchVectorEnv
 
     return BatchVectorEnv(BipedEnv, num_envs, **kwargs)

@@ -8,7 +8,7 @@ jerk input and a preview of the future ZMP reference -- so that the planned ZMP
 ``p = c - (z_c / g) c''`` follows a reference that sits on the support foot in single support and
 moves between the feet in double support.  Swing feet follow a cycloid with the step height; the
 pelvis is kept upright at constant height and carries the COM offset of the nominal posture; the
-legs' joint angles come from the analytic IK of :mod:`envs.biped.kinematics`.
+legs' joint angles come from the analytic IK of :mod:`gaitgym.envs.biped.kinematics`.
 
 Walking parameters (SI): ``step_length`` (m), ``step_height`` (m), ``step_period`` (s per step),
 ``double_support`` (fraction of a step), ``hip_height`` (m), ``speed = step_length / step_period``.
@@ -142,7 +142,7 @@ class WalkingPattern:
         self.left_ankle = ankles["left"] + [0.0, 0.0, ankle_height]
         self.right_ankle = ankles["right"] + [0.0, 0.0, ankle_height]
         self.pelvis = np.column_stack([com[:, 0] - offset[0], com[:, 1] - offset[1], np.full(n, p.hip_height)])
-        self.joints = np.zeros((n, 11))  # envs.biped.kinematics.JOINTS order, waist at 0
+        self.joints = np.zeros((n, 11))  # gaitgym.envs.biped.kinematics.JOINTS order, waist at 0
         self.joints[:, 1:6] = kinematics.leg_ik("left", self.left_ankle - (self.pelvis + [0.0, hip, 0.0]))
         self.joints[:, 6:11] = kinematics.leg_ik("right", self.right_ankle - (self.pelvis + [0.0, -hip, 0.0]))
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import root
 
-from envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker, HipSwing
+from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker, HipSwing
 
 __all__ = [
     "FLAT_HIPSWING",

@@ -1,6 +1,6 @@
 """Task logic of gaitgym/Biped-v0 as batch-ready functions (see ``envs/core/task.py``).
 
-The reference is the ZMP walking pattern of :mod:`envs.biped.gait` (joint angles from IK),
+The reference is the ZMP walking pattern of :mod:`gaitgym.envs.biped.gait` (joint angles from IK),
 indexed by time since the episode start; the task's "phase" is that time in gait cycles (two
 steps per cycle), not wrapped, so the signals are a time table while the observation still gets
 sin/cos of the cycle.  Reward terms: forward-velocity tracking of the pattern's COM velocity,
@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.biped.gait import WalkingParameters, WalkingPattern
-from envs.biped.kinematics import JOINTS, BipedKinematics
-from envs.core.layout import Layout
-from envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from envs.core.task import Task
+from gaitgym.envs.biped.gait import WalkingParameters, WalkingPattern
+from gaitgym.envs.biped.kinematics import JOINTS, BipedKinematics
+from gaitgym.envs.core.layout import Layout
+from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
+from gaitgym.envs.core.task import Task
 
 __all__ = ["BipedTask"]
 

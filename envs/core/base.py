@@ -15,7 +15,7 @@ The base owns what all robots share (DESIGN.md, "The shared core"):
   ``truncated=True`` and ``info["sim_unstable"]=True`` and returns the last finite observation;
 * episode length (``episode_duration``) and pickling (rebuild from the config + physics state).
 
-The robot-specific logic is a :class:`~envs.core.task.Task` (batch-ready, shared with the batched
+The robot-specific logic is a :class:`~gaitgym.envs.core.task.Task` (batch-ready, shared with the batched
 vector env).  Subclasses set ``config_class``, ``task_class`` and ``model_asset``.
 """
 
@@ -29,12 +29,12 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
-from assets import asset_path
-from envs.core.config import configure
-from envs.core.contract import RewardComposer, check_action
-from envs.core.inertia import check_spec_inertias
-from envs.core.layout import ActionScale
-from envs.core.task import Task
+from gaitgym.assets import asset_path
+from gaitgym.envs.core.config import configure
+from gaitgym.envs.core.contract import RewardComposer, check_action
+from gaitgym.envs.core.inertia import check_spec_inertias
+from gaitgym.envs.core.layout import ActionScale
+from gaitgym.envs.core.task import Task
 
 __all__ = ["GaitEnv", "action_scale_of"]
 

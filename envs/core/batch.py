@@ -2,17 +2,21 @@
 
 :class:`BatchedSimulation` keeps the physics of N copies of one gaitgym env in a
 ``mujoco.batch.Batch`` (a thread pool, bit-identical to a loop over MjData) and runs the env's
-:class:`~envs.core.task.Task` -- the same signals, actuation, observation, reward and metric
+:class:`~gaitgym.envs.core.task.Task` -- the same signals, actuation, observation, reward and metric
 functions the single env uses -- over the batch axis: no second copy of the task logic.  Seeding
 (``seed + i`` per env, Gymnasium's generator), reset noise, truncation and divergence handling
 follow the single env exactly, so N batched envs reproduce N single envs step for step.
 
-Two interfaces on top:
+Two interfaces on top, each with its library's autoreset semantics:
 
-* :class:`BatchVecEnv` -- Stable-Baselines3 ``VecEnv`` (``gaitgym train --vec-env batch``;
-  VecNormalize/VecMonitor work), autoreset with ``infos[i]["terminal_observation"]``;
 * :class:`BatchVectorEnv` -- Gymnasium ``VectorEnv`` (``gymnasium.make_vec(id, num_envs=N)``),
-  same-step autoreset with ``infos["final_obs"]`` / ``infos["final_info"]``.
+  next-step autoreset as Gymnasium's own sync/async vector envs: the step that ends an episode
+  returns its last observation, the next step resets that env (its action is ignored, reward 0),
+  so Gymnasium's vector wrappers (``NormalizeObservation``, ...) accept it;
+* :class:`~gaitgym.training.vec_env.BatchVecEnv` -- the Stable-Baselines3 ``VecEnv`` twin
+  (``gaitgym train --vec-env batch``), same-step autoreset with
+  ``infos[i]["terminal_observation"]``; it lives in ``gaitgym.training`` so that importing the envs
+  never imports Stable-Baselines3 or torch.
 
 Per-simulation model parameters (domain randomization) go through the batch's own per-simulation
 fields, e.g. ``vec.batch.body("foot_plate").mass = masses`` or ``vec.batch.expand("dof_damping")``.
@@ -28,9 +32,8 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
-from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
-__all__ = ["BatchVecEnv", "BatchVectorEnv", "BatchedSimulation"]
+__all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
 # rows of MjData.warning that mean MuJoCo reset a diverged simulation; the batch stores (lastinfo, number)
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
@@ -149,67 +152,8 @@ class BatchedSimulation:
         return env.render()
 
 
-class BatchVecEnv(VecEnv):
-    """Stable-Baselines3 VecEnv over :class:`BatchedSimulation`."""
-
-    def __init__(self, env_class, num_envs: int, env_kwargs: dict | None = None, nthread: int = 0, seed: int | None = None):
-        self.sim = BatchedSimulation(env_class, num_envs, env_kwargs, nthread)
-        env = self.sim.env
-        super().__init__(num_envs, env.observation_space, env.action_space)
-        self.render_mode = env.render_mode
-        self._seeds: list[int | None] = [None] * num_envs if seed is None else [seed + i for i in range(num_envs)]
-        self._actions = None
-
-    @property
-    def batch(self) -> mujoco.batch.Batch:
-        return self.sim.batch
-
-    def reset(self):
-        obs = self.sim.reset(seeds=self._seeds)
-        self._seeds = [None] * self.num_envs
-        self.reset_infos = [{"sim_unstable": False} for _ in range(self.num_envs)]
-        return obs.copy()
-
-    def step_async(self, actions) -> None:
-        self._actions = actions
-
-    def step_wait(self):
-        obs, reward, terminated, truncated, weighted, _, unstable = self.sim.step(self._actions)
-        dones = terminated | truncated
-        infos = self.sim.infos(weighted, unstable)
-        done_ids = np.flatnonzero(dones)
-        for i in done_ids:
-            infos[i]["terminal_observation"] = obs[i].copy()
-            infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-        if len(done_ids):
-            obs[done_ids] = self.sim.reset(done_ids)
-        return obs, reward.astype(np.float32), dones, infos
-
-    def seed(self, seed: int | None = None):
-        self._seeds = [None if seed is None else seed + i for i in range(self.num_envs)]
-        return self._seeds
-
-    def close(self) -> None:
-        self.sim.env.close()
-
-    def get_attr(self, attr_name, indices=None):
-        return [getattr(self.sim.env, attr_name)] * len(self._get_indices(indices))
-
-    def set_attr(self, attr_name, value, indices=None) -> None:
-        raise AttributeError(f"BatchVecEnv shares one config for all simulations; cannot set {attr_name!r} per env")
-
-    def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
-        raise AttributeError(f"BatchVecEnv has no per-env python objects to call {method_name!r} on")
-
-    def env_is_wrapped(self, wrapper_class, indices=None):
-        return [False] * len(self._get_indices(indices))
-
-    def get_images(self):
-        return [self.sim.render(i) for i in range(self.num_envs)]
-
-
 class BatchVectorEnv(VectorEnv):
-    """Gymnasium VectorEnv over :class:`BatchedSimulation` (same-step autoreset)."""
+    """Gymnasium VectorEnv over :class:`BatchedSimulation` (next-step autoreset)."""
 
     def __init__(self, env_class, num_envs: int, nthread: int = 0, **env_kwargs):
         self.sim = BatchedSimulation(env_class, num_envs, env_kwargs, nthread)
@@ -219,8 +163,9 @@ class BatchVectorEnv(VectorEnv):
         self.single_action_space = env.action_space
         self.observation_space = spaces.Box(-np.inf, np.inf, (num_envs,) + env.observation_space.shape, dtype=np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, (num_envs,) + env.action_space.shape, dtype=np.float32)
-        self.metadata = {**env.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
+        self.metadata = {**env.metadata, "autoreset_mode": AutoresetMode.NEXT_STEP}
         self.render_mode = env.render_mode
+        self._autoreset = np.zeros(num_envs, dtype=bool)
 
     @property
     def batch(self) -> mujoco.batch.Batch:
@@ -229,30 +174,30 @@ class BatchVectorEnv(VectorEnv):
     def reset(self, *, seed=None, options=None):
         if seed is None:
             seeds = None
-        elif isinstance(seed, int):
-            seeds = [seed + i for i in range(self.num_envs)]
+        elif isinstance(seed, (int, np.integer)):
+            seeds = [int(seed) + i for i in range(self.num_envs)]
         else:
             seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed must be an int or one seed per env ({self.num_envs}), got {len(seeds)} seeds")
         obs = self.sim.reset(seeds=seeds)
-        return obs.copy(), {"sim_unstable": np.zeros(self.num_envs, dtype=bool)}
-
-    def _infos(self, weighted, metrics, unstable) -> dict:
-        info = {key: weighted[:, j].copy() for j, key in enumerate(self.sim.reward_keys)}
-        info.update({k: v.copy() for k, v in metrics.items()})
-        info["sim_unstable"] = unstable.copy()
-        return info
+        self._autoreset[:] = False
+        info = {k: v.copy() for k, v in self.sim.metrics.items()}
+        info["sim_unstable"] = np.zeros(self.num_envs, dtype=bool)
+        return obs.copy(), info
 
     def step(self, actions):
         obs, reward, terminated, truncated, weighted, metrics, unstable = self.sim.step(actions)
-        info = self._infos(weighted, metrics, unstable)
-        dones = terminated | truncated
-        if dones.any():
-            ids = np.flatnonzero(dones)
-            info["final_obs"] = np.array([obs[i].copy() if dones[i] else None for i in range(self.num_envs)], dtype=object)
-            info["_final_obs"] = dones.copy()
-            info["final_info"] = {k: np.where(dones, v, 0) for k, v in info.items() if not k.startswith(("final", "_"))}
-            info["_final_info"] = dones.copy()
+        ids = np.flatnonzero(self._autoreset)
+        if len(ids):  # envs whose episode ended on the previous step start a new one (action ignored)
             obs[ids] = self.sim.reset(ids)
+            reward[ids], weighted[ids], unstable[ids] = 0.0, 0.0, False
+            terminated[ids], truncated[ids] = False, False
+            metrics = self.sim.metrics
+        info = {key: weighted[:, j].copy() for j, key in enumerate(self.sim.reward_keys)}
+        info.update({k: v.copy() for k, v in metrics.items()})
+        info["sim_unstable"] = unstable.copy()
+        self._autoreset = terminated | truncated
         return obs, reward, terminated, truncated, info
 
     def render(self):

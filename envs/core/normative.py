@@ -43,7 +43,7 @@ from functools import cache
 
 import numpy as np
 
-from assets import asset_path
+from gaitgym.assets import asset_path
 
 from .references import FourierReference
 

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.core.layout import ActionScale, Layout
+from gaitgym.envs.core.layout import ActionScale, Layout
 
 __all__ = ["Task"]
 

@@ -34,11 +34,12 @@ from dataclasses import dataclass
 
 import mujoco
 
-from assets import asset_path
-from envs.core.base import GaitEnv
-from envs.core.config import Config, RewardWeights, param
-from envs.core.metrics import EpisodeMetric, TrackedSignal
-from envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
+from gaitgym.assets import asset_path
+from gaitgym.envs.core.base import GaitEnv
+from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
 
 __all__ = ["PelvisSwingAssistEnv", "SwingConfig", "SwingRewardWeights", "vector_env"]
 
@@ -92,7 +93,71 @@ def _window_min(values):
     return values["foot_clearance"][inside].min() if inside.any() else float("nan")
 
 
+@document_arguments
 class PelvisSwingAssistEnv(GaitEnv):
+    """A robot at the pelvis swings a paralyzed leg from toe-off to heel strike over a treadmill.
+
+    ## Description
+
+    Body-weight-supported treadmill training: the robot holds the upper trunk at the stance hip,
+    prescribes the stance hip's three translations (stiff servos following the gait model's
+    pelvis displacement) and applies the two stance-hip moments tau_4 (tilt, about the forward
+    axis: abducting the stance hip) and tau_5 (swivel, about the vertical).  The paralyzed swing
+    leg (3-hinge hip, knee, ankle; tau_6 ... tau_10 = 0) moves only through the pelvis motion,
+    gravity and its passive joint moments (:mod:`gaitgym.envs.pelvis.passive`).  The robot should
+    bring the leg to the heel-strike state with little effort and a bounded pelvis orientation.
+
+    ## Action Space
+
+    ``Box(-1, 1, (2,), float32)``, mapped affinely to the stance-hip moments:
+
+    | index | actuator | unit | range |
+    |---|---|---|---|
+    | 0 | `tilt_motor`: tau_4 | N m | -moment_limit ... moment_limit (300) |
+    | 1 | `swivel_motor`: tau_5 | N m | -moment_limit ... moment_limit (300) |
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (46,), float64)`` (``env.unwrapped.observation_structure``):
+
+    | name | size | unit | content |
+    |---|---|---|---|
+    | `q` | 7 | rad | tilt, swivel, hip flexion, adduction, internal rotation, knee flexion, ankle dorsiflexion |
+    | `q_rate` | 7 | rad/s | their rates |
+    | `stance_hip` | 3 | m | stance hip translation (prescribed) |
+    | `progress` | 1 | – | swing progress t / `swing_duration` (1 = heel strike) |
+    | `time_remaining` | 1 | s | time to heel strike |
+    | `reference` | 7 | rad | gait-model angles now |
+    | `reference_rate` | 7 | rad/s | their rates |
+    | `target` | 7 | rad | heel-strike angles |
+    | `heel_error` | 3 | m | heel position minus its heel-strike target |
+    | `foot_clearance` | 1 | m | lower of heel and toe above the belt |
+    | `previous_action` | 2 | – | last normalized action |
+
+    ## Rewards
+
+    ``leg_tracking`` (exp kernel of width ``tracking_scale``, weight 0.1), ``terminal_error``
+    (last step only: angle errors over ``terminal_angle_scale`` and heel error over
+    ``terminal_position_scale``, squared; -1), ``effort`` (sum w tau^2 normalized by the limit,
+    ``effort_weights``; -0.5), ``pelvis_bound`` (squared excursion past +-``tilt_bound``,
+    +-``swivel_bound``; -10), ``ground_contact`` (foot below the belt before heel strike, cm;
+    -0.1), ``action_rate`` (-0.05).  Metrics in ``info``: heel position and joint errors, the
+    moments, pelvis tilt and swivel, foot clearance, stance-hip servo force, heel slip.
+
+    ## Starting State
+
+    The gait model's toe-off pose and rates, plus uniform noise of ``reset_noise_scale`` on the 7
+    angles (rad) and rates (rad/s).
+
+    ## Episode End
+
+    Truncation at heel strike, after ``swing_duration``; no termination.
+
+    ## Version History
+
+    - v0: initial version (gaitgym 0.1).
+    """
+
     config_class = SwingConfig
     task_class = SwingTask
     model_asset = ("pelvis", "pelvis_swing.xml")
@@ -142,6 +207,6 @@ class PelvisSwingAssistEnv(GaitEnv):
 
 def vector_env(num_envs: int, **kwargs):
     """Gymnasium vector entry point: ``num_envs`` swing simulations on ``mujoco.batch``."""
-    from envs.core.batch import BatchVectorEnv
+    from gaitgym.envs.core.batch import BatchVectorEnv
 
     return BatchVectorEnv(PelvisSwingAssistEnv, num_envs, **kwargs)

@@ -32,12 +32,12 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from envs.core.layout import Layout
-from envs.core.normative import normative_gait
-from envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
-from envs.core.task import Task
-from envs.pelvis.passive import JOINTS as LEG_JOINTS
-from envs.pelvis.passive import elastic_moment, limit_moment
+from gaitgym.envs.core.layout import Layout
+from gaitgym.envs.core.normative import normative_gait
+from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
+from gaitgym.envs.core.task import Task
+from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
+from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment
 
 __all__ = ["ANGLES", "SwingTask"]
 

@@ -1,18 +1,10 @@
 """gaitgym/ProsthesisRig-v0: the leg-prosthesis test robot on a treadmill (Richter et al. 2015).
 
-A PRR robot emulates the hip of a walking person: a ballscrew slide sets the hip height (q1), a
-worm-driven rotary stage on it the thigh angle (q2); a passive transfemoral prosthesis hangs from
-the stage -- knee hinge with a direction-dependent hydraulic damper (q3), blade foot -- and walks
-on a treadmill belt.  The robot must track able-bodied hip-height and thigh-angle profiles with
-its two amplifier voltages, in the air (``contact=False``) or landed on the belt
-(``contact=True``, stage biased so that the peak belt force reaches ``target_peak_force``).
-
-Action (normalized to [-1, 1]): hip-slide and rotary-stage amplifier voltages (+-8 V, +-10 V).
-Observation: q, q', load-cell force (axial, shear), phase sin/cos, reference now, its rate and a
-preview, previous action.  Reward terms: hip and thigh tracking (exp kernels), effort (mean
-squared normalized voltage), action rate, foot slip (squared foot-belt speed while touching),
-and -- weight 0 by default -- knee fidelity to the able-bodied knee angle and belt-force
-fidelity to the normative GRF profile.
+Richter, Simon, Smith, Samorezov, "Dynamic modeling, parameter estimation and control of a leg
+prosthesis test robot", Applied Mathematical Modelling 39 (2015) 559-573.  The env is documented
+in :class:`ProsthesisRigEnv` (``help()`` shows it); the paper's Lagrangian model and the parameter
+choices are in :mod:`gaitgym.envs.prosthesis.model`, the stance geometry and landing in
+:mod:`gaitgym.envs.prosthesis.task`.
 """
 
 from __future__ import annotations
@@ -22,11 +14,12 @@ from dataclasses import dataclass
 
 import mujoco
 
-from assets import asset_path
-from envs.core.base import GaitEnv
-from envs.core.config import Config, RewardWeights, param
-from envs.core.metrics import EpisodeMetric, TrackedSignal
-from envs.prosthesis.task import ProsthesisTask
+from gaitgym.assets import asset_path
+from gaitgym.envs.core.base import GaitEnv
+from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.prosthesis.task import ProsthesisTask
 
 __all__ = ["ProsthesisConfig", "ProsthesisRewardWeights", "ProsthesisRigEnv", "vector_env"]
 
@@ -73,7 +66,77 @@ class ProsthesisConfig(Config):
     reward_weights: ProsthesisRewardWeights = param(ProsthesisRewardWeights(), doc="weights of the reward terms")
 
 
+@document_arguments
 class ProsthesisRigEnv(GaitEnv):
+    """A PRR robot emulates a walker's hip over a passive prosthetic knee on a treadmill belt.
+
+    ## Description
+
+    A ballscrew slide sets the hip height q1, a worm-driven rotary stage on it the thigh angle q2
+    (from the horizontal; -90 deg is a vertical thigh), and a passive transfemoral prosthesis
+    hangs from the stage: a knee hinge q3 (flexion negative, stop at 0) with a direction-dependent
+    hydraulic damper and a small extension-assist spring, and a blade foot on a treadmill belt.
+    The robot tracks the normative hip height and thigh angle at ``walking_speed`` with its two
+    amplifier voltages, landed on the belt (``contact=True``: the stage is biased so that the
+    peak belt force reaches ``target_peak_force``) or swinging in the air.  The treadmill is
+    MuJoCo-native: a belt body driven at ``belt_speed`` by a velocity servo on a deck sprung by
+    ``belt_stiffness``; the foot-belt friction contact holds the foot in stance (no slip).
+
+    ## Action Space
+
+    ``Box(-1, 1, (2,), float32)``, mapped affinely to the amplifier voltages:
+
+    | index | actuator | unit | range |
+    |---|---|---|---|
+    | 0 | `hip_motor`: hip-slide amplifier (thrust 482 N/V) | V | -8 ... 8 |
+    | 1 | `thigh_motor`: rotary-stage amplifier (15 N m/V) | V | -10 ... 10 |
+
+    The knee damper's check valve and the belt drive are set by the env.
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (20,), float64)`` with the default two preview horizons
+    (``env.unwrapped.observation_structure``):
+
+    | name | size | unit | content |
+    |---|---|---|---|
+    | `q` | 3 | m, rad, rad | hip height, thigh angle, knee angle |
+    | `q_rate` | 3 | m/s, rad/s, rad/s | their rates |
+    | `load_cell` | 2 | N | axial and shear force between shank and foot |
+    | `phase` | 2 | – | sin, cos of the gait phase |
+    | `reference` | 2 | m, rad | hip height and thigh angle references now |
+    | `reference_rate` | 2 | m/s, rad/s | their rates |
+    | `reference_preview` | 2 per horizon | m, rad | references at the `preview_times` horizons |
+    | `previous_action` | 2 | – | last normalized action |
+
+    ## Rewards
+
+    ``hip_tracking`` and ``thigh_tracking`` (exp kernels of width ``hip_tracking_scale``,
+    ``thigh_tracking_scale``; weights 0.5, 0.5), ``effort`` (mean squared normalized voltage,
+    -0.05), ``action_rate`` (-0.05), ``foot_slip`` (squared foot-belt speed while touching, m^2/s^2,
+    -0.3), and with weight 0 by default ``knee_fidelity`` (knee vs the able-bodied knee) and
+    ``grf_profile`` (belt force vs the normative GRF profile scaled to the target).  Metrics in
+    ``info``: ``hip_error`` (m), ``thigh_error`` (rad), ``knee_flexion`` (rad), ``vertical_grf``
+    (N, on the deck's support), ``hip_voltage``, ``thigh_voltage`` (V), ``foot_slip`` (m/s),
+    ``saturated`` (1 while an amplifier is at its limit).
+
+    ## Starting State
+
+    Landed: at the no-slip stance's first belt contact (``landing_phase``, about 2 % of the cycle
+    after heel strike) with the knee on that stance and the deck under the foot; in the air: at
+    heel strike with the knee straight.  Uniform noise of ``reset_noise_scale`` on q1, q2 and
+    their rates; ``random_start_phase=True`` starts at a random phase.
+
+    ## Episode End
+
+    Truncation after ``n_cycles`` gait cycles; no termination.  A diverging simulation truncates
+    with ``info["sim_unstable"]``.
+
+    ## Version History
+
+    - v0: initial version (gaitgym 0.1).
+    """
+
     config_class = ProsthesisConfig
     task_class = ProsthesisTask
     model_asset = ("prosthesis", "prosthesis_rig.xml")
@@ -121,6 +184,6 @@ class ProsthesisRigEnv(GaitEnv):
 
 def vector_env(num_envs: int, **kwargs):
     """Gymnasium vector entry point: ``num_envs`` rigs on ``mujoco.batch`` (envs/core/batch.py)."""
-    from envs.core.batch import BatchVectorEnv
+    from gaitgym.envs.core.batch import BatchVectorEnv
 
     return BatchVectorEnv(ProsthesisRigEnv, num_envs, **kwargs)

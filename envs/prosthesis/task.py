@@ -38,11 +38,11 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from envs.core.layout import Layout
-from envs.core.normative import normative_gait
-from envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from envs.core.task import Task
-from envs.prosthesis.model import JOINTS, RigModel
+from gaitgym.envs.core.layout import Layout
+from gaitgym.envs.core.normative import normative_gait
+from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
+from gaitgym.envs.core.task import Task
+from gaitgym.envs.prosthesis.model import JOINTS, RigModel
 
 __all__ = ["ProsthesisTask"]
 
