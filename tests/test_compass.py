@@ -137,12 +137,17 @@ def test_env_walks_on_its_limit_cycle(model, policy):
     assert metrics["distance"] > 1.5
 
 
-def test_env_flags_a_diverged_state():
+def test_env_flags_a_diverged_state_and_returns_the_last_finite_observation():
+    """As the MuJoCo envs do (not zeros from nan_to_num)."""
     env = gym.make("gaitgym/CompassGait-v0")
     env.reset(seed=0)
+    for _ in range(3):
+        last, *_ = env.step(np.zeros(1))
     env.unwrapped.state[2] = np.nan
     obs, reward, terminated, truncated, info = env.step(np.zeros(1))
-    assert info["sim_unstable"] and truncated and not terminated and np.isfinite(obs).all() and reward == 0
+    assert info["sim_unstable"] and truncated and not terminated and reward == 0
+    np.testing.assert_array_equal(obs, last)
+    assert np.isfinite(info["distance"])
 
 
 def test_hipswing_segments_switch_at_the_reference():

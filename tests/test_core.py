@@ -105,3 +105,34 @@ def test_every_env_refuses_impossible_inertias_before_compiling():
     body.add_joint(name="hinge")
     with pytest.raises(ValueError, match="'slab'"):
         check_spec_inertias(spec)
+
+
+def test_numpy_scalars_are_config_values_and_booleans_are_not_numbers():
+    import gymnasium as gym
+
+    env = gym.make("gaitgym/BionicAnkle-v0", robot_mass=np.float32(70.0), n_cycles=np.int64(2),
+                   preview_times=np.array([0.1, 0.2]), random_start_phase=np.bool_(True))  # fmt: skip
+    cfg = env.unwrapped.config
+    assert (cfg.robot_mass, cfg.n_cycles, cfg.preview_times, cfg.random_start_phase) == (70.0, 2, (0.1, 0.2), True)
+    assert type(cfg.robot_mass) is float and type(cfg.n_cycles) is int and type(cfg.random_start_phase) is bool
+    with pytest.raises(ValueError, match="AnkleConfig.n_cycles must be an integer"):
+        gym.make("gaitgym/BionicAnkle-v0", n_cycles=np.float64(2.5))
+    with pytest.raises(ValueError, match="AnkleConfig.robot_mass must be"):
+        gym.make("gaitgym/BionicAnkle-v0", robot_mass=np.bool_(True))
+
+
+@pytest.mark.parametrize(
+    "env_id, kwargs, message",
+    [
+        ("gaitgym/BionicAnkle-v0", {"width": 0}, "width must be an integer number of pixels"),
+        ("gaitgym/BionicAnkle-v0", {"height": 2.5}, "height must be an integer number of pixels"),
+        ("gaitgym/BionicAnkle-v0", {"camera_name": "top"}, "camera_name 'top' is not a camera of BionicAnkleEnv; allowed: \\['side'\\]"),
+        ("gaitgym/ProsthesisRig-v0", {"standoff": 0.75}, "ProsthesisConfig.standoff = 0.75 m .* must be in \\[0.89\\d, 1.10\\d\\] m"),
+        ("gaitgym/Biped-v0", {"step_length": 0.1}, "BipedConfig: the walking pattern for step_length = 0.1"),
+    ],
+)
+def test_bad_render_and_geometry_arguments_name_the_field(env_id, kwargs, message):
+    import gymnasium as gym
+
+    with pytest.raises(ValueError, match=message):
+        gym.make(env_id, **kwargs)

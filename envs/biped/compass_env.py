@@ -172,10 +172,14 @@ class CompassGaitEnv(gym.Env):
         self.x_offset = -float(self.walker.hip(self.state)[0])  # hip position along the slope = 0 at reset
         self.strikes, self.step_length, self.step_period = 0, 0.0, 0.0
         self.previous_impact = np.asarray(z, float)
+        self._obs()  # the first finite observation
 
     def _obs(self):
         hip = self.walker.hip(self.state)
-        return np.concatenate([self.state, [self.time_in_step, hip[1]]])
+        obs = np.concatenate([self.state, [self.time_in_step, hip[1]]])
+        if np.isfinite(obs).all():  # the last finite state and observation, for a diverging step
+            self._last_state, self._last_obs = self.state.copy(), obs
+        return obs
 
     def _distance(self):
         return float(self.walker.hip(self.state)[0] + self.x_offset)
@@ -241,11 +245,13 @@ class CompassGaitEnv(gym.Env):
         return self._obs(), reward, bool(terminated), bool(truncated), info
 
     def _unstable(self, action):
+        """As the MuJoCo envs: truncate, flag, and return the last finite observation (the state
+        goes back to it, so a further step starts from where the walker last was)."""
         info = self._rewards.zeros()
+        self.state = self._last_state.copy()
         info.update(self._metrics(0.0, 0.0))
         info["sim_unstable"] = True
-        self.state = np.nan_to_num(self.state, nan=0.0, posinf=0.0, neginf=0.0)
-        return np.nan_to_num(self._obs()), 0.0, False, True, info
+        return self._last_obs.copy(), 0.0, False, True, info
 
     # -- rendering ----------------------------------------------------------------------------------------
     def render(self):

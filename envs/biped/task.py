@@ -31,7 +31,14 @@ class BipedTask(Task):
         self.params = WalkingParameters(
             config.step_length, config.step_height, config.step_period, config.double_support, config.hip_height
         )
-        self.pattern = WalkingPattern(self.kinematics, self.params, steps=config.n_steps)
+        try:
+            self.pattern = WalkingPattern(self.kinematics, self.params, steps=config.n_steps)
+        except ValueError as exc:  # the pattern's geometry does not fit the legs: name the config fields
+            fields = ", ".join(f"{k} = {getattr(config, k)}" for k in ("step_length", "step_height", "hip_height", "double_support"))
+            raise ValueError(
+                f"BipedConfig: the walking pattern for {fields} does not fit the robot ({exc}); "
+                "shorten step_length or lower hip_height (the defaults 0.04 m and 0.26 m walk)"
+            ) from None
         self.stride_frequency = 1.0 / (2.0 * self.params.step_period)  # gait cycles (two steps) per second
         self.episode_duration = self.pattern.duration
         self.qpos_index = np.array([model.joint(j).qposadr[0] for j in JOINTS])

@@ -68,6 +68,9 @@ class GaitEnv(MujocoEnv):
     def __init__(self, render_mode: str | None = None, width: int = 480, height: int = 480,
                  camera_name: str | None = None, config=None, **overrides):  # fmt: skip
         self._init_args = dict(render_mode=render_mode, width=width, height=height, camera_name=camera_name)
+        for name, value in (("width", width), ("height", height)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 8192:
+                raise ValueError(f"{name} must be an integer number of pixels in [1, 8192], got {value!r}")
         self.config = configure(self.config_class, config, overrides)
         self._init_args["config"] = self.config
         self._spec = self.build_spec(self.config)
@@ -85,6 +88,9 @@ class GaitEnv(MujocoEnv):
             str(asset_path(*self.model_asset)), int(round(ratio)), None, render_mode=render_mode, width=width,
             height=height, camera_name=camera_name or self.default_camera,
         )  # fmt: skip
+        cameras = [self.model.camera(i).name for i in range(self.model.ncam)]
+        if camera_name is not None and camera_name not in cameras:
+            raise ValueError(f"camera_name {camera_name!r} is not a camera of {type(self).__name__}; allowed: {cameras} or None")
         self.action_scale = self.make_action_scale()
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.action_scale.names),), dtype=np.float32)
         self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}

@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import types
 import typing
 from collections.abc import Mapping
 from typing import Any
+
+import numpy as np
 
 __all__ = ["Config", "RewardWeights", "as_dict", "configure", "describe", "interface_fields", "param"]
 
@@ -46,8 +49,10 @@ def _allowed(meta) -> str:
 
 def _check_number(owner: str, f: dataclasses.Field, value, want_int: bool):
     meta = f.metadata
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
+    # Python and numpy numbers alike (np.float32(0.5), np.int64(3)); never booleans
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ValueError(f"{owner}.{f.name} must be {_allowed(meta)}, got {value!r}")
+    value = float(value) if not isinstance(value, numbers.Integral) else int(value)
     if want_int and not float(value).is_integer():
         raise ValueError(f"{owner}.{f.name} must be an integer, got {value!r}")
     if not math.isfinite(value):
@@ -88,11 +93,14 @@ class Config:
                     raise ValueError(f"{owner}.{f.name} = {value!r} is not allowed: expected {_allowed(meta)}")
                 continue
             if base is bool:
-                if not isinstance(value, bool):
+                if not isinstance(value, (bool, np.bool_)):
                     raise ValueError(f"{owner}.{f.name} must be True or False, got {value!r}")
+                object.__setattr__(self, f.name, bool(value))
             elif base in (int, float):
                 object.__setattr__(self, f.name, _check_number(owner, f, value, base is int))
             elif base is tuple:
+                if isinstance(value, np.ndarray) and value.ndim == 1:
+                    value = value.tolist()
                 if not isinstance(value, (tuple, list)):
                     raise ValueError(f"{owner}.{f.name} must be a sequence of numbers, got {value!r}")
                 checked = tuple(_check_number(owner, f, v, False) for v in value)

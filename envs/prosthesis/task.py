@@ -135,7 +135,17 @@ class ProsthesisTask(Task):
             straight = np.stack([np.zeros_like(q2), q2, np.zeros_like(q2)], -1)
             self.hip_bias = -self.hip_height - np.min(q1 + self.sole_height(straight)) + CLEARANCE
         if abs(self.hip_bias) + np.ptp(q1) > TRAVEL:
-            raise ValueError(f"the hip bias {self.hip_bias:.3f} m puts the reference outside the 12 in stage travel")
+            room = TRAVEL - np.ptp(q1)  # how far the reference's centre may sit from mid travel
+            if config.standoff is not None:
+                raise ValueError(
+                    f"ProsthesisConfig.standoff = {config.standoff} m puts the hip reference outside the 12 in stage travel: "
+                    f"with these references it must be in [{self.hip_height - room:.3f}, {self.hip_height + room:.3f}] m, or None"
+                )
+            raise ValueError(
+                f"the hip bias {self.hip_bias:.3f} m solved from contact={config.contact}, target_peak_force = "
+                f"{config.target_peak_force} N and belt_stiffness = {config.belt_stiffness} N/m puts the hip reference "
+                f"outside the 12 in stage travel (at most {room:.3f} m either way)"
+            )
         # where the no-slip stance has the foot on the belt: the landing and the starting knee
         penetration = self.deck_rest - (self.hip_height + self.hip_bias + q1[stance] + foot_z)
         on_belt = np.flatnonzero(penetration >= 0.0) if config.contact else np.array([], int)
