@@ -97,7 +97,9 @@ def model_path(spec: str, env_id: str) -> Path | None:
         return path
     path = Path(spec)
     if path.is_dir():
-        for candidate in ("best_model.zip", "final_model.zip", "model.zip"):
+        # a gaitgym run, a shipped folder, or an rl-zoo log folder (<env>.zip beside <env>/args.yml)
+        zoo = [f"{d.name}.zip" for d in sorted(path.iterdir()) if (d / "args.yml").is_file()]
+        for candidate in ("best_model.zip", "final_model.zip", "model.zip", *zoo):
             if (path / candidate).is_file():
                 return path / candidate
         raise FileNotFoundError(f"run directory {path} holds no best_model.zip, final_model.zip or model.zip")
@@ -118,24 +120,31 @@ def _config_class(env_id: str):
 
 def interface_kwargs(spec: str, env_id: str) -> dict:
     """The env arguments a trained policy depends on (config fields declared ``interface=True``,
-    such as an action mode), as it was trained; ``{}`` for baselines.  Evaluate it in an env made
-    with these."""
-    from gaitgym.envs.core.config import interface_fields
-    from gaitgym.policies.sb3 import trained_env_kwargs
+    such as an action mode), as it was trained -- every one of them, defaults included; ``{}`` for
+    baselines and for models without a training record.  Evaluate it in an env made with these.
+
+    New runs record the env's whole resolved config (``env_config``); for older records the
+    fields not in their ``env_kwargs`` had the config's defaults."""
+    from gaitgym.envs.core.config import as_dict, interface_fields
+    from gaitgym.policies.sb3 import training_record
 
     path = model_path(spec, env_id)
     cls = _config_class(canonical_id(env_id))
     if path is None or cls is None:
         return {}
-    fields = interface_fields(cls)
-    return {k: v for k, v in trained_env_kwargs(path).items() if k in fields}
+    record = training_record(path)
+    if record is None:
+        return {}
+    trained = record.env_config or {**as_dict(cls()), **record.env_kwargs}
+    return {k: trained[k] for k in interface_fields(cls) if k in trained}
 
 
-def make_policy(spec: str, env, env_id: str | None = None):
+def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):
     """A policy for ``env`` from a baseline name, ``pretrained``, a run directory or a ``.zip``.
 
     A trained policy must run in an env configured as in training where that changes what actions
-    or observations mean (:func:`interface_kwargs`); otherwise this raises ``ValueError``."""
+    or observations mean (:func:`interface_kwargs`); otherwise this raises ``ValueError``.  Files
+    that can only be loaded by unpickling need ``trust=True`` (:mod:`gaitgym.policies.sb3`)."""
     env_id = canonical_id(env_id or env.spec.id)
     baselines = BASELINES.get(env_id, {})
     if spec in baselines:
@@ -150,7 +159,7 @@ def make_policy(spec: str, env, env_id: str | None = None):
         detail = ", ".join(f"{k}={have!r} (trained with {want!r})" for k, (have, want) in wrong.items())
         needed = {k: want for k, (_, want) in wrong.items()}
         raise ValueError(f"policy {spec} cannot run in an env with {detail}: make the env with {needed}")
-    return SB3Policy.load(path, name="pretrained" if spec == "pretrained" else None)
+    return SB3Policy.load(path, env, env_id, name="pretrained" if spec == "pretrained" else None, trust=trust)
 
 
 def interface_mismatch(needed: dict, have: dict) -> dict:

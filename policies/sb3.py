@@ -1,15 +1,73 @@
-"""Stable-Baselines3 models behind the policy interface, with frozen VecNormalize statistics."""
+"""Stable-Baselines3 models behind the policy interface, loaded without running code from their files.
+
+An SB3 ``.zip`` holds the network weights (``policy.pth``, tensors) and a JSON ``data`` entry
+whose non-JSON values -- policy class, spaces, schedules -- are cloudpickles: ``PPO.load`` runs
+whatever code they name.  gaitgym never decodes them for a model it can describe itself.  The
+training record beside the model says what it is:
+
+* a gaitgym run's ``config.yaml`` (beside the model, or one folder up for a checkpoint), or a
+  shipped model's ``card.yaml``: algorithm, policy and its keyword arguments, normalization, the
+  env arguments (and, for new runs, the env's whole resolved config);
+* an rl-baselines3-zoo log folder (``<env>/config.yml`` and ``args.yml`` beside the model), read
+  with a YAML loader that builds only plain data (its ``OrderedDict`` tag included).
+
+From that the policy network is rebuilt for the env's observation and action spaces and only the
+weights are read (``torch.load(weights_only=True)``).  The normalization statistics are JSON
+(:mod:`gaitgym.policies.normalization`).  What can only be restored by unpickling -- a zip
+without a record, a policy class outside SB3's aliases, ``vecnormalize.pkl`` statistics -- is
+refused with :class:`TrustRequired` unless the caller passes ``trust=True`` (``--trust``).
+
+A model is also refused, naming both values, when it cannot be scored faithfully: trained for
+another env id, for other observation or action sizes, or trained with normalization whose
+statistics are missing or of another size.
+"""
 
 from __future__ import annotations
 
+import io
 import json
-import pickle
+import sys
 import zipfile
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["ALGORITHMS", "SB3Policy", "algorithm_of", "run_config", "trained_env_kwargs"]
+from gaitgym.policies.normalization import Statistics, load_pickled_statistics, load_statistics, zip_statistics
+
+__all__ = [
+    "ALGORITHMS",
+    "SB3Policy",
+    "TrainingRecord",
+    "TrustRequired",
+    "algorithm_of",
+    "model_data",
+    "policy_kwargs_for_sb3",
+    "run_config",
+    "statistics_candidates",
+    "trained_env_kwargs",
+    "training_record",
+]
+
+ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg")
+
+_SIGNATURES = (  # parameters stored in the zip's "data" that only one algorithm has
+    ("tqc", "top_quantiles_to_drop_per_net"),
+    ("td3", "policy_delay"),
+    ("sac", "target_entropy"),
+    ("ppo", "clip_range"),
+    ("a2c", "normalize_advantage"),
+)
+
+
+class TrustRequired(ValueError):
+    """A file can only be loaded by unpickling it (which runs any code it holds)."""
+
+    def __init__(self, what: str):
+        super().__init__(
+            f"{what}; loading it means unpickling, which runs any code the file holds. "
+            "Pass --trust (trust=True in Python) only if you trust where the file came from."
+        )
 
 
 def _algorithms():
@@ -25,95 +83,272 @@ def _algorithms():
     return algos
 
 
-ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg")
+def policy_kwargs_for_sb3(kwargs: dict) -> dict:
+    """Policy keyword arguments from YAML: ``activation_fn: tanh`` becomes ``torch.nn.Tanh``."""
+    import torch.nn as nn
+
+    out = dict(kwargs or {})
+    if isinstance(out.get("activation_fn"), str):
+        name = out["activation_fn"].lower()
+        table = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU}
+        if name not in table:
+            raise ValueError(f"unknown activation_fn {name!r}; allowed: {sorted(table)}")
+        out["activation_fn"] = table[name]
+    return out
 
 
-_SIGNATURES = (  # parameters stored in the zip's "data" that only one algorithm has
-    ("tqc", "top_quantiles_to_drop_per_net"),
-    ("td3", "policy_delay"),
-    ("sac", "target_entropy"),
-    ("ppo", "clip_range"),
-    ("a2c", "normalize_advantage"),
-)
+# -- what a model is: its training record ------------------------------------------------------
+@dataclass(frozen=True)
+class TrainingRecord:
+    """How a saved model was trained, from a file that holds plain data only."""
+
+    source: str  # "run" (config.yaml), "card" (card.yaml) or "rl-zoo"
+    path: Path
+    algo: str | None
+    env_id: str | None
+    policy: str | None = None
+    policy_kwargs: dict | None = None  # None: not plain data (an rl-zoo string to evaluate)
+    use_sde: bool = False
+    env_kwargs: dict = field(default_factory=dict)
+    env_config: dict | None = None  # the whole resolved env config (runs since gaitgym 0.1)
+    normalize: bool = False  # trained with VecNormalize
+    zoo_folder: Path | None = None
 
 
-def run_config(path: Path) -> dict:
-    """The training configuration saved with a model ``.zip``: the run's ``config.yaml`` (beside
-    the model or one folder up, for checkpoints) or a shipped model's ``card.yaml``; ``{}`` if none."""
+class _PlainLoader:
+    """YAML loader for rl-zoo's files: plain data plus its ``OrderedDict`` tag, nothing else."""
+
+    @staticmethod
+    def load(text: str):
+        import yaml
+
+        class Loader(yaml.SafeLoader):
+            pass
+
+        def ordered_dict(loader, node):
+            (pairs,) = loader.construct_sequence(node, deep=True)
+            return {k: v for k, v in pairs}
+
+        Loader.add_constructor("tag:yaml.org,2002:python/object/apply:collections.OrderedDict", ordered_dict)
+        return yaml.load(text, Loader=Loader)  # noqa: S506  (a SafeLoader subclass)
+
+
+def _zoo_folder(path: Path) -> Path | None:
+    """rl-zoo saves ``<log>/<env>.zip`` (and ``best_model.zip``) beside ``<log>/<env>/args.yml``."""
+    found = [d for d in path.parent.iterdir() if d.is_dir() and (d / "args.yml").is_file() and (d / "config.yml").is_file()]
+    return found[0] if len(found) == 1 else None
+
+
+def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
+    import yaml
+
+    try:
+        args = _PlainLoader.load((folder / "args.yml").read_text()) or {}
+        config = _PlainLoader.load((folder / "config.yml").read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ValueError(f"cannot read the rl-baselines3-zoo run files in {folder} as plain data: {exc}") from None
+    kwargs = config.get("policy_kwargs")
+    env_kwargs = {**(args.get("env_kwargs") or {}), **(config.get("env_kwargs") or {})}  # rl-zoo's precedence
+    return TrainingRecord(
+        "rl-zoo", folder, args.get("algo"), args.get("env"), config.get("policy", "MlpPolicy"),
+        kwargs if isinstance(kwargs, dict) or kwargs is None else None, bool(config.get("use_sde", False)),
+        env_kwargs, None, bool(config.get("normalize", False)), folder,
+    )  # fmt: skip
+
+
+def training_record(path: Path | str) -> TrainingRecord | None:
+    """The record of a model ``.zip``: its run's ``config.yaml`` (beside it or one folder up), a
+    shipped model's ``card.yaml``, or an rl-zoo log folder; ``None`` if there is none."""
     import yaml
 
     path = Path(path)
+    data, source, where = None, None, None
     for folder in (path.parent, path.parent.parent):
         if (folder / "config.yaml").is_file():
-            return yaml.safe_load((folder / "config.yaml").read_text()) or {}
-    card = path.parent / "card.yaml"
-    if card.is_file():
-        return (yaml.safe_load(card.read_text()) or {}).get("hyperparameters") or {}
-    return {}
+            data, source, where = yaml.safe_load((folder / "config.yaml").read_text()) or {}, "run", folder / "config.yaml"
+            break
+    else:
+        if (path.parent / "card.yaml").is_file():
+            card = yaml.safe_load((path.parent / "card.yaml").read_text()) or {}
+            data, source, where = card.get("hyperparameters") or {}, "card", path.parent / "card.yaml"
+        elif (zoo := _zoo_folder(path)) is not None:
+            return _zoo_record(path, zoo)
+    if data is None:
+        return None
+    if not isinstance(data, dict):
+        raise ValueError(f"{where} is not a training record (expected a mapping)")
+    return TrainingRecord(
+        source, where, data.get("algo"), data.get("env_id"), data.get("policy", "MlpPolicy"), dict(data.get("policy_kwargs") or {}),
+        bool((data.get("algo_kwargs") or {}).get("use_sde", False)), dict(data.get("env_kwargs") or {}), data.get("env_config"),
+        data.get("normalize") is not None,
+    )  # fmt: skip
+
+
+def run_config(path: Path) -> dict:
+    """The raw gaitgym training configuration of a model (run ``config.yaml`` or card's
+    hyperparameters); ``{}`` if none."""
+    record = training_record(path)
+    if record is None or record.source == "rl-zoo":
+        return {}
+    import yaml
+
+    data = yaml.safe_load(record.path.read_text()) or {}
+    return (data.get("hyperparameters") or {}) if record.source == "card" else data
 
 
 def trained_env_kwargs(path: Path) -> dict:
-    """The env arguments a saved model was trained with (from :func:`run_config`)."""
-    return dict(run_config(path).get("env_kwargs") or {})
+    """The env arguments a saved model was trained with."""
+    record = training_record(path)
+    return dict(record.env_kwargs) if record else {}
+
+
+# -- the zip itself ------------------------------------------------------------------------------
+def model_data(path: Path) -> dict:
+    """The zip's ``data`` entry as JSON, with its cloudpickled values left encoded (never decoded)."""
+    try:
+        with zipfile.ZipFile(path) as z:
+            return json.loads(z.read("data"))
+    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ValueError(f"{path} is not a Stable-Baselines3 model zip: {exc}") from None
+
+
+def _space_shape(data: dict, key: str) -> tuple[int, ...] | None:
+    entry = data.get(key)
+    shape = entry.get("_shape") if isinstance(entry, dict) else None
+    return tuple(int(n) for n in shape) if isinstance(shape, list) else None
 
 
 def algorithm_of(path: Path) -> str:
-    """The algorithm that saved an SB3 ``.zip``: from its run configuration or its stored parameters."""
-    path = Path(path)
-    algo = run_config(path).get("algo")
-    if algo in ALGORITHMS:
-        return algo
-    try:
-        with zipfile.ZipFile(path) as z:
-            data = json.loads(z.read("data"))
-    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
-        raise ValueError(f"{path} is not a Stable-Baselines3 model zip: {exc}") from None
+    """The algorithm that saved an SB3 ``.zip``: from its training record or its stored parameters."""
+    record = training_record(path)
+    if record is not None and record.algo in ALGORITHMS:
+        return record.algo
+    data = model_data(path)
     for name, key in _SIGNATURES:
         if key in data:
             return name
     raise ValueError(f"cannot tell which algorithm saved {path}; known: {list(ALGORITHMS)}")
 
 
-def _statistics_for(path: Path) -> Path | None:
-    """VecNormalize statistics saved with a model: ``<stem>_vecnormalize.pkl``, the checkpoint
-    naming ``model_vecnormalize_<n>_steps.pkl``, or ``vecnormalize.pkl`` in the same folder."""
-    candidates = [
-        path.with_name(f"{path.stem}_vecnormalize.pkl"),
-        path.with_name(path.name.replace("model_", "model_vecnormalize_", 1)).with_suffix(".pkl"),
-        path.with_name("vecnormalize.pkl"),
+def statistics_candidates(path: Path, suffix: str) -> list[Path]:
+    """Where the statistics of a model are: ``<stem>_vecnormalize``, a checkpoint's
+    ``model_vecnormalize_<n>_steps``, or ``vecnormalize`` beside it (``suffix`` .json or .pkl)."""
+    return [
+        path.with_name(f"{path.stem}_vecnormalize{suffix}"),
+        path.with_name(path.stem.replace("model_", "model_vecnormalize_", 1) + suffix),
+        path.with_name(f"vecnormalize{suffix}"),
     ]
-    return next((c for c in candidates if c.is_file()), None)
+
+
+def _load_weights(path: Path, policy) -> None:
+    import torch
+
+    try:
+        with zipfile.ZipFile(path) as z:
+            raw = z.read("policy.pth")
+        state = torch.load(io.BytesIO(raw), map_location="cpu", weights_only=True)
+    except KeyError:
+        raise ValueError(f"{path} holds no policy.pth (the network weights)") from None
+    except Exception as exc:  # noqa: BLE001  (torch's restricted unpickler raises several kinds)
+        raise ValueError(f"{path}: policy.pth is not plain tensors ({type(exc).__name__}: {exc}); refusing to load it") from None
+    try:
+        policy.load_state_dict(state)
+    except (RuntimeError, TypeError, AttributeError) as exc:
+        raise ValueError(f"{path}: the weights do not fit the policy its training record describes: {exc}") from None
 
 
 class SB3Policy:
-    """An SB3 model; observations are normalized with saved VecNormalize statistics (not updated)."""
+    """A trained policy: its SB3 network and frozen normalization statistics (never updated)."""
 
-    def __init__(self, model, normalizer=None, name: str = "sb3"):
-        self.model = model
-        self.normalizer = normalizer
+    def __init__(self, policy, statistics: Statistics | None = None, name: str = "sb3"):
+        self.policy = policy
+        self.statistics = statistics
         self.name = name
 
     @classmethod
-    def load(cls, path, name: str | None = None, device: str = "cpu") -> SB3Policy:
-        """Load ``model.zip``; ``vecnormalize.pkl`` beside it (if present) supplies the statistics."""
+    def load(cls, path, env, env_id: str | None = None, name: str | None = None, trust: bool = False) -> SB3Policy:
+        """Load ``path`` (an SB3 ``.zip``) for ``env``; see the module docstring for what is refused."""
         path = Path(path)
         if not path.is_file():
             raise FileNotFoundError(f"no model file {path}")
-        algo = algorithm_of(path)
-        model = _algorithms()[algo].load(path, device=device)
-        normalizer = None
-        stats = _statistics_for(path)
-        if stats is not None:
-            with stats.open("rb") as f:
-                normalizer = pickle.load(f)
-            normalizer.training = False
-        return cls(model, normalizer, name or path.parent.name)
+        env_id = env_id or getattr(getattr(env, "spec", None), "id", None)
+        obs_space, act_space = env.observation_space, env.action_space
+        data = model_data(path)
+        record = training_record(path)
+        _check_fits(path, data, record, env_id, obs_space.shape, act_space.shape)
+        policy_class = _alias(record) if record is not None and record.policy_kwargs is not None else None
+        if policy_class is not None:  # rebuilt from the record: only the weights are read
+            kwargs = policy_kwargs_for_sb3(record.policy_kwargs)
+            if record.use_sde:  # (the algorithms pass it to the policies that have it; False is their default)
+                kwargs.setdefault("use_sde", True)
+            policy = policy_class(obs_space, act_space, lambda _: 0.0, **kwargs)
+            _load_weights(path, policy)
+        elif trust:
+            policy = _algorithms()[algorithm_of(path)].load(path, device="cpu").policy
+        else:
+            why = "it has no gaitgym or rl-zoo training record beside it" if record is None else (
+                f"its training record {record.path} does not describe the policy as plain data")  # fmt: skip
+            raise TrustRequired(f"{path}: {why}, so its policy class and spaces are known only from the zip's pickled entries")
+        policy.set_training_mode(False)
+        statistics = _statistics(path, record, obs_space.shape, trust)
+        return cls(policy, statistics, name or path.parent.name)
 
     def reset(self, seed: int | None = None) -> None:
         pass
 
     def predict(self, obs, state=None, episode_start=None, deterministic: bool = True):
         obs = np.asarray(obs, dtype=np.float32)
-        if self.normalizer is not None and self.normalizer.norm_obs:
-            obs = self.normalizer.normalize_obs(obs).astype(np.float32)
-        return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        if self.statistics is not None and self.statistics.norm_obs:
+            obs = self.statistics.normalize(obs).astype(np.float32)
+        return self.policy.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+
+
+def _alias(record: TrainingRecord):
+    """The SB3 policy class a record names (``MlpPolicy`` of its algorithm), or None."""
+    algo = _algorithms().get(record.algo) if record.algo in ALGORITHMS else None
+    return None if algo is None else algo.policy_aliases.get(record.policy)
+
+
+def _check_fits(path, data, record, env_id, obs_shape, act_shape) -> None:
+    from gaitgym.policies import canonical_id
+
+    trained_id = record.env_id if record is not None else None
+    if trained_id and env_id and canonical_id(trained_id) != canonical_id(env_id):
+        raise ValueError(f"{path} was trained on {canonical_id(trained_id)}, not {canonical_id(env_id)}: evaluate it there")
+    for what, key, have in (("observations", "observation_space", obs_shape), ("actions", "action_space", act_shape)):
+        want = _space_shape(data, key)
+        if want is not None and want != tuple(have):
+            raise ValueError(
+                f"{path} was trained with {what} of shape {want}, but this {env_id or 'env'} has {tuple(have)}: "
+                "make the env with the arguments it was trained with (its config.yaml / card.yaml env_kwargs)"
+            )
+
+
+def _statistics(path: Path, record: TrainingRecord | None, obs_shape, trust: bool) -> Statistics | None:
+    stats = zip_statistics(path)  # a gaitgym-written zip carries its own
+    found = next((c for c in statistics_candidates(path, ".json") if c.is_file()), None)
+    pickles = [c for c in statistics_candidates(path, ".pkl") if c.is_file()]
+    if record is not None and record.zoo_folder is not None and (record.zoo_folder / "vecnormalize.pkl").is_file():
+        pickles.append(record.zoo_folder / "vecnormalize.pkl")
+    if stats is not None:
+        pass
+    elif found is not None:
+        stats = load_statistics(found)
+    elif pickles:
+        if not trust:
+            raise TrustRequired(f"the normalization statistics of {path} are a pickle ({pickles[0]})")
+        stats = load_pickled_statistics(pickles[0])
+    elif record is not None and record.normalize:
+        looked = ", ".join(c.name for c in statistics_candidates(path, ".json"))
+        raise ValueError(
+            f"{path} was trained with observation normalization ({record.path.name}) but its statistics are missing "
+            f"(neither in the zip nor as {looked} beside it): scored on raw observations it would be mis-scored"
+        )
+    elif record is None:
+        print(f"warning: {path} has no training record and no normalization statistics; scoring it on raw observations",
+              file=sys.stderr)  # fmt: skip
+    if stats is not None and stats.obs_mean.shape != tuple(obs_shape):
+        raise ValueError(
+            f"the normalization statistics of {path} are for observations of shape {stats.obs_mean.shape}, the env gives {tuple(obs_shape)}"
+        )
+    return stats

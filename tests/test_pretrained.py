@@ -46,18 +46,17 @@ def residual_run(tmp_path_factory):
 
 
 def test_trained_policy_carries_its_action_mode(residual_run):
-    """Only the interface arguments travel with a policy (the action mode, not training aids)."""
+    """Only the interface arguments travel with a policy (the action mode and preview horizons,
+    defaults included; not training aids such as random starts)."""
     import gymnasium as gym
 
     from gaitgym.policies import interface_kwargs, make_policy
     from gaitgym.training.evaluate import policy_env_kwargs
 
-    assert interface_kwargs(str(residual_run), "gaitgym/Biped-v0") == {"action_mode": "residual"}
+    interface = {"action_mode": "residual", "residual_scale": 0.3, "preview_times": [0.1, 0.2]}
+    assert interface_kwargs(str(residual_run), "gaitgym/Biped-v0") == interface
     assert interface_kwargs("pd", "gaitgym/Biped-v0") == {}
-    assert policy_env_kwargs(residual_run, "gaitgym/Biped-v0", {"step_length": 0.03}) == {
-        "step_length": 0.03,
-        "action_mode": "residual",
-    }
+    assert policy_env_kwargs(residual_run, "gaitgym/Biped-v0", {"step_length": 0.03}) == {"step_length": 0.03, **interface}
     with pytest.raises(ValueError, match="action_mode='torque' \\(trained with 'residual'\\)"):
         policy_env_kwargs(residual_run, "gaitgym/Biped-v0", {"action_mode": "torque"})
     with pytest.raises(ValueError, match="make the env with \\{'action_mode': 'residual'\\}"):
@@ -66,3 +65,25 @@ def test_trained_policy_carries_its_action_mode(residual_run):
     # pattern, which walks the whole episode (>1 m, as ik_playback); as servo targets it would fall.
     (result,) = evaluate("gaitgym/Biped-v0", [str(residual_run)], seeds=[0], record=False)
     assert result.metrics["distance"] > 1.0
+
+
+def test_a_policy_trained_with_a_default_interface_refuses_another(tmp_path):
+    """A run trained in the default ``action_mode=position`` records it (defaults included), so
+    asking for ``residual`` at evaluation is refused with both values named."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    from gaitgym.training.evaluate import policy_env_kwargs
+    from gaitgym.training.run_config import resolve
+
+    (tmp_path / "ppo.yml").write_text(yaml.safe_dump({"default": {"policy": "MlpPolicy"}}))
+    cfg = resolve("gaitgym/Biped-v0", "ppo", hyperparams=tmp_path / "ppo.yml")  # no env kwargs: every field at its default
+    assert cfg.env_config["action_mode"] == "position" and cfg.env_config["preview_times"] == [0.1, 0.2]
+    PPO("MlpPolicy", gym.make("gaitgym/Biped-v0"), n_steps=64, device="cpu").save(tmp_path / "best_model.zip")
+    cfg.save(tmp_path / "config.yaml")
+    with pytest.raises(ValueError, match="action_mode='residual' \\(trained with 'position'\\)"):
+        policy_env_kwargs(tmp_path, "gaitgym/Biped-v0", {"action_mode": "residual"})
+    # a record from before env_config (only the overridden env_kwargs) means the defaults for the rest
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump({"env_id": "gaitgym/Biped-v0", "algo": "ppo", "env_kwargs": {}}))
+    with pytest.raises(ValueError, match="action_mode='residual' \\(trained with 'position'\\)"):
+        evaluate("gaitgym/Biped-v0", [str(tmp_path)], env_kwargs={"action_mode": "residual"}, record=False)

@@ -115,15 +115,30 @@ def policy_env_kwargs(spec, env_id: str, env_kwargs: dict | None = None) -> dict
 
 
 def evaluate(
-    env_id: str, policies, seeds=(0,), episodes: int = 1, env_kwargs: dict | None = None, record: bool = True, progress=None
+    env_id: str,
+    policies,
+    seeds=(0,),
+    episodes: int = 1,
+    env_kwargs: dict | None = None,
+    record: bool = True,
+    progress=None,
+    trust: bool = False,
 ) -> list[EpisodeResult]:
-    """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds."""
+    """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds.
+
+    ``trust=True`` allows loading models or statistics that can only be unpickled (which runs
+    their code): only for files from a trusted source (:mod:`gaitgym.policies.sb3`)."""
+    seeds = list(seeds)
+    if not seeds or any(isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0 for s in seeds):
+        raise ValueError(f"seeds must be one or more non-negative integers, got {seeds!r}")
+    if isinstance(episodes, bool) or not isinstance(episodes, (int, np.integer)) or episodes < 1:
+        raise ValueError(f"episodes must be a positive integer (episodes per seed), got {episodes!r}")
     results = []
     for spec in policies:
         name = policy_label(spec)
         for m, member in enumerate(_expand(spec)):
             env = gym.make(env_id, **policy_env_kwargs(member, env_id, env_kwargs))
-            policy = make_policy(member, env, env_id)
+            policy = make_policy(member, env, env_id, trust=trust)
             for i, seed in enumerate(seeds):
                 for episode in range(episodes):
                     first = m == 0 and i == 0 and episode == 0  # the trace of the first episode is kept for plots

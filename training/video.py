@@ -35,7 +35,14 @@ def check_video_support(path: Path | str) -> None:
 
 
 def record_video(
-    env_id: str, policy_spec: str, path: Path | str, seed: int = 0, env_kwargs: dict | None = None, fps: int = 50, size: int = 480
+    env_id: str,
+    policy_spec: str,
+    path: Path | str,
+    seed: int = 0,
+    env_kwargs: dict | None = None,
+    fps: int = 50,
+    size: int = 480,
+    trust: bool = False,
 ) -> Path:
     """Render one deterministic episode of ``policy_spec`` to ``path`` (.mp4 or .gif)."""
     path = Path(path)
@@ -50,7 +57,7 @@ def record_video(
 
     env_kwargs = policy_env_kwargs(policy_spec, env_id, env_kwargs)
     env = gym.make(env_id, render_mode="rgb_array", width=size, height=size, **env_kwargs)
-    policy = make_policy(policy_spec, env, env_id)
+    policy = make_policy(policy_spec, env, env_id, trust=trust)
     stride = max(1, round(env.metadata["render_fps"] / fps))
     policy.reset(seed)
     obs, _ = env.reset(seed=seed)
