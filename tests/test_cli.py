@@ -85,3 +85,44 @@ def test_video_without_the_video_extra_fails_before_evaluating(tmp_path, capsys,
     assert code == 2
     assert "pip install 'gaitgym[video]'" in capsys.readouterr().err
     assert not (tmp_path / "BionicAnkle-v0").exists()  # nothing was evaluated
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["eval", "--env", ID, "--policy", "pd", "--episodes", "0"], "--episodes: must be a positive integer"),
+        (["eval", "--env", ID, "--policy", "pd", "--episodes", "-1"], "--episodes: must be a positive integer"),
+        (["compare", "--env", ID, "--seeds", "-1"], "--seeds: seeds must be non-negative"),
+        (["train", "--env", ID, "--algo", "ppo", "--timesteps", "0"], "--timesteps: must be a positive integer"),
+        (["train", "--env", ID, "--algo", "ppo", "--n-envs", "0"], "--n-envs: must be a positive integer"),
+    ],
+)
+def test_bad_counts_are_refused_by_the_parser(argv, message, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    assert exit_info.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_an_unknown_env_id_leaves_no_run_directory(tmp_path, capsys):
+    assert main(["train", "--env", "gaitgym/Nope-v0", "--algo", "ppo", "--runs", str(tmp_path / "runs"), "--quiet"]) == 2
+    assert "unknown env id 'gaitgym/Nope-v0'" in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
+    assert main(["train", "--env", ID, "--algo", "ppo", "--env-kwargs", "robot_mass=-1", "--runs", str(tmp_path / "runs")]) == 2
+    assert "AnkleConfig.robot_mass = -1" in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
+
+
+def test_a_sweep_stays_inside_its_runs_folder_and_keeps_passwords_off_the_command_line(tmp_path, capsys):
+    base = ["sweep", "--env", ID, "--algo", "ppo", "--trials", "1", "--runs", str(tmp_path / "runs")]
+    assert main([*base, "--study-name", "../../x"]) == 2
+    assert "study name '../../x' must be letters" in capsys.readouterr().err
+    assert main([*base, "--storage", "postgresql://me:secret@db.example/gaitgym"]) == 2
+    assert "must not contain a password" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists() and not (tmp_path.parent / "x").exists()
+
+
+def test_sweep_workers_get_different_sampler_seeds():
+    """Two workers of one study with the same --seed must not sample the same trials."""
+    code = "from gaitgym.training.sweep import worker_seed; print(worker_seed(0))"
+    seeds = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout for _ in range(2)}
+    assert len(seeds) == 2

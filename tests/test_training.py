@@ -104,35 +104,147 @@ def test_resume_continues_the_step_counter(tmp_path):
     assert len(run_dirs(tmp_path)) == 1  # resume writes into the same run, no new directory
 
 
-def test_interrupt_leaves_a_loadable_checkpoint(tmp_path):
-    # the child's output goes to a file, not a pipe: a full pipe would block it
-    log = tmp_path / "train.log"
-    with log.open("w") as sink:
-        proc = subprocess.Popen([sys.executable, "-m", "gaitgym.training.cli", *train_args(tmp_path, "sac", 1_000_000)],
-                                stdout=sink, stderr=subprocess.STDOUT, text=True)  # fmt: skip
-        deadline = time.time() + 180
-        while time.time() < deadline and not list((tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip")):
-            assert proc.poll() is None, f"training exited early ({proc.returncode}):\n{log.read_text()[-3000:]}"
-            time.sleep(0.5)
-        time.sleep(1.0)
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=120)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            pytest.fail(f"training did not stop within 120 s of SIGINT; its output:\n{log.read_text()[-3000:]}")
-    err = log.read_text()
-    assert proc.returncode == 130, err[-3000:]
+def start_training(tmp_path, *extra, algo="sac", timesteps=1_000_000, log="train.log"):
+    """A training process in the background; its output goes to a file (a full pipe would block it)."""
+    sink = (tmp_path / log).open("w")
+    cmd = [sys.executable, "-m", "gaitgym.training.cli", *train_args(tmp_path, algo, timesteps), *extra]
+    return subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT, text=True), tmp_path / log
+
+
+def wait_for(proc, log, condition, what, timeout=180):
+    deadline = time.time() + timeout
+    while not condition():
+        assert proc.poll() is None, f"training exited early ({proc.returncode}):\n{log.read_text()[-3000:]}"
+        assert time.time() < deadline, f"no {what} within {timeout} s:\n{log.read_text()[-3000:]}"
+        time.sleep(0.3)
+
+
+def stop(proc, log, signum, timeout=120):
+    proc.send_signal(signum)
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        pytest.fail(f"training did not stop within {timeout} s of {signal.Signals(signum).name}:\n{log.read_text()[-3000:]}")
+
+
+def checkpoints(tmp_path, n=1):
+    return lambda: len(list((tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip"))) >= n
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_leaves_a_loadable_checkpoint(tmp_path, signum):
+    proc, log = start_training(tmp_path)
+    wait_for(proc, log, checkpoints(tmp_path), "checkpoint")
+    time.sleep(1.0)
+    stop(proc, log, signum)
+    assert proc.returncode == 128 + signum, log.read_text()[-3000:]  # 130 after SIGINT, 143 after SIGTERM
     (run,) = run_dirs(tmp_path)
     status = yaml.safe_load((run / "status.yaml").read_text())
     assert status["status"] == "interrupted" and status["timesteps"] > 0
     from stable_baselines3 import SAC
 
+    from gaitgym.policies.normalization import zip_statistics
     from gaitgym.training.train import latest_checkpoint
 
-    checkpoint, stats = latest_checkpoint(run)
-    assert checkpoint.name == f"model_{status['timesteps']}_steps.zip" and stats is not None
-    assert SAC.load(checkpoint).num_timesteps == status["timesteps"]
+    checkpoint = latest_checkpoint(run)
+    assert checkpoint.name == f"model_{status['timesteps']}_steps.zip" and zip_statistics(checkpoint) is not None
+    assert SAC.load(checkpoint).num_timesteps == status["timesteps"]  # an ordinary SB3 zip (we made it: trusted)
+    assert (run / "checkpoints" / "replay_buffer.npz").is_file()
+
+
+def _processes_mentioning(text: str) -> list[int]:
+    found = []
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            if text in cmdline.read_bytes().decode(errors="replace"):
+                found.append(int(cmdline.parent.name))
+        except OSError:
+            continue
+    return found
+
+
+def test_interrupting_several_seeds_stops_every_child(tmp_path):
+    proc, log = start_training(tmp_path, "--seeds", "0", "1")
+    wait_for(proc, log, lambda: len({p.parts[-3] for p in (tmp_path / "runs").glob("*/checkpoints/model_*_steps.zip")}) == 2,
+             "checkpoint of both seeds", timeout=300)  # fmt: skip
+    stop(proc, log, signal.SIGINT)
+    assert proc.returncode == 130, log.read_text()[-3000:]
+    runs = run_dirs(tmp_path)
+    assert len(runs) == 2
+    for run in runs:  # each child saved its checkpoint and said so
+        assert yaml.safe_load((run / "status.yaml").read_text())["status"] == "interrupted"
+    time.sleep(1.0)
+    assert _processes_mentioning(str(tmp_path / "runs")) == []  # no child left training
+
+
+def test_a_run_in_training_cannot_be_resumed_by_a_second_process(tmp_path):
+    proc, log = start_training(tmp_path)
+    wait_for(proc, log, checkpoints(tmp_path), "checkpoint")
+    (run,) = run_dirs(tmp_path)
+    second = cli("train", "--resume", str(run), "--quiet", check=False)
+    assert second.returncode == 2 and "is being trained by another process" in second.stderr
+    stop(proc, log, signal.SIGINT)
+    assert proc.returncode == 130
+
+
+def test_after_kill_9_resume_keeps_the_best_model_and_its_score(tmp_path):
+    import numpy as np
+
+    from gaitgym.training.storage import read_record
+
+    proc, log = start_training(tmp_path)
+    wait_for(proc, log, lambda: checkpoints(tmp_path, 2)() and list((tmp_path / "runs").glob("*/best_model.zip")), "best model")
+    proc.kill()  # SIGKILL: no handler runs, status.yaml is not written
+    proc.wait()
+    (run,) = run_dirs(tmp_path)
+    before = read_record(run / "best_model.zip")["mean_reward"]
+    latest = max(int(p.name.split("_")[1]) for p in (run / "checkpoints").glob("model_*_steps.zip"))
+    cli("train", "--resume", str(run), "--timesteps", str(latest + 800), "--quiet")
+    after = read_record(run / "best_model.zip")["mean_reward"]
+    resumed = [np.load(p)["results"].mean(axis=1) for p in (run / "eval").glob("from_*/evaluations.npz") if p.parent.name != "from_0"]
+    assert resumed, "the resumed segment evaluated nothing"
+    # the best model is the better of the one before the kill and the resumed evaluations, never a worse one
+    assert after == pytest.approx(max(before, max(r.max() for r in resumed)), abs=1e-4)
+    assert yaml.safe_load((run / "status.yaml").read_text())["best_mean_reward"] == pytest.approx(after, abs=1e-4)
+
+
+def test_resume_skips_a_torn_checkpoint(tmp_path):
+    cli(*train_args(tmp_path, "ppo", 768))
+    (run,) = run_dirs(tmp_path)
+    *_, previous, latest = sorted(int(p.name.split("_")[1]) for p in (run / "checkpoints").glob("model_*_steps.zip"))
+    torn = run / "checkpoints" / f"model_{latest}_steps.zip"
+    torn.write_bytes(torn.read_bytes()[: torn.stat().st_size // 2])  # as if the machine died mid-write
+    out = cli("train", "--resume", str(run), "--timesteps", "1024", "--quiet")
+    assert f"skipping checkpoint model_{latest}_steps.zip" in out.stderr
+    assert (run / "logs" / f"from_{previous}" / "progress.csv").is_file()  # continued from the one before
+    assert yaml.safe_load((run / "status.yaml").read_text())["timesteps"] >= 1024
+
+
+def test_resume_of_a_run_with_pickled_files_needs_trust(tmp_path):
+    """A checkpoint whose statistics are a pickle (an older gaitgym's layout) is only read with --trust."""
+    import zipfile
+
+    from gaitgym.policies.normalization import STATISTICS_ENTRY
+    from gaitgym.training.train import latest_checkpoint
+
+    cli(*train_args(tmp_path, "ppo", 256))
+    (run,) = run_dirs(tmp_path)
+    checkpoint = latest_checkpoint(run)
+
+    with zipfile.ZipFile(checkpoint) as z:
+        entries = {n: z.read(n) for n in z.namelist() if n != STATISTICS_ENTRY}
+    with zipfile.ZipFile(checkpoint, "w") as z:
+        for name, data in entries.items():
+            z.writestr(name, data)
+    import pickle
+
+    marker = tmp_path / "pwned"
+    payload = pickle.dumps(type("P", (), {"__reduce__": lambda self: (exec, (f"open({str(marker)!r}, 'w')",))})())
+    checkpoint.with_name(checkpoint.name.replace("model_", "model_vecnormalize_")).with_suffix(".pkl").write_bytes(payload)
+    out = cli("train", "--resume", str(run), "--timesteps", "512", "--quiet", check=False)
+    assert out.returncode == 2 and "are a pickle" in out.stderr and "--trust" in out.stderr
+    assert not marker.exists()
 
 
 def test_several_seeds_run_in_parallel_processes(tmp_path):
@@ -160,37 +272,24 @@ def test_several_seeds_run_in_parallel_processes(tmp_path):
     assert {int(r["n"]) for r in rows} == {2}  # both seeds' runs pooled into one policy
 
 
-def test_sweep_runs_trials_in_an_sqlite_study(tmp_path):
+def sweep_args(tmp_path, timesteps=256, *extra):
     space = tmp_path / "space.yml"
-    space.write_text(
-        yaml.safe_dump(
-            {
-                "ppo": {
-                    "learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3, "log": True},
-                    "n_steps": {"type": "categorical", "choices": [64, 128]},
-                }
-            }
-        )
-    )
-    args = [
-        "sweep",
-        "--env",
-        ID,
-        "--algo",
-        "ppo",
-        "--timesteps",
-        "256",
-        "--eval-freq",
-        "128",
-        "--n-eval-episodes",
-        "1",
-        "--hyperparams",
-        str(tiny_yaml(tmp_path, "ppo")),
-        "--space",
-        str(space),
-        "--runs",
-        str(tmp_path / "runs"),
-    ]
+    space.write_text(yaml.safe_dump({"ppo": {
+        "learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3, "log": True},
+        "n_steps": {"type": "categorical", "choices": [64, 128]},
+    }}))  # fmt: skip
+    return ["sweep", "--env", ID, "--algo", "ppo", "--timesteps", str(timesteps), "--eval-freq", "128", "--n-eval-episodes", "1",
+            "--hyperparams", str(tiny_yaml(tmp_path, "ppo")), "--space", str(space), "--runs", str(tmp_path / "runs"), *extra]  # fmt: skip
+
+
+def study_trials(storage: str, name: str = "BionicAnkle-v0__ppo"):
+    import optuna
+
+    return optuna.load_study(study_name=name, storage=storage).get_trials(deepcopy=False)
+
+
+def test_sweep_runs_trials_in_an_sqlite_study(tmp_path):
+    args = sweep_args(tmp_path)
     out = cli(*args, "--trials", "2").stdout
     assert "2 trials" in out
     assert (tmp_path / "runs" / "sweeps" / "optuna.db").is_file()
@@ -198,6 +297,108 @@ def test_sweep_runs_trials_in_an_sqlite_study(tmp_path):
     assert set(best["params"]) == {"learning_rate", "n_steps"}
     out = cli(*args, "--trials", "1").stdout
     assert "3 trials" in out  # a second process joins the same study
+    trials = study_trials(f"sqlite:///{tmp_path / 'runs' / 'sweeps' / 'optuna.db'}")
+    assert len({t.params["learning_rate"] for t in trials}) == 3  # the second worker did not repeat the first's trials
+    best_trial = tmp_path / "runs" / "sweeps" / "BionicAnkle-v0__ppo" / f"trial_{best['trial']}"
+    assert f"| {best_trial.name} |" in cli("eval", "--env", ID, "--policy", str(best_trial), "--seeds", "0", "--no-plots",
+                                           "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)).stdout  # fmt: skip
+
+
+def test_two_workers_can_create_a_fresh_sqlite_study_at_once(tmp_path):
+    for attempt in range(3):
+        folder = tmp_path / f"try{attempt}"
+        folder.mkdir()
+        args = [sys.executable, "-m", "gaitgym.training.cli", *sweep_args(folder, 128), "--trials", "1"]
+        workers = [subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+        for w in workers:
+            out, err = w.communicate(timeout=300)
+            assert w.returncode == 0, err[-3000:]
+        assert len(study_trials(f"sqlite:///{folder / 'runs' / 'sweeps' / 'optuna.db'}")) == 2
+
+
+def test_a_killed_workers_trial_is_failed_and_retried(tmp_path):
+    import optuna
+
+    storage = f"sqlite:///{tmp_path / 'runs' / 'sweeps' / 'optuna.db'}"
+    log = tmp_path / "worker.log"
+    with log.open("w") as sink:
+        worker = subprocess.Popen([sys.executable, "-m", "gaitgym.training.cli", *sweep_args(tmp_path, 1_000_000, "--heartbeat", "1"),
+                                   "--trials", "1"], stdout=sink, stderr=subprocess.STDOUT)  # fmt: skip
+
+    def running():
+        try:
+            return any(t.state == optuna.trial.TrialState.RUNNING for t in study_trials(storage))
+        except (KeyError, Exception):  # noqa: BLE001  (no database or study yet)
+            return False
+
+    wait_for(worker, log, running, "running trial", timeout=120)
+    time.sleep(2.0)  # a few heartbeats
+    worker.kill()
+    worker.wait()
+    time.sleep(3.0)  # past the grace period (two heartbeats)
+    cli(*sweep_args(tmp_path, 256, "--heartbeat", "1"), "--trials", "1")
+    trials = study_trials(storage)
+    states = [t.state for t in trials]
+    assert optuna.trial.TrialState.RUNNING not in states and optuna.trial.TrialState.FAIL in states
+    failed = next(t for t in trials if t.state == optuna.trial.TrialState.FAIL)
+    retried = [t for t in trials if t.system_attrs.get("failed_trial") == failed.number]
+    assert retried and retried[0].params == failed.params  # the next worker retried it with the same parameters
+
+
+@pytest.fixture
+def postgres(tmp_path):
+    """A throwaway PostgreSQL server (Debian's binaries) on a free port; yields (url, env)."""
+    import glob
+    import os
+    import shutil
+    import socket
+    import tempfile
+
+    bins = sorted(glob.glob("/usr/lib/postgresql/*/bin"))
+    if not bins:
+        if os.environ.get("GAITGYM_REQUIRE_POSTGRES"):
+            pytest.fail("PostgreSQL's server binaries are not installed (apt-get install postgresql)")
+        pytest.skip("PostgreSQL's server binaries are not installed (apt-get install postgresql)")
+    bindir = Path(bins[-1])
+    as_user = ["runuser", "-u", "postgres", "--"] if os.geteuid() == 0 else []  # initdb refuses to run as root
+    data = Path(tempfile.mkdtemp(prefix="gaitgym-pg-"))
+    if as_user:
+        shutil.chown(data, "postgres")
+    (data / "pw").write_text("sweep-secret\n")
+    if as_user:
+        shutil.chown(data / "pw", "postgres")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    subprocess.run([*as_user, str(bindir / "initdb"), "-D", str(data / "db"), "-U", "gaitgym", "--auth=scram-sha-256",
+                    f"--pwfile={data / 'pw'}"], check=True, capture_output=True)  # fmt: skip
+    options = f"-p {port} -k {data} -c listen_addresses=127.0.0.1"
+    subprocess.run([*as_user, str(bindir / "pg_ctl"), "-D", str(data / "db"), "-o", options, "-w", "-l", str(data / "log"), "start"],
+                   check=True, capture_output=True)  # fmt: skip
+    try:
+        yield f"postgresql://gaitgym@127.0.0.1:{port}/postgres", {**os.environ, "PGPASSWORD": "sweep-secret"}
+    finally:
+        subprocess.run([*as_user, str(bindir / "pg_ctl"), "-D", str(data / "db"), "-m", "immediate", "stop"], capture_output=True)
+        shutil.rmtree(data, ignore_errors=True)
+
+
+def test_two_workers_share_a_postgresql_study(tmp_path, postgres):
+    url, env = postgres
+    args = [sys.executable, "-m", "gaitgym.training.cli", *sweep_args(tmp_path, 256), "--storage", url, "--study-name", "shared",
+            "--trials", "1"]  # fmt: skip
+    workers = [subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env) for _ in range(2)]
+    for w in workers:
+        out, err = w.communicate(timeout=300)
+        assert w.returncode == 0, err[-3000:]
+    import os
+
+    os.environ["PGPASSWORD"] = env["PGPASSWORD"]
+    try:
+        trials = study_trials(url, "shared")
+    finally:
+        del os.environ["PGPASSWORD"]
+    assert len(trials) == 2 and all(t.state.name == "COMPLETE" for t in trials)
+    assert trials[0].params != trials[1].params  # distinct trials, not one repeated
 
 
 def test_unknown_algorithm_and_bad_resume_are_clear_errors(tmp_path):
@@ -233,10 +434,18 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     from gaitgym.training.run_config import hyperparams_path
 
     args = ["--algo", "ppo", "--env", ID, "--gym-packages", "gaitgym", "--conf-file", str(hyperparams_path("ppo")), "-n", "256",
-            "--hyperparams", "n_envs:2", "n_steps:128", "batch_size:64", "n_epochs:1", "--env-kwargs", "n_cycles:1",
+            "--hyperparams", "n_envs:2", "n_steps:128", "batch_size:64", "n_epochs:1", "--env-kwargs", "n_cycles:1", "preview_times:[0.1]",
             "--eval-freq", "-1", "-f", str(tmp_path / "logs"), "--seed", "0"]  # fmt: skip
     out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", *args], cwd=tmp_path, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-3000:]
     (run,) = (tmp_path / "logs" / "ppo").glob("gaitgym-BionicAnkle-v0_*")
     assert (run / "gaitgym-BionicAnkle-v0.zip").is_file()
     assert "gaitgym" in (run / "gaitgym-BionicAnkle-v0" / "args.yml").read_text()  # the package rl-zoo3 imported
+    # its statistics are a pickle: refused without --trust; with it, evaluated in an env made with the
+    # interface arguments it was trained with (one preview horizon: 20 observations, not 22)
+    base = ["eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--no-plots", "--out", str(tmp_path / "results")]
+    refused = cli(*base, check=False)
+    assert refused.returncode == 2 and "vecnormalize.pkl" in refused.stderr and "--trust" in refused.stderr
+    assert f"| {run.name} |" in cli(*base, "--trust").stdout
+    clash = cli(*base, "--trust", "--env-kwargs", "preview_times=[0.05]", check=False)
+    assert clash.returncode == 2 and "preview_times=[0.05] (trained with [0.1])" in clash.stderr

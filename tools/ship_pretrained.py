@@ -2,8 +2,8 @@
 
     python tools/ship_pretrained.py RUN_DIR [--model best|final] [--seeds 0 1 2 3 4]
 
-Copies the run's model and VecNormalize statistics to ``policies/pretrained/<EnvName>/``
-(``model.zip``, ``vecnormalize.pkl``), evaluates it with ``gaitgym compare`` against the env's
+Copies the run's model (its zip carries its normalization statistics as plain numbers) to
+``policies/pretrained/<EnvName>/model.zip``, evaluates it with ``gaitgym compare`` against the env's
 baselines on fixed seeds and writes ``card.yaml`` (machine-readable: command, timesteps,
 wall-clock time, machine, evaluation metrics with 95 % CIs -- the test suite re-evaluates the
 shipped model against it) and ``README.md`` (the same, for people).
@@ -14,17 +14,14 @@ from __future__ import annotations
 import argparse
 import csv
 import shutil
-import sys
 from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from gaitgym.policies import PRETRAINED_DIR, baseline_names  # noqa: E402
-from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize  # noqa: E402
-from gaitgym.training.run_config import RunConfig  # noqa: E402
+from gaitgym.policies import PRETRAINED_DIR, baseline_names
+from gaitgym.policies.normalization import zip_statistics
+from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
+from gaitgym.training.run_config import RunConfig
 
 
 def wall_clock(run: Path) -> float:
@@ -72,10 +69,12 @@ def main(argv=None):
     name = cfg.env_id.split("/")[-1]
     out = PRETRAINED_DIR / name
     out.mkdir(parents=True, exist_ok=True)
-    shutil.copy(args.run / f"{args.model}_model.zip", out / "model.zip")
-    stats = args.run / f"{args.model}_model_vecnormalize.pkl"
-    if stats.is_file():
-        shutil.copy(stats, out / "vecnormalize.pkl")
+    model = args.run / f"{args.model}_model.zip"
+    if cfg.normalize is not None and zip_statistics(model) is None:
+        raise SystemExit(f"{model} carries no normalization statistics (written by an older gaitgym?): retrain or re-save it")
+    for old in ("vecnormalize.json", "vecnormalize.pkl"):  # a previous policy's statistics must not stay beside the new model
+        (out / old).unlink(missing_ok=True)
+    shutil.copy(model, out / "model.zip")
 
     # provisional card: the evaluation below reads the interface env arguments (action mode) from it
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))

@@ -1,5 +1,6 @@
-"""SB3 callbacks: per-episode reward terms and physical metrics in TensorBoard, checkpoints that
-keep VecNormalize statistics (and the replay buffer) with the model, and Optuna pruning."""
+"""SB3 callbacks: per-episode reward terms and physical metrics in TensorBoard, checkpoints and
+best models that carry their normalization statistics (atomic writes, no pickles; the replay
+buffer as arrays), and Optuna pruning."""
 
 from __future__ import annotations
 
@@ -8,7 +9,9 @@ from pathlib import Path
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 
-__all__ = ["EpisodeInfoCallback", "RollingCheckpointCallback", "SaveVecNormalizeCallback", "TrialEvalCallback", "save_checkpoint"]
+from gaitgym.training.storage import save_model, save_replay_buffer
+
+__all__ = ["EpisodeInfoCallback", "RollingCheckpointCallback", "SaveBestCallback", "TrialEvalCallback", "save_checkpoint"]
 
 
 class EpisodeInfoCallback(BaseCallback):
@@ -40,16 +43,13 @@ class EpisodeInfoCallback(BaseCallback):
 
 
 def save_checkpoint(model, folder: Path, prefix: str = "model") -> Path:
-    """Model, VecNormalize statistics and (off-policy) replay buffer at the current step count."""
+    """``<prefix>_<n>_steps.zip`` (model + normalization statistics, one atomic file) and, for
+    off-policy algorithms, one rolling ``replay_buffer.npz``; the buffer is written first, so
+    the newest complete checkpoint never predates it by more than one period."""
     folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{prefix}_{model.num_timesteps}_steps.zip"
-    model.save(path)
-    venv = model.get_vec_normalize_env()
-    if venv is not None:
-        venv.save(folder / f"{prefix}_vecnormalize_{model.num_timesteps}_steps.pkl")
     if getattr(model, "replay_buffer", None) is not None:
-        model.save_replay_buffer(folder / "replay_buffer.pkl")  # one rolling copy (it can be large)
-    return path
+        save_replay_buffer(model, folder / "replay_buffer.npz")
+    return save_model(model, folder / f"{prefix}_{model.num_timesteps}_steps.zip")
 
 
 class RollingCheckpointCallback(CheckpointCallback):
@@ -61,17 +61,17 @@ class RollingCheckpointCallback(CheckpointCallback):
         return True
 
 
-class SaveVecNormalizeCallback(BaseCallback):
-    """On a new best evaluation, save the statistics that go with ``best_model.zip``."""
+class SaveBestCallback(BaseCallback):
+    """EvalCallback's ``callback_on_new_best``: ``best_model.zip`` with its statistics and the
+    score it was saved for, in one atomic write (a ``--resume`` reads the score back from it)."""
 
     def __init__(self, path: Path):
         super().__init__()
         self.path = Path(path)
 
     def _on_step(self) -> bool:
-        venv = self.model.get_vec_normalize_env()
-        if venv is not None:
-            venv.save(self.path)
+        score = float(self.parent.best_mean_reward)
+        save_model(self.model, self.path, {"mean_reward": score, "n_eval_episodes": int(self.parent.n_eval_episodes)})
         return True
 
 

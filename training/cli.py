@@ -41,11 +41,34 @@ def parse_env_kwargs(items) -> dict:
     return out
 
 
+def positive_int(text: str) -> int:
+    """argparse type: an integer >= 1."""
+    value = _integer(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
+    return value
+
+
+def seed_int(text: str) -> int:
+    """argparse type: a seed, an integer >= 0."""
+    value = _integer(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"seeds must be non-negative integers, got {text}")
+    return value
+
+
+def _integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+
+
 def _env_name(env_id: str) -> str:
     return env_id.split("/")[-1]
 
 
-def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str) -> str:
+def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str, trust: bool = False) -> str:
     import gymnasium as gym
     from tqdm.auto import tqdm
 
@@ -58,7 +81,7 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
             bar.set_postfix_str(f"{policy} seed {seed}", refresh=False)
             bar.update()
 
-        results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance)
+        results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance, trust=trust)
     env = gym.make(env_id, **env_kwargs)
     rows = summarize(results, metric_units(env))
     folder = out / _env_name(env_id)
@@ -90,14 +113,14 @@ def _cmd_eval(args) -> int:
         from gaitgym.training.video import check_video_support
 
         check_video_support(args.video)  # before the evaluation, not after it
-    text = _compare(
-        args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, f"eval_{policy_label(args.policy)}"
-    )
+    stem = f"eval_{policy_label(args.policy)}"
+    text = _compare(args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, stem, args.trust)
     print(text)
     if args.video:
         from gaitgym.training.video import record_video
 
-        print(f"video: {record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=kwargs)}")
+        video = record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=kwargs, trust=args.trust)
+        print(f"video: {video}")
     return 0
 
 
@@ -107,9 +130,8 @@ def _cmd_compare(args) -> int:
     policies = args.policies or baseline_names(args.env) + (["pretrained"] if pretrained_path(args.env) else [])
     if not policies:
         raise SystemExit(f"error: no baselines are registered for {args.env}; pass --policies")
-    text = _compare(
-        args.env, policies, args.seeds, args.episodes, parse_env_kwargs(args.env_kwargs), Path(args.out), not args.no_plots, "compare"
-    )
+    kwargs = parse_env_kwargs(args.env_kwargs)
+    text = _compare(args.env, policies, args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, "compare", args.trust)
     print(text)
     print(f"written under {Path(args.out) / _env_name(args.env)}/")
     return 0
@@ -133,7 +155,7 @@ def _cmd_train(args) -> int:
 
     if args.resume:
         _torch_threads(args.torch_threads)
-        result = resume(args.resume, quiet=args.quiet, progress=not args.quiet, timesteps=args.timesteps)
+        result = resume(args.resume, quiet=args.quiet, progress=not args.quiet, timesteps=args.timesteps, trust=args.trust)
         return _report(result)
     if not args.env or not args.algo:
         raise SystemExit("error: train needs --env and --algo (or --resume RUN_DIR)")
@@ -172,28 +194,60 @@ def _torch_threads(n):
 
 def _report(result) -> int:
     print(f"{result.status}: {result.timesteps} steps in {result.run_dir}")
-    return 0 if result.status == "completed" else 130
+    if result.status == "completed":
+        return 0
+    return 128 + int(result.signal or 2)  # the shell's convention: 130 after SIGINT, 143 after SIGTERM
 
 
 def _train_seeds(args, seeds) -> int:
-    """One process per seed, at most one per core at a time; each writes its own run directory."""
+    """One process per seed, at most one per core at a time; each writes its own run directory.
+
+    SIGINT or SIGTERM to this process is passed on to the running children (each saves a
+    checkpoint and exits); seeds not yet started are not started.  The children run in their own
+    process group, and on Linux get SIGTERM if this process dies (even by ``kill -9``)."""
     import os
+    import signal
     import subprocess
     import time
 
     base = _strip_option(args.argv, "--seeds")
-    running, failures, pending = [], 0, list(seeds)
+    running, failures, pending, stop = [], 0, list(seeds), []
     parallel = max(1, min(len(seeds), os.cpu_count() or 1))
-    while pending or running:
-        while pending and len(running) < parallel:
-            seed = pending.pop(0)
-            cmd = [sys.executable, "-m", "gaitgym.training.cli", *base, "--seed", str(seed), "--quiet", "--torch-threads", "1"]
-            running.append(subprocess.Popen(cmd))
-        time.sleep(0.5)
-        for proc in [p for p in running if p.poll() is not None]:
-            running.remove(proc)
-            failures += proc.returncode != 0
+
+    def forward(signum, frame):
+        stop.append(signum)
+        for proc in running:
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT if signum == signal.SIGINT else signal.SIGTERM)
+
+    previous = {s: signal.signal(s, forward) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        while (pending and not stop) or running:
+            while pending and not stop and len(running) < parallel:
+                seed = pending.pop(0)
+                cmd = [sys.executable, "-m", "gaitgym.training.cli", *base, "--seed", str(seed), "--quiet", "--torch-threads", "1"]
+                running.append(subprocess.Popen(cmd, start_new_session=True, preexec_fn=_die_with_parent))
+            time.sleep(0.2)
+            for proc in [p for p in running if p.poll() is not None]:
+                running.remove(proc)
+                failures += proc.returncode != 0
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    if stop:
+        return 128 + int(stop[0])
     return 1 if failures else 0
+
+
+def _die_with_parent() -> None:
+    """In a child: ask Linux to send SIGTERM when the parent dies (prctl PR_SET_PDEATHSIG)."""
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
 
 def _strip_option(argv, option):
@@ -210,6 +264,28 @@ def _strip_option(argv, option):
     return out
 
 
+def _storage_url(given: str | None) -> str | None:
+    """``--storage`` or ``$GAITGYM_SWEEP_STORAGE``; a password on the command line is refused (it
+    would show in ``ps`` and the shell history): libpq reads ``PGPASSWORD`` or ``~/.pgpass``."""
+    import os
+
+    if given is None:
+        return os.environ.get("GAITGYM_SWEEP_STORAGE") or None
+    from sqlalchemy.engine import make_url
+    from sqlalchemy.exc import ArgumentError
+
+    try:
+        url = make_url(given)
+    except ArgumentError as exc:
+        raise ValueError(f"--storage {given!r} is not a database URL: {exc}") from None
+    if url.password is not None:
+        raise ValueError(
+            "--storage must not contain a password (it would be visible to other users and kept in shell history): "
+            "put it in PGPASSWORD or ~/.pgpass, or pass the whole URL in GAITGYM_SWEEP_STORAGE"
+        )
+    return given
+
+
 def _cmd_sweep(args) -> int:
     from gaitgym.training.sweep import sweep
 
@@ -217,7 +293,8 @@ def _cmd_sweep(args) -> int:
         args.env,
         args.algo,
         args.trials,
-        storage=args.storage,
+        storage=_storage_url(args.storage),
+        heartbeat=args.heartbeat,
         study_name=args.study_name,
         timesteps=args.timesteps,
         root=args.runs,
@@ -247,9 +324,9 @@ def _cmd_hyperparams(args) -> int:
 
 
 def _add_train_settings(p):
-    p.add_argument("--timesteps", type=int, help="total environment steps (default: from the hyperparameter YAML)")
-    p.add_argument("--eval-freq", type=int, help="environment steps between evaluations")
-    p.add_argument("--n-eval-episodes", type=int, help="episodes per evaluation")
+    p.add_argument("--timesteps", type=positive_int, help="total environment steps (default: from the hyperparameter YAML)")
+    p.add_argument("--eval-freq", type=positive_int, help="environment steps between evaluations")
+    p.add_argument("--n-eval-episodes", type=positive_int, help="episodes per evaluation")
     p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env config overrides")
     p.add_argument("--runs", default="runs", help="root folder of run directories (default runs/)")
 
@@ -285,11 +362,21 @@ def _add_eval_args(p, multi: bool):
         p.add_argument("--policies", nargs="+", help="baseline names, run dirs or model .zip files (default: all baselines)")
     else:
         p.add_argument("--policy", required=True, help="baseline name, 'pretrained', run dir or model .zip")
-    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2], help="evaluation seeds")
-    p.add_argument("--episodes", type=int, default=1, help="episodes per seed")
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2], help="evaluation seeds (non-negative)")
+    p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
     p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env config overrides")
     p.add_argument("--out", default="results", help="output folder (default results/)")
     p.add_argument("--no-plots", action="store_true", help="skip PNG plots")
+    _add_trust(p)
+
+
+def _add_trust(p):
+    p.add_argument(
+        "--trust",
+        action="store_true",
+        help="also load files that can only be unpickled (a foreign SB3 zip, vecnormalize.pkl, an old replay buffer): "
+        "unpickling runs any code a file holds, so only for files you trust",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -307,27 +394,38 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
     p.add_argument("--env", help="registered env id")
     p.add_argument("--algo", choices=["ppo", "sac", "td3", "tqc"])
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--seeds", nargs="+", type=int, help="several seeds, in parallel processes up to the core count")
-    p.add_argument("--n-envs", type=int, help="parallel envs (default: from the YAML)")
+    p.add_argument("--seed", type=seed_int, default=0)
+    p.add_argument("--seeds", nargs="+", type=seed_int, help="several seeds, in parallel processes up to the core count")
+    p.add_argument("--n-envs", type=positive_int, help="parallel envs (default: from the YAML)")
     p.add_argument("--vec-env", choices=["dummy", "subproc", "batch"], help="vector env: dummy (default), subproc, batch (mujoco.batch)")
     p.add_argument("--device", default=None, help="torch device (default cpu)")
     p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
-    p.add_argument("--checkpoint-freq", type=int, help="environment steps between checkpoints")
+    p.add_argument("--checkpoint-freq", type=positive_int, help="environment steps between checkpoints")
     p.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest checkpoint")
+    _add_trust(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or console logging")
-    p.add_argument("--torch-threads", type=int, help="torch intra-op threads")
+    p.add_argument("--torch-threads", type=positive_int, help="torch intra-op threads")
     _add_train_settings(p)
     p.set_defaults(func=_cmd_train)
     p = sub.add_parser("sweep", help="Optuna hyperparameter sweep (SQLite under runs/ or --storage)")
     p.add_argument("--env", required=True)
     p.add_argument("--algo", required=True, choices=["ppo", "sac", "td3", "tqc"])
-    p.add_argument("--trials", type=int, default=10, help="trials this process runs")
-    p.add_argument("--storage", help="Optuna storage URL, e.g. postgresql://user:pw@host/db (default: SQLite in runs/sweeps/)")
+    p.add_argument("--trials", type=positive_int, default=10, help="trials this process runs")
+    p.add_argument(
+        "--storage",
+        help="Optuna storage URL, e.g. postgresql://user@host/db, password in PGPASSWORD or ~/.pgpass "
+        "(default: $GAITGYM_SWEEP_STORAGE, else SQLite in runs/sweeps/)",
+    )
+    p.add_argument(
+        "--heartbeat",
+        type=float,
+        default=60.0,
+        help="seconds between a worker's heartbeats; a trial whose worker missed two is failed and retried (default 60)",
+    )
     p.add_argument("--study-name", help="study to create or join (default <EnvName>__<algo>)")
     p.add_argument("--space", type=Path, help="search-space YAML (default training/hyperparams/sweep.yml)")
     p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=seed_int, default=0)
     _add_train_settings(p)
     p.set_defaults(func=_cmd_sweep)
     p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
@@ -342,8 +440,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
     p.set_defaults(func=_cmd_hyperparams)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env")
-    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
-    p.add_argument("--episodes", type=int, default=1)
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2])
+    p.add_argument("--episodes", type=positive_int, default=1)
     p.add_argument("--out", default="results")
     p.set_defaults(func=_cmd_demo)
     return parser

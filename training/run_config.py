@@ -41,6 +41,8 @@ class RunConfig:
     eval_freq: int = 10_000  # environment steps between evaluations (all envs together)
     n_eval_episodes: int = 3
     checkpoint_freq: int = 50_000  # environment steps between checkpoints
+    # the env's whole resolved config (defaults included) it was trained in; None for a non-gaitgym id
+    env_config: dict | None = None
 
     def __post_init__(self):
         if self.algo not in ALGORITHMS:
@@ -49,7 +51,7 @@ class RunConfig:
             raise ValueError(f"unknown vec env {self.vec_env!r}; allowed: {list(VEC_ENVS)}")
         for name in ("n_timesteps", "n_envs", "eval_freq", "n_eval_episodes", "checkpoint_freq"):
             value = getattr(self, name)
-            if not isinstance(value, int) or value < 1:
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"{name} must be a positive integer, got {value!r}")
 
     def to_dict(self) -> dict[str, Any]:
@@ -64,6 +66,12 @@ class RunConfig:
             data = yaml.safe_load(Path(path).read_text())
         except (OSError, yaml.YAMLError) as exc:
             raise ValueError(f"cannot read run config {path}: {exc}") from None
+        if not isinstance(data, dict):
+            raise ValueError(f"run config {path} is not a mapping")
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ValueError(f"run config {path} has unknown keys {unknown}; allowed: {sorted(known)}")
         return cls(**data)
 
 
@@ -103,24 +111,49 @@ def resolve(
     overrides: dict | None = None,
     **settings,
 ) -> RunConfig:
-    """Hyperparameters for (env, algo) with command-line values on top."""
+    """Hyperparameters for (env, algo) with command-line values on top.
+
+    The env id and arguments are checked here, before anything is written: an unknown id or a
+    bad argument is a ``ValueError`` naming it; the env's resolved config is recorded."""
     hp = load_hyperparams(algo, env_id, hyperparams)
     hp.update(overrides or {})
+    env_kwargs = {**(hp.pop("env_kwargs", {}) or {}), **(env_kwargs or {})}
+    env_config = resolved_env_config(env_id, env_kwargs)
     normalize = hp.pop("normalize", False)
     normalize = {} if normalize is True else (dict(normalize) if normalize else None)
+    n_timesteps, n = hp.pop("n_timesteps", 100_000), hp.pop("n_envs", 1)
     cfg = RunConfig(
         env_id=env_id,
         algo=algo,
         seed=int(seed),
-        n_timesteps=int(timesteps or hp.pop("n_timesteps", 100_000)),
+        n_timesteps=n_timesteps if timesteps is None else timesteps,
         policy=hp.pop("policy", "MlpPolicy"),
-        n_envs=int(n_envs or hp.pop("n_envs", 1)),
+        n_envs=n if n_envs is None else n_envs,
         normalize=normalize,
         policy_kwargs=dict(hp.pop("policy_kwargs", {}) or {}),
-        env_kwargs={**(hp.pop("env_kwargs", {}) or {}), **(env_kwargs or {})},
+        env_kwargs=env_kwargs,
         algo_kwargs={k: v for k, v in hp.items() if k not in RESERVED},
         vec_env=vec_env or "dummy",
         device=device or "cpu",
+        env_config=env_config,
         **settings,
     )
     return cfg
+
+
+def resolved_env_config(env_id: str, env_kwargs: dict) -> dict | None:
+    """The whole config (defaults included) of a gaitgym env made with ``env_kwargs``, as plain
+    data; ``None`` for an id without a config class.  Unknown ids and bad arguments raise here."""
+    import gymnasium as gym
+    from gymnasium.envs.registration import load_env_creator
+
+    import gaitgym
+    from gaitgym.envs.core.config import as_dict, configure
+
+    try:
+        spec = gym.spec(env_id.split(":", 1)[-1] if env_id.startswith("gaitgym:") else env_id)
+    except gym.error.Error as exc:
+        raise ValueError(f"unknown env id {env_id!r} ({exc}); gaitgym's ids: {list(gaitgym.ALL_ENV_IDS)}") from None
+    entry = load_env_creator(spec.entry_point) if isinstance(spec.entry_point, str) else spec.entry_point
+    config_class = getattr(entry, "config_class", None)
+    return None if config_class is None else as_dict(configure(config_class, None, env_kwargs))

@@ -1,22 +1,43 @@
 """Hyperparameter sweeps with Optuna: TPE sampling, median pruning on the EvalCallback metric.
 
 The study lives in an Optuna storage: by default an embedded SQLite file
-``runs/sweeps/optuna.db``; with ``--storage postgresql://user:password@host/db`` every machine
-that runs ``gaitgym sweep`` with the same ``--study-name`` joins the same study (Optuna hands out
-trials through the database; there is no scheduler of ours).  Each trial trains in its own run
-directory ``runs/sweeps/<study>/trial_<n>/`` with the sampled values on top of the env's entry in
-``<algo>.yml``; search spaces are in ``training/hyperparams/sweep.yml``.
+``runs/sweeps/optuna.db``; with ``--storage postgresql://user@host/db`` (password from
+``PGPASSWORD`` or ``~/.pgpass``, as for every libpq client) every machine that runs ``gaitgym
+sweep`` with the same ``--study-name`` joins the same study: Optuna hands out trials through the
+database, there is no scheduler of ours.  What makes that safe:
+
+* each worker's TPE sampler has its own seed (derived from ``--seed``, the host and the process;
+  printed), with the constant-liar heuristic, so workers never repeat each other's trials;
+* workers send a heartbeat (``heartbeat`` s); a trial whose worker died is failed after two
+  missed beats by the next worker that starts a trial, and retried once with the same parameters;
+* an SQLite database is created under a file lock (two workers starting a fresh study at once
+  would race to create its tables);
+* study names are plain names (letters, digits, ``_.-``), so a trial folder never leaves ``--runs``.
+
+Each trial trains in its own run directory ``runs/sweeps/<study>/trial_<n>/`` with the sampled
+values on top of the env's entry in ``<algo>.yml``; search spaces are in
+``training/hyperparams/sweep.yml``.
 """
 
 from __future__ import annotations
 
+import fcntl
+import os
+import re
+import socket
+import sys
+import time
+import zlib
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
 import yaml
 
 from gaitgym.training.run_config import HYPERPARAMS_DIR, RunConfig, resolve
 
-__all__ = ["sample", "sweep"]
+__all__ = ["check_study_name", "sample", "sweep", "worker_seed"]
+
+_STUDY_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,127}")
 
 
 def _optuna():
@@ -60,8 +81,8 @@ def _objective(cfg_for, root: Path):
     def objective(trial):
         from stable_baselines3.common.vec_env import VecNormalize
 
-        from gaitgym.training.callbacks import EpisodeInfoCallback, TrialEvalCallback
-        from gaitgym.training.train import _algo_kwargs, _eval_env, _policy_kwargs, algorithm_class, make_venv
+        from gaitgym.training.callbacks import EpisodeInfoCallback, SaveBestCallback, TrialEvalCallback
+        from gaitgym.training.train import _eval_env, make_model, make_venv
 
         cfg: RunConfig = cfg_for(trial)
         run_dir = root / f"trial_{trial.number}"
@@ -70,23 +91,14 @@ def _objective(cfg_for, root: Path):
         venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor")
         if cfg.normalize is not None:
             venv = VecNormalize(venv, **cfg.normalize)
-        model = algorithm_class(cfg.algo)(
-            cfg.policy,
-            venv,
-            seed=cfg.seed,
-            device=cfg.device,
-            verbose=0,
-            tensorboard_log=str(run_dir / "logs"),
-            policy_kwargs=_policy_kwargs(cfg.policy_kwargs),
-            **_algo_kwargs(cfg.algo_kwargs, venv.action_space.shape[0]),
-        )
+        model = make_model(cfg, venv, tensorboard_log=str(run_dir / "logs"))
         evaluation = TrialEvalCallback(
             _eval_env(cfg),
             trial,
             eval_freq=max(cfg.eval_freq // cfg.n_envs, 1),
             n_eval_episodes=cfg.n_eval_episodes,
             deterministic=True,
-            best_model_save_path=str(run_dir),
+            callback_on_new_best=SaveBestCallback(run_dir / "best_model.zip"),
         )
         try:
             model.learn(cfg.n_timesteps, callback=[EpisodeInfoCallback(), evaluation])
@@ -97,6 +109,51 @@ def _objective(cfg_for, root: Path):
         return evaluation.best_mean_reward
 
     return objective
+
+
+def check_study_name(name: str) -> str:
+    """A study name is also a folder under ``<runs>/sweeps``: plain names only."""
+    if not isinstance(name, str) or not _STUDY_NAME.fullmatch(name) or ".." in name:
+        raise ValueError(f"study name {name!r} must be letters, digits and _ . - (no path, no '..'), at most 128 characters")
+    return name
+
+
+def worker_seed(seed: int) -> int:
+    """This worker's sampler seed: ``seed`` mixed with the host name and process id."""
+    return (int(seed) * 1_000_003 + zlib.crc32(f"{socket.gethostname()}:{os.getpid()}".encode())) % 2**32
+
+
+@contextmanager
+def _file_lock(path: Path):
+    with open(path, "a+") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def _open_study(optuna, storage_url: str, study_name: str, sampler, pruner, heartbeat: float, lock: Path | None):
+    """Create or join the study; concurrent creators are serialized (SQLite) or retried (servers)."""
+    from optuna.storages import RDBStorage, RetryFailedTrialCallback
+    from sqlalchemy.exc import IntegrityError, OperationalError, ProgrammingError
+
+    for attempt in range(5):
+        try:
+            with _file_lock(lock) if lock is not None else nullcontext():
+                storage = RDBStorage(
+                    storage_url,
+                    heartbeat_interval=int(max(1, heartbeat)),
+                    grace_period=int(max(2, 2 * heartbeat)),
+                    failed_trial_callback=RetryFailedTrialCallback(max_retry=1),
+                )
+                return optuna.create_study(study_name=study_name, storage=storage, load_if_exists=True, direction="maximize",
+                                           sampler=sampler, pruner=pruner)  # fmt: skip
+        except (OperationalError, ProgrammingError, IntegrityError, optuna.exceptions.DuplicatedStudyError):
+            if attempt == 4:
+                raise
+            time.sleep(0.5 * (attempt + 1))  # another worker is creating the same tables or study
+    raise AssertionError("unreachable")
 
 
 def sweep(
@@ -110,23 +167,26 @@ def sweep(
     seed: int = 0,
     space: Path | None = None,
     progress: bool = True,
+    heartbeat: float = 60.0,
     **settings,
 ):
     """Run ``n_trials`` trials of a (possibly shared) study; returns the Optuna study."""
     optuna = _optuna()
     space, net_arch = load_space(algo, space)
-    study_name = study_name or f"{env_id.split('/')[-1]}__{algo}"
+    study_name = check_study_name(study_name or f"{env_id.split('/')[-1]}__{algo}")
+    resolve(env_id, algo, seed=seed, timesteps=timesteps, **settings)  # a bad env id or argument fails before any database work
     folder = Path(root) / "sweeps"
     folder.mkdir(parents=True, exist_ok=True)
-    storage = storage or f"sqlite:///{(folder / 'optuna.db').resolve()}"
-    study = optuna.create_study(
-        study_name=study_name,
-        storage=storage,
-        load_if_exists=True,
-        direction="maximize",
-        sampler=optuna.samplers.TPESampler(seed=seed),
-        pruner=optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=1),
-    )
+    lock = None
+    if storage is None:
+        storage, lock = f"sqlite:///{(folder / 'optuna.db').resolve()}", folder / ".optuna.lock"
+    elif storage.startswith("sqlite:///"):
+        lock = Path(storage[len("sqlite:///") :] + ".lock")
+    sampler_seed = worker_seed(seed)
+    print(f"sweep worker {socket.gethostname()}:{os.getpid()}: TPE sampler seed {sampler_seed}", file=sys.stderr)
+    sampler = optuna.samplers.TPESampler(seed=sampler_seed, constant_liar=True)
+    pruner = optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=1)
+    study = _open_study(optuna, storage, study_name, sampler, pruner, heartbeat, lock)
 
     def cfg_for(trial):
         return resolve(env_id, algo, seed=seed, timesteps=timesteps, overrides=sample(trial, space, net_arch), **settings)
@@ -135,5 +195,6 @@ def sweep(
     completed = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     if completed:
         best = {"value": study.best_value, "params": study.best_params, "trial": study.best_trial.number}
+        (folder / study_name).mkdir(parents=True, exist_ok=True)
         (folder / study_name / "best.yaml").write_text(yaml.safe_dump(best, sort_keys=False))
     return study

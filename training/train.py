@@ -1,38 +1,57 @@
-"""Stable-Baselines3 training runs: one directory per run, resumable, interrupt-safe.
+"""Stable-Baselines3 training runs: one directory per run, resumable, and nothing lost on a signal.
 
 ``runs/<EnvName>__<algo>__<seed>__<UTC time>/`` holds:
 
-* ``config.yaml`` (resolved :class:`~gaitgym.training.run_config.RunConfig`), ``versions.yaml``
-  (python, library versions, gaitgym's own commit: :mod:`gaitgym.training.provenance`), ``status.yaml`` (completed / interrupted, steps);
+* ``config.yaml`` (resolved :class:`~gaitgym.training.run_config.RunConfig`, the env's whole
+  resolved config included), ``versions.yaml`` (python, library versions, gaitgym's own commit:
+  :mod:`gaitgym.training.provenance`), ``status.yaml`` (completed / interrupted, steps, best score);
 * ``logs/from_<step>/`` -- TensorBoard events and ``progress.csv`` (SB3 scalars plus the
   per-episode ``episode/reward/*`` terms and physical metrics), one folder per (re)start;
 * ``monitor/from_<step>/`` -- SB3 Monitor CSVs; ``eval/from_<step>/evaluations.npz``;
-* ``checkpoints/model_<n>_steps.zip`` + ``model_vecnormalize_<n>_steps.pkl``
-  (+ a rolling ``replay_buffer.pkl`` for off-policy algorithms);
-* ``best_model.zip`` + ``best_model_vecnormalize.pkl`` (EvalCallback), ``final_model.zip`` +
-  ``final_model_vecnormalize.pkl``.
+* ``checkpoints/model_<n>_steps.zip`` (+ a rolling ``replay_buffer.npz`` for off-policy algorithms);
+* ``best_model.zip`` (EvalCallback's best, with the score it was saved for) and ``final_model.zip``.
 
-Ctrl-C saves a checkpoint and returns ``status="interrupted"``; :func:`resume` continues from the
-latest checkpoint with the same config and normalization statistics.
+Every model zip carries its normalization statistics as plain numbers and is written atomically
+(:mod:`gaitgym.training.storage`); nothing a run writes is a pickle.  SIGINT and SIGTERM save a
+checkpoint and return ``status="interrupted"``.  A run is locked while a process trains it.
+:func:`resume` continues from the newest complete checkpoint (a torn one is skipped, with a
+message) with the same config and statistics, keeps the best model and its score, and never
+unpickles anything: the model is rebuilt from the config and only its tensors are read.
 """
 
 from __future__ import annotations
 
+import json
 import re
 import signal
 import sys
 import threading
+import zipfile
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
 import yaml
 
-from gaitgym.training.callbacks import EpisodeInfoCallback, RollingCheckpointCallback, SaveVecNormalizeCallback, save_checkpoint
+from gaitgym.training.callbacks import EpisodeInfoCallback, RollingCheckpointCallback, SaveBestCallback, save_checkpoint
 from gaitgym.training.provenance import versions
 from gaitgym.training.run_config import RunConfig
+from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, read_record, save_model, valid_checkpoint
 
-__all__ = ["TrainResult", "algorithm_class", "latest_checkpoint", "make_venv", "new_run_dir", "resume", "train", "versions"]
+__all__ = [
+    "TrainResult",
+    "algorithm_class",
+    "latest_checkpoint",
+    "make_model",
+    "make_venv",
+    "new_run_dir",
+    "resume",
+    "train",
+    "versions",
+]
+
+# the counters of an SB3 model's state besides its tensors (plain numbers in the zip's JSON "data")
+_COUNTERS = ("num_timesteps", "_n_updates", "_episode_num")
 
 
 @dataclass(frozen=True)
@@ -40,6 +59,15 @@ class TrainResult:
     run_dir: Path
     status: str  # "completed" | "interrupted"
     timesteps: int
+    signal: int | None = None  # the signal that interrupted the run
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM arrived while training."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
 
 
 def algorithm_class(name: str):
@@ -57,19 +85,6 @@ def algorithm_class(name: str):
     return classes[name]
 
 
-def _policy_kwargs(kwargs: dict) -> dict:
-    import torch.nn as nn
-
-    out = dict(kwargs)
-    if isinstance(out.get("activation_fn"), str):
-        name = out["activation_fn"].lower()
-        table = {"tanh": nn.Tanh, "relu": nn.ReLU, "elu": nn.ELU, "leaky_relu": nn.LeakyReLU}
-        if name not in table:
-            raise ValueError(f"unknown activation_fn {name!r}; allowed: {sorted(table)}")
-        out["activation_fn"] = table[name]
-    return out
-
-
 def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
     """Algorithm kwargs; rl-zoo's ``noise_type: normal`` + ``noise_std`` become a NormalActionNoise."""
     import numpy as np
@@ -82,6 +97,25 @@ def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
             raise ValueError(f"noise_type must be 'normal', got {noise_type!r}")
         out["action_noise"] = NormalActionNoise(np.zeros(action_dim), float(noise_std or 0.1) * np.ones(action_dim))
     return out
+
+
+def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
+    """A fresh SB3 model of ``cfg`` on ``venv`` (training, resuming and sweeps build it alike)."""
+    from gaitgym.policies.sb3 import policy_kwargs_for_sb3
+
+    try:
+        return algorithm_class(cfg.algo)(
+            cfg.policy,
+            venv,
+            seed=cfg.seed,
+            device=cfg.device,
+            verbose=verbose,
+            policy_kwargs=policy_kwargs_for_sb3(cfg.policy_kwargs),
+            **_algo_kwargs(cfg.algo_kwargs, venv.action_space.shape[0]),
+            **extra,
+        )
+    except TypeError as exc:
+        raise ValueError(f"bad hyperparameters for {cfg.algo}: {exc}") from None
 
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
@@ -136,14 +170,21 @@ def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:
 
 def _write_status(run_dir: Path, status: str, model, best: float) -> None:
     data = {"status": status, "timesteps": int(model.num_timesteps), "best_mean_reward": float(best)}
-    (run_dir / "status.yaml").write_text(yaml.safe_dump(data))
+    atomic_write(run_dir / "status.yaml", yaml.safe_dump(data).encode())
 
 
 def _previous_best(run_dir: Path) -> float:
-    try:
-        return float(yaml.safe_load((run_dir / "status.yaml").read_text())["best_mean_reward"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError):
-        return -float("inf")
+    """The score ``best_model.zip`` was saved for (it carries it), so a resumed run only replaces
+    it with a better one -- even after ``kill -9``, when ``status.yaml`` is stale or missing."""
+    record = read_record(run_dir / "best_model.zip") if (run_dir / "best_model.zip").is_file() else None
+    if record is not None and "mean_reward" in record:
+        return float(record["mean_reward"])
+    if (run_dir / "best_model.zip").is_file():  # written by an older gaitgym: the best evaluation on disk
+        import numpy as np
+
+        scores = [np.load(p)["results"].mean(axis=1).max() for p in (run_dir / "eval").glob("from_*/evaluations.npz")]
+        return float(max(scores)) if scores else float("inf")  # unknown: keep the file rather than risk it
+    return -float("inf")
 
 
 def _eval_env(cfg: RunConfig):
@@ -154,6 +195,31 @@ def _eval_env(cfg: RunConfig):
         keep = {k: v for k, v in cfg.normalize.items() if k in ("norm_obs", "clip_obs", "epsilon")}
         env = VecNormalize(env, training=False, norm_reward=False, **keep)
     return env
+
+
+class _Signals:
+    """SIGINT and SIGTERM raise :class:`Interrupted` in the main thread while training; while the
+    final checkpoint is written they are held off.  (A non-interactive shell starts background
+    jobs with SIGINT ignored, and Python keeps it so: the handler is installed regardless.)"""
+
+    NAMES = (signal.SIGINT, signal.SIGTERM)
+
+    def __enter__(self):
+        self.active = threading.current_thread() is threading.main_thread()
+        self.previous = {s: signal.signal(s, self._raise) for s in self.NAMES} if self.active else {}
+        return self
+
+    @staticmethod
+    def _raise(signum, frame):
+        raise Interrupted(signum)
+
+    def hold(self) -> None:
+        for s in self.previous:
+            signal.signal(s, signal.SIG_IGN)
+
+    def __exit__(self, *exc):
+        for s, handler in self.previous.items():
+            signal.signal(s, handler)
 
 
 def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet: bool, progress: bool) -> TrainResult:
@@ -167,13 +233,13 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
     n = cfg.n_envs
     evaluation = EvalCallback(
         eval_env,
-        best_model_save_path=str(run_dir),
+        best_model_save_path=None,  # SaveBestCallback writes it, with its statistics and score, atomically
         log_path=str(run_dir / "eval" / segment),
         eval_freq=max(cfg.eval_freq // n, 1),
         n_eval_episodes=cfg.n_eval_episodes,
         deterministic=True,
         verbose=0,
-        callback_on_new_best=SaveVecNormalizeCallback(run_dir / "best_model_vecnormalize.pkl"),
+        callback_on_new_best=SaveBestCallback(run_dir / "best_model.zip"),
     )
     evaluation.best_mean_reward = _previous_best(run_dir)
     callbacks = [
@@ -181,97 +247,141 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
         RollingCheckpointCallback(max(cfg.checkpoint_freq // n, 1), str(run_dir / "checkpoints"), name_prefix="model"),
         evaluation,
     ]
-    status = "completed"
-    # SIGINT must interrupt with a checkpoint even where the launching shell ignored it (a
-    # non-interactive shell's background jobs inherit SIGINT ignored, and Python then keeps it so)
-    main_thread = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler) if main_thread else None
-    try:
-        model.learn(total_timesteps=steps, callback=callbacks, progress_bar=progress and not quiet, reset_num_timesteps=reset)
-    except KeyboardInterrupt:
-        status = "interrupted"
-        save_checkpoint(model, run_dir / "checkpoints")
-    finally:
-        if main_thread:
-            signal.signal(signal.SIGINT, previous)
-    if status == "completed":
-        model.save(run_dir / "final_model.zip")
-        venv = model.get_vec_normalize_env()
-        if venv is not None:
-            venv.save(run_dir / "final_model_vecnormalize.pkl")
-    _write_status(run_dir, status, model, evaluation.best_mean_reward)
+    status, signum = "completed", None
+    with _Signals() as signals:
+        try:
+            model.learn(total_timesteps=steps, callback=callbacks, progress_bar=progress and not quiet, reset_num_timesteps=reset)
+        except KeyboardInterrupt as exc:
+            signals.hold()
+            status, signum = "interrupted", getattr(exc, "signum", signal.SIGINT)
+            save_checkpoint(model, run_dir / "checkpoints")
+        else:
+            signals.hold()
+            save_model(model, run_dir / "final_model.zip")
+        _write_status(run_dir, status, model, evaluation.best_mean_reward)
     for env in (eval_env, model.get_env()):
         try:
             env.close()
         except (EOFError, BrokenPipeError, ConnectionResetError):  # workers already gone after Ctrl-C
             pass
-    return TrainResult(run_dir, status, int(model.num_timesteps))
+    return TrainResult(run_dir, status, int(model.num_timesteps), signum)
 
 
 def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progress: bool = True) -> TrainResult:
     """Train ``cfg`` in a new run directory under ``root``."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    algo = algorithm_class(cfg.algo)
+    algorithm_class(cfg.algo)  # fails before any folder is made
     run_dir = new_run_dir(Path(root), cfg.env_id, cfg.algo, cfg.seed)
-    cfg.save(run_dir / "config.yaml")
-    (run_dir / "versions.yaml").write_text(yaml.safe_dump(versions(), sort_keys=False))
-    venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / "from_0")
-    if cfg.normalize is not None:
-        venv = VecNormalize(venv, **cfg.normalize)
-    try:
-        model = algo(
-            cfg.policy,
-            venv,
-            seed=cfg.seed,
-            device=cfg.device,
-            verbose=0 if quiet else 1,
-            policy_kwargs=_policy_kwargs(cfg.policy_kwargs),
-            **_algo_kwargs(cfg.algo_kwargs, venv.action_space.shape[0]),
-        )
-    except TypeError as exc:
-        venv.close()
-        raise ValueError(f"bad hyperparameters for {cfg.algo}: {exc}") from None
-    return _learn(model, cfg, run_dir, cfg.n_timesteps, True, quiet, progress)
+    with RunLock(run_dir):
+        cfg.save(run_dir / "config.yaml")
+        (run_dir / "versions.yaml").write_text(yaml.safe_dump(versions(), sort_keys=False))
+        venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / "from_0")
+        if cfg.normalize is not None:
+            venv = VecNormalize(venv, **cfg.normalize)
+        try:
+            model = make_model(cfg, venv, verbose=0 if quiet else 1)
+        except ValueError:
+            venv.close()
+            raise
+        return _learn(model, cfg, run_dir, cfg.n_timesteps, True, quiet, progress)
 
 
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
 
 
-def latest_checkpoint(run_dir: Path) -> tuple[Path, Path | None]:
-    """(model zip, VecNormalize statistics or None) of the highest step count in a run."""
+def latest_checkpoint(run_dir: Path, needs_statistics: bool = False) -> Path:
+    """The newest complete checkpoint of a run; torn or corrupt newer ones are skipped, saying so."""
     folder = Path(run_dir) / "checkpoints"
     found = sorted((int(m.group(1)), p) for p in folder.glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
     if not found:
         raise FileNotFoundError(f"no checkpoint in {folder} (expected model_<n>_steps.zip)")
-    steps, path = found[-1]
-    stats = folder / f"model_vecnormalize_{steps}_steps.pkl"
-    return path, stats if stats.is_file() else None
+    for _, path in reversed(found):
+        # statistics in the zip, or (an older gaitgym's checkpoint) a pickle beside it that needs --trust
+        problem = valid_checkpoint(path, needs_statistics and not _legacy_statistics(path).is_file())
+        if problem is None:
+            return path
+        print(f"skipping checkpoint {path.name}: {problem}", file=sys.stderr)
+    raise FileNotFoundError(f"no complete checkpoint in {folder}: all {len(found)} are damaged")
 
 
-def resume(run_dir: Path | str, quiet: bool = False, progress: bool = True, timesteps: int | None = None) -> TrainResult:
-    """Continue a run from its latest checkpoint up to ``timesteps`` (default: the config's)."""
-    from stable_baselines3.common.vec_env import VecNormalize
+def _restore(model, checkpoint: Path) -> None:
+    """Weights, optimizer states and counters of ``checkpoint`` into a freshly built ``model``:
+    tensors through ``torch.load(weights_only=True)``, counters from the zip's plain JSON."""
+    from stable_baselines3.common.save_util import load_from_zip_file
 
+    _, params, variables = load_from_zip_file(checkpoint, load_data=False, device=model.device)
+    model.set_parameters(params, exact_match=True, device=model.device)
+    for name, tensor in (variables or {}).items():
+        target = model
+        *parents, leaf = name.split(".")
+        for part in parents:
+            target = getattr(target, part)
+        getattr(target, leaf).data.copy_(tensor.data)
+    with zipfile.ZipFile(checkpoint) as z:
+        data = json.loads(z.read("data"))
+    for key in _COUNTERS:
+        if isinstance(data.get(key), int):
+            setattr(model, key, data[key])
+
+
+def resume(
+    run_dir: Path | str, quiet: bool = False, progress: bool = True, timesteps: int | None = None, trust: bool = False
+) -> TrainResult:
+    """Continue a run from its newest complete checkpoint up to ``timesteps`` (default: the config's).
+
+    ``trust=True`` also accepts a run written by an older gaitgym (pickled statistics or replay
+    buffer), whose files can only be loaded by unpickling them."""
     run_dir = Path(run_dir)
     if not (run_dir / "config.yaml").is_file():
         raise FileNotFoundError(f"{run_dir} is not a run directory (no config.yaml)")
-    cfg = RunConfig.load(run_dir / "config.yaml")
-    checkpoint, stats = latest_checkpoint(run_dir)
-    steps = int(_CHECKPOINT.search(checkpoint.name).group(1))
-    # a resumed run's seed differs, so its episodes are new samples rather than a replay
-    venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / f"from_{steps}")
-    if cfg.normalize is not None:
-        if stats is None:
-            raise FileNotFoundError(f"checkpoint {checkpoint.name} has no VecNormalize statistics beside it")
-        venv = VecNormalize.load(str(stats), venv)
-        venv.training = True
-    model = algorithm_class(cfg.algo).load(checkpoint, env=venv, device=cfg.device)
-    buffer = run_dir / "checkpoints" / "replay_buffer.pkl"
-    if getattr(model, "replay_buffer", None) is not None and buffer.is_file():
-        model.load_replay_buffer(buffer)
-    remaining = int(timesteps or cfg.n_timesteps) - int(model.num_timesteps)
-    if remaining <= 0:
-        venv.close()
-        return TrainResult(run_dir, "completed", int(model.num_timesteps))
-    return _learn(model, cfg, run_dir, remaining, False, quiet, progress)
+    if timesteps is not None and (isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1):
+        raise ValueError(f"timesteps must be a positive integer, got {timesteps!r}")
+    with RunLock(run_dir):
+        cfg = RunConfig.load(run_dir / "config.yaml")
+        normalized = cfg.normalize is not None
+        checkpoint = latest_checkpoint(run_dir, needs_statistics=normalized)
+        steps = int(_CHECKPOINT.search(checkpoint.name).group(1))
+        # a resumed run's seed differs, so its episodes are new samples rather than a replay
+        venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / f"from_{steps}")
+        if normalized:
+            venv = _statistics_of(checkpoint, trust).to_vecnormalize(venv, training=True)
+        model = make_model(cfg, venv, verbose=0 if quiet else 1)
+        _restore(model, checkpoint)
+        if getattr(model, "replay_buffer", None) is not None:
+            _restore_buffer(model, run_dir / "checkpoints", trust)
+        remaining = int(timesteps or cfg.n_timesteps) - int(model.num_timesteps)
+        if remaining <= 0:
+            venv.close()
+            return TrainResult(run_dir, "completed", int(model.num_timesteps))
+        return _learn(model, cfg, run_dir, remaining, False, quiet, progress)
+
+
+def _legacy_statistics(checkpoint: Path) -> Path:
+    return checkpoint.with_name(checkpoint.name.replace("model_", "model_vecnormalize_", 1)).with_suffix(".pkl")
+
+
+def _statistics_of(checkpoint: Path, trust: bool):
+    from gaitgym.policies.normalization import load_pickled_statistics, zip_statistics
+    from gaitgym.policies.sb3 import TrustRequired
+
+    stats = zip_statistics(checkpoint)
+    if stats is not None:
+        return stats
+    legacy = _legacy_statistics(checkpoint)
+    if not legacy.is_file():
+        raise FileNotFoundError(f"checkpoint {checkpoint.name} carries no normalization statistics and has none beside it")
+    if not trust:
+        raise TrustRequired(f"the statistics of checkpoint {checkpoint.name} are a pickle ({legacy.name}, an older gaitgym's)")
+    return load_pickled_statistics(legacy)
+
+
+def _restore_buffer(model, folder: Path, trust: bool) -> None:
+    from gaitgym.policies.sb3 import TrustRequired
+
+    if (folder / "replay_buffer.npz").is_file():
+        load_replay_buffer(model, folder / "replay_buffer.npz")
+    elif (folder / "replay_buffer.pkl").is_file():
+        if not trust:
+            raise TrustRequired(f"the replay buffer {folder / 'replay_buffer.pkl'} is a pickle (an older gaitgym's)")
+        model.load_replay_buffer(folder / "replay_buffer.pkl")

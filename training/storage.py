@@ -1,0 +1,153 @@
+"""What a training run writes, written so that nothing is lost or half-written.
+
+* :func:`atomic_write` -- write a temporary file beside the target, fsync, rename over it: a
+  reader (or a ``--resume`` after ``kill -9``) sees the old file or the new one, never a torn one.
+* :func:`save_model` -- an SB3 ``.zip`` with gaitgym's own entries added: the normalization
+  statistics the model was trained with (``gaitgym/normalization.json``, plain numbers) and a
+  small record (``gaitgym/record.json``: step count, and for a best model the evaluation score
+  it was saved for), so model, statistics and score can never disagree.
+* :func:`save_replay_buffer` / :func:`load_replay_buffer` -- the off-policy replay buffer as
+  arrays in ``.npz`` (no pickle).
+* :func:`valid_checkpoint` -- whether a checkpoint zip is complete and readable.
+* :class:`RunLock` -- an exclusive ``flock`` on ``<run>/.lock`` while a process trains a run;
+  the kernel releases it when the process dies, even by ``kill -9``.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import io
+import json
+import os
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from gaitgym.policies.normalization import RECORD_ENTRY, STATISTICS_ENTRY, Statistics
+
+__all__ = [
+    "RunBusy",
+    "RunLock",
+    "atomic_write",
+    "load_replay_buffer",
+    "read_record",
+    "save_model",
+    "save_replay_buffer",
+    "valid_checkpoint",
+]
+
+_BUFFER_FIELDS = ("observations", "next_observations", "actions", "rewards", "dones", "timeouts")
+
+
+def atomic_write(path: Path, data: bytes) -> None:
+    """Replace ``path`` by ``data`` atomically (same-folder temporary file, fsync, rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    folder = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(folder)
+    finally:
+        os.close(folder)
+
+
+def save_model(model, path: Path, record: dict | None = None) -> Path:
+    """Save ``model`` to ``path`` (atomically) with its normalization statistics and ``record``."""
+    buffer = io.BytesIO()
+    model.save(buffer)
+    with zipfile.ZipFile(buffer, "a") as z:
+        venv = model.get_vec_normalize_env()
+        if venv is not None:
+            z.writestr(STATISTICS_ENTRY, Statistics.of(venv).to_json())
+        z.writestr(RECORD_ENTRY, json.dumps({"timesteps": int(model.num_timesteps), **(record or {})}))
+    atomic_write(path, buffer.getvalue())
+    return Path(path)
+
+
+def read_record(path: Path) -> dict | None:
+    """The ``gaitgym/record.json`` of a model zip (``None`` if it has none or is unreadable)."""
+    try:
+        with zipfile.ZipFile(path) as z:
+            return json.loads(z.read(RECORD_ENTRY))
+    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError):
+        return None
+
+
+def valid_checkpoint(path: Path, needs_statistics: bool) -> str | None:
+    """``None`` if ``path`` is a complete checkpoint zip, else what is wrong with it."""
+    try:
+        with zipfile.ZipFile(path) as z:
+            bad = z.testzip()
+            names = set(z.namelist())
+    except (OSError, zipfile.BadZipFile, EOFError) as exc:
+        return f"unreadable ({exc})"
+    if bad is not None:
+        return f"corrupt entry {bad}"
+    missing = {"data", "policy.pth"} - names
+    if needs_statistics:
+        missing |= {STATISTICS_ENTRY} - names
+    return f"missing {sorted(missing)}" if missing else None
+
+
+def save_replay_buffer(model, path: Path) -> None:
+    """The replay buffer's arrays and position as ``.npz`` (atomically)."""
+    buf = model.replay_buffer
+    arrays = {name: getattr(buf, name) for name in _BUFFER_FIELDS if getattr(buf, name, None) is not None}
+    arrays.update(pos=np.array(buf.pos), full=np.array(buf.full), timesteps=np.array(model.num_timesteps))
+    out = io.BytesIO()
+    np.savez(out, **arrays)
+    atomic_write(path, out.getvalue())
+
+
+def load_replay_buffer(model, path: Path) -> None:
+    """Fill ``model``'s (fresh) replay buffer from :func:`save_replay_buffer`'s file (no pickle)."""
+    buf = model.replay_buffer
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            for name in _BUFFER_FIELDS:
+                if getattr(buf, name, None) is None:
+                    continue
+                if name not in data or data[name].shape != getattr(buf, name).shape:
+                    got = data[name].shape if name in data else "nothing"
+                    raise ValueError(f"{name} has shape {got}, the model's buffer {getattr(buf, name).shape}")
+                getattr(buf, name)[...] = data[name]
+            buf.pos, buf.full = int(data["pos"]), bool(data["full"])
+    except (OSError, KeyError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise ValueError(f"cannot restore the replay buffer from {path}: {exc}") from None
+
+
+class RunBusy(ValueError):
+    """Another process is training this run."""
+
+
+class RunLock:
+    """Exclusive lock on a run directory while this process trains it (released on exit or death)."""
+
+    def __init__(self, run_dir: Path):
+        self.path = Path(run_dir) / ".lock"
+        self._fd: int | None = None
+
+    def __enter__(self) -> RunLock:
+        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.read(fd, 64).decode(errors="replace").strip() or "?"
+            os.close(fd)
+            raise RunBusy(f"{self.path.parent} is being trained by another process (pid {holder}); wait for it or stop it first") from None
+        os.ftruncate(fd, 0)
+        os.write(fd, str(os.getpid()).encode())
+        self._fd = fd
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._fd is not None:
+            fcntl.flock(self._fd, fcntl.LOCK_UN)
+            os.close(self._fd)
+            self._fd = None
