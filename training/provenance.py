@@ -27,11 +27,11 @@ def source_checkout() -> Path | None:
     """The source tree of an editable gaitgym install (``None`` for a wheel or an unknown origin)."""
     import gaitgym
 
-    try:
-        record = metadata.distribution("gaitgym").read_text("direct_url.json")
-    except metadata.PackageNotFoundError:
-        return None
-    if not record:
+    # the install record is in the installed dist-info; a source tree's own gaitgym.egg-info (found
+    # first when Python runs in the checkout) has none
+    records = [d.read_text("direct_url.json") for d in metadata.distributions(name="gaitgym")]
+    record = next((r for r in records if r), None)
+    if record is None:
         return None
     info = json.loads(record)
     url = urlparse(info.get("url", ""))
