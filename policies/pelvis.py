@@ -3,14 +3,22 @@
 All controllers read the env's observation and its published model (the MJCF, evaluated in a
 private ``MjData``); the leg is paralyzed, so the pelvis is the only handle on it.
 
-* :class:`PelvisPD` -- PD of tilt and swivel about the normative pelvis references, with the
-  gravity moment of the observed pose as feedforward;
-* :class:`SlidingMode` -- sliding surface ``s = e' + lambda e`` on tilt and swivel with
+* :class:`PelvisPD` -- PD of tilt and swivel about the normative pelvis references with hip
+  hiking, with the gravity moment of the observed pose as feedforward;
+* :class:`SlidingMode` -- sliding surface ``s = e' + lambda e`` on the same references with
   computed-torque equivalent control on the pelvis rows of the model (the leg's coupling is the
   disturbance the switching term ``eta sat(s / boundary)`` rejects);
+
+Hip hiking: on the treadmill, tracking the normal pelvis motion leaves the paralyzed foot on the
+belt in mid-swing (it scuffs and is dragged back; the passive knee flexes too little).  PD and SMC
+therefore raise the swing side -- the compensation of a person with a stiff leg -- by adding
+``-hike sin(pi p)`` to the tilt reference over the swing progress p: ``hike = 0.3 rad`` is the
+smallest 0.1-rad step with which PD clears the belt on seeds 0-2 at the default settings.
 * :class:`FootIKPlayback` -- at every step the pelvis angles that put the heel on its reference
   path given the leg's observed joint angles (damped least squares on the model's kinematics,
-  swivel and tilt clipped to their bounds), replayed through the PD servo;
+  swivel and tilt clipped to their bounds), replayed through the PD servo; not re-tuned for the
+  belt: the passive leg's heel path needs more than the +-30 deg the angles are clipped to, so
+  the foot scuffs (raising the path does not help: the angles stay at their clip);
 * :class:`OptimalSwing` -- the source's method: the effort-minimizing trajectory optimization of
   ``policies/swing_optimization.py`` (solved once per configuration and cached), its open-loop moments
   replayed with light PD feedback on the optimized pelvis trajectory; ``optimal_unbounded`` and
@@ -70,14 +78,31 @@ class _SwingController(Controller):
     def progress(self, o):
         return o["progress"][:, 0]
 
+    def pelvis_reference(self, o, hike: float):
+        """Tilt and swivel references (rad) with hip hiking, their rates and accelerations, (n, 2) each."""
+        p = self.progress(o)
+        w = np.pi / self.task.swing_duration  # d(pi p)/dt
+        angle, rate = o["reference"][:, :2].copy(), o["reference_rate"][:, :2].copy()
+        acc = self.task.reference(p, 2)[:, :2]
+        angle[:, 0] -= hike * np.sin(np.pi * p)
+        rate[:, 0] -= hike * w * np.cos(np.pi * p)
+        acc[:, 0] += hike * w * w * np.sin(np.pi * p)
+        return angle, rate, acc
+
 
 class PelvisPD(_SwingController):
-    """PD of tilt and swivel about the normative pelvis references, model gravity/bias feedforward."""
+    """PD of tilt and swivel about the normative pelvis references with hip hiking, model bias feedforward."""
 
     name = "pd"
 
+    def __init__(self, env, hike: float = 0.3, **gains):
+        """``hike`` (rad): the swing side's extra lift through the tilt reference (module docstring)."""
+        super().__init__(env, **gains)
+        self.hike = float(hike)
+
     def command(self, o):
-        return self.pd(o, o["reference"][:, :2], o["reference_rate"][:, :2])
+        angle, rate, _ = self.pelvis_reference(o, self.hike)
+        return self.pd(o, angle, rate)
 
 
 class SlidingMode(_SwingController):
@@ -85,16 +110,17 @@ class SlidingMode(_SwingController):
 
     name = "smc"
 
-    def __init__(self, env, lam: float = 15.0, eta: float = 30.0, boundary: float = 0.3):
-        """``lam`` (1/s), ``eta`` (rad/s^2) switching gain, ``boundary`` (rad/s) layer width."""
+    def __init__(self, env, lam: float = 15.0, eta: float = 30.0, boundary: float = 0.3, hike: float = 0.3):
+        """``lam`` (1/s), ``eta`` (rad/s^2) switching gain, ``boundary`` (rad/s) layer width,
+        ``hike`` (rad) hip hiking as in :class:`PelvisPD`."""
         super().__init__(env)
-        self.lam, self.eta, self.boundary = float(lam), float(eta), float(boundary)
+        self.lam, self.eta, self.boundary, self.hike = float(lam), float(eta), float(boundary), float(hike)
 
     def command(self, o):
-        e = o["reference"][:, :2] - o["q"][:, :2]
-        de = o["reference_rate"][:, :2] - o["q_rate"][:, :2]
+        angle, rate, acc = self.pelvis_reference(o, self.hike)
+        e = angle - o["q"][:, :2]
+        de = rate - o["q_rate"][:, :2]
         s = de + self.lam * e
-        acc = self.task.reference(self.progress(o), 2)[:, :2]
         inertia, bias = self.dynamics(o)
         v = acc + self.lam * de + self.eta * np.clip(s / self.boundary, -1.0, 1.0)
         return np.einsum("nij,nj->ni", inertia, v) + bias

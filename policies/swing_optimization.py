@@ -4,7 +4,8 @@ Problem (source Sec. "optimal control"): minimize ``1/2 int_0^tf sum_i w_i tau_i
 to the dynamics, the start state at toe-off, the end state at heel strike, the stance hip swivel
 within +-30 deg and -- unless ``ground=False`` -- the foot above the belt.  Solved by direct
 single shooting on the MuJoCo model itself (the env's batched simulation, so the passive leg
-moments and the prescribed stance hip motion are exactly those of the env):
+moments, the prescribed stance hip motion and the belt's contact are exactly those of the env;
+without the ground constraint the belt still stops a foot that touches it):
 
 * the moments are piecewise linear in time between ``knots`` values per moment (normalized);
 * the end state enters as a stiff penalty ``terminal_weight * E`` -- E the env's terminal error
@@ -16,8 +17,10 @@ moments and the prescribed stance hip motion are exactly those of the env):
 * SciPy's SLSQP solves it; gradients by forward differences, all ``1 + 2 knots`` perturbed
   rollouts stepped together on ``mujoco.batch``.
 
-The initial guess is the PD baseline's moment history.  :func:`optimize_swing` caches solutions
-per (configuration, options).
+The belt's contact makes the problem non-smooth (a foot grazing the belt is dragged), and SLSQP
+finds local optima: it starts from the PD baseline's moment histories without and with hip
+hiking (``starts``) and keeps the best feasible solution (constraints met to 1e-3, then the
+lowest objective).  :func:`optimize_swing` caches solutions per (configuration, options).
 """
 
 from __future__ import annotations
@@ -82,11 +85,11 @@ def rollout(sim, actions):
     return obs
 
 
-def _pd_guess(config, steps):
+def _pd_guess(config, steps, hike: float):
     from gaitgym.policies.pelvis import PelvisPD  # gaitgym.policies.pelvis imports this module
 
     env = gym.make("gaitgym/PelvisSwingAssist-v0", config=config)
-    policy = PelvisPD(env)
+    policy = PelvisPD(env, hike=hike)
     obs, _ = env.reset(seed=0)
     actions = []
     for _ in range(steps):
@@ -97,13 +100,18 @@ def _pd_guess(config, steps):
     return np.array(actions)
 
 
-def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True,
-                   terminal_weight: float = 2.0, maxiter: int = 80, fd_step: float = 1e-4) -> SwingPlan:  # fmt: skip
-    """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached."""
+def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True, terminal_weight: float = 2.0,
+                   maxiter: int = 150, fd_step: float = 1e-4, starts: tuple[float, ...] = (0.0, 0.3)) -> SwingPlan:  # fmt: skip
+    """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached.
+
+    ``starts``: the hip-hiking amplitudes (rad) of the PD runs whose moments start SLSQP."""
     if int(knots) < 2:
         raise ValueError(f"knots must be an integer >= 2, got {knots!r}")
+    if not starts:
+        raise ValueError("starts must name at least one PD hip-hiking amplitude (rad) to start from")
     options = dict(knots=int(knots), swivel_bounded=bool(swivel_bounded), ground=bool(ground),
-                   terminal_weight=float(terminal_weight), maxiter=int(maxiter), fd_step=float(fd_step))  # fmt: skip
+                   terminal_weight=float(terminal_weight), maxiter=int(maxiter), fd_step=float(fd_step),
+                   starts=tuple(float(h) for h in starts))  # fmt: skip
     config = replace(config, reset_noise_scale=0.0)
     key = (config, tuple(sorted(options.items())))
     if key in _CACHE:
@@ -149,12 +157,19 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
             cache[k] = (obj[0], (obj[1:] - obj[0]) / fd_step, cons[0], (cons[1:] - cons[0]).T / fd_step, obs[0])
         return cache[k]
 
-    guess = _pd_guess(config, steps)
     idx = np.linspace(0, steps - 1, knots).round().astype(int)
-    z0 = np.clip(guess[idx].T.reshape(-1), -1.0, 1.0)
     constraints = [{"type": "ineq", "fun": lambda z: get(z)[2], "jac": lambda z: get(z)[3]}] if (swivel_bounded or ground) else []
-    result = minimize(lambda z: get(z)[0], z0, jac=lambda z: get(z)[1], method="SLSQP", bounds=[(-1.0, 1.0)] * n,
-                      constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-6})  # fmt: skip
+    results = []
+    for hike in options["starts"]:
+        z0 = np.clip(_pd_guess(config, steps, hike)[idx].T.reshape(-1), -1.0, 1.0)
+        results.append(minimize(lambda z: get(z)[0], z0, jac=lambda z: get(z)[1], method="SLSQP", bounds=[(-1.0, 1.0)] * n,
+                                constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-6}))  # fmt: skip
+
+    def rank(r):
+        violation = max(0.0, -float(np.min(get(r.x)[2], initial=0.0)))
+        return (violation > 1e-3, float(get(r.x)[0]))
+
+    result = min(results, key=rank)
     z = result.x
     actions = _interpolate(z[None], knots, steps)[0]
     obs = get(z)[4]

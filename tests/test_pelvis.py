@@ -104,16 +104,16 @@ def test_axes_map_the_source_frame_to_z_up(env):
         return d.body(name).xpos.copy() if name in ("shank", "foot", "thigh") else d.site(name).xpos.copy()
 
     base = pos("shank")
-    np.testing.assert_allclose(pos("thigh") - pos("stance_hip"), [0, -0.3, 0], atol=1e-12)
+    np.testing.assert_allclose(pos("thigh") - pos("stance_hip"), [0, -0.15, 0], atol=1e-12)
     assert pos("shank", hip_flexion=0.3)[0] > base[0] + 0.1
     assert pos("shank", hip_adduction=0.3)[1] > base[1] + 0.1
     assert pos("foot", knee_flexion=0.5)[0] < pos("foot")[0] - 0.2
     assert pos("toe", ankle_dorsiflexion=0.3)[2] > pos("toe")[2] + 0.04
-    assert pos("thigh", pelvis_tilt=0.1)[2] < pos("thigh")[2] - 0.02
-    assert pos("thigh", pelvis_swivel=0.1)[0] > pos("thigh")[0] + 0.02
-    np.testing.assert_allclose(m.body_mass[1:].sum(), 46.05 + 9.54 + 3.56 + 1.44)
+    assert pos("thigh", pelvis_tilt=0.1)[2] < pos("thigh")[2] - 0.01  # 0.15 sin(0.1)
+    assert pos("thigh", pelvis_swivel=0.1)[0] > pos("thigh")[0] + 0.01
+    np.testing.assert_allclose(sum(m.body(b).mass[0] for b in ("upper_trunk", "thigh", "shank", "foot")), 46.05 + 9.54 + 3.56 + 1.44)
     trunk = m.body("upper_trunk")
-    np.testing.assert_allclose(m.body_ipos[trunk.id], [-0.001, -0.15, 0.36])  # 0.36 m above the pelvis centre
+    np.testing.assert_allclose(m.body_ipos[trunk.id], [-0.001, -0.075, 0.36])  # 0.36 m above the pelvis centre
 
 
 def test_impossible_inertias_are_refused():
@@ -144,9 +144,9 @@ def test_start_and_target_follow_the_gait_model(env):
     h = 1e-6
     numeric = (t.reference(0.5 + h) - t.reference(0.5 - h)) / (2 * h) / t.swing_duration
     np.testing.assert_allclose(t.reference(0.5, 1), numeric, rtol=1e-5, atol=1e-6)
-    # the belt is under the lower of the toe at toe-off and the heel at heel strike
+    # the belt is under the lower of the toe at toe-off and the heel at heel strike (sphere bottoms)
     toe_clearance = obs[s["foot_clearance"]][0]
-    heel_clearance = t.heel_target[2] - t.belt_height
+    heel_clearance = t.heel_target[2] - t.sole_radius[0] - t.belt_height
     assert min(toe_clearance, heel_clearance) == pytest.approx(0.0, abs=1e-9)
     assert toe_clearance >= -1e-9 and heel_clearance >= -1e-9
 
@@ -167,7 +167,7 @@ def test_stance_hip_is_prescribed_and_its_force_reported(env):
         forces.append(u.data.actuator_force[u.task.servo_ctrl])
         assert info["stance_hip_force"] == pytest.approx(np.linalg.norm(forces[-1]))
     assert np.abs(errors).max() < 1e-3  # within 1 mm of the prescribed translation
-    weight = u.model.body_mass.sum() * 9.81
+    weight = sum(u.model.body(b).mass[0] for b in ("upper_trunk", "thigh", "shank", "foot")) * 9.81  # not the belt
     assert np.mean(forces, axis=0)[2] == pytest.approx(weight, rel=0.15)  # on average the servo carries the body
 
 
@@ -182,54 +182,200 @@ def test_effort_metric_integrates_the_moments(env):
 
 
 # -- baselines -----------------------------------------------------------------------------------
-def run(env, policy):
+def run(env, policy, reference=None):
+    """One episode; the peak pelvis error against ``reference(observations) -> (n, 2)`` angles."""
     obs, _ = env.reset(seed=0)
     peak = 0.0
+    s = env.unwrapped.observation_structure
     while True:
         a, _ = policy.predict(obs)
         obs, _, term, trunc, info = env.step(a)
-        s = env.unwrapped.observation_structure
-        peak = max(peak, np.abs(obs[s["q"]][:2] - obs[s["reference"]][:2]).max())
+        if reference is not None:
+            o = {name: obs[None, sl] for name, sl in s.items()}
+            peak = max(peak, np.abs(obs[s["q"]][:2] - reference(o)[0]).max())
         if term or trunc:
             return info, peak
 
 
-def test_pd_tracks_the_pelvis_references(env):
+def test_pd_tracks_the_pelvis_references_and_hikes_the_hip(env):
     from gaitgym.policies.pelvis import PelvisPD
 
-    info, peak = run(env, PelvisPD(env))
+    plain = PelvisPD(env, hike=0.0)
+    info, peak = run(env, plain, lambda o: o["reference"][:, :2])
     assert peak < np.radians(2.0)
     assert not info["sim_unstable"]
+    # with hiking the swing side rises: at mid-swing the tilt is ~0.3 rad below the normative one
+    # (the PD lags the faster reference: a 15 rad/s loop against pi / 0.45 s = 7 rad/s)
+    policy = PelvisPD(env)
+    obs, _ = env.reset(seed=0)
+    s = env.unwrapped.observation_structure
+    lift = []
+    for _ in range(env.unwrapped._episode_steps):
+        obs, *_ = env.step(policy.predict(obs)[0])
+        lift.append(obs[s["reference"]][0] - obs[s["q"]][0])
+    assert 0.25 < max(lift) < 0.35
 
 
 def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
+    """From the plain PD's moments (the start that wins at the default settings; one SLSQP run)."""
     from gaitgym.policies.swing_optimization import optimize_swing
 
-    plan = optimize_swing(env.unwrapped.config)
-    assert plan.final_position_error < 0.02  # m
+    plan = optimize_swing(env.unwrapped.config, starts=(0.0,))
+    assert plan.final_position_error < 0.04  # m (the +-30 deg swivel bound binds: unbounded it gets to ~2 cm)
     assert np.degrees(plan.final_joint_error) < 5.0
     assert plan.peak_swivel <= np.radians(30.0) + 1e-3
-    assert plan.min_clearance > 0.0  # no mid-swing collision with the ground constraint
-    # replayed through the env with light feedback it does as well
+    assert plan.min_clearance > 0.0  # the ground constraint keeps the foot off the (simulated) belt
+    # replayed through the env with light feedback it does as well, without touching the belt
     from gaitgym.policies.pelvis import OptimalSwing
 
-    info, _ = run(env, OptimalSwing(env))
-    assert info["position_error"] < 0.03
+    info, _ = run(env, OptimalSwing(env, starts=(0.0,)))
+    assert info["position_error"] < 0.04
 
 
 @pytest.mark.slow
 def test_optimal_swing_reproduces_the_source_findings():
-    """At the source's 0.60 s swing: effort dominated by the stance-hip tilt (abduction against
-    gravity), a mid-swing collision only when the ground is neglected; a binding swivel bound
-    raises the final position error (ours binds at 10 deg: the unbounded optimum peaks near 23)."""
+    """At the source's 0.60 s swing most of the effort goes into the tilt (abducting the stance
+    hip against gravity); at both durations the +-30 deg swivel bound binds (the unbounded optimum
+    swivels further); at 0.45 s ignoring the ground costs accuracy (the foot grazes the belt)."""
     from gaitgym.policies.swing_optimization import optimize_swing
 
-    slow = SwingConfig(swing_duration=0.6)
+    slow, fast = SwingConfig(swing_duration=0.6), SwingConfig()
     plan = optimize_swing(slow)
     assert plan.tilt_effort / plan.effort > 0.7
-    assert plan.min_clearance > -1e-3
-    assert optimize_swing(slow, ground=False).min_clearance < -0.02
-    tight = SwingConfig(swivel_bound=10.0)
-    bounded, free = optimize_swing(tight), optimize_swing(tight, swivel_bounded=False)
-    assert bounded.peak_swivel <= np.radians(10.0) + 1e-3 < free.peak_swivel
-    assert bounded.final_position_error > free.final_position_error + 0.01
+    for config in (slow, fast):
+        bounded, free = optimize_swing(config), optimize_swing(config, swivel_bounded=False)
+        assert bounded.peak_swivel <= np.radians(30.0) + 1e-3 and free.peak_swivel > np.radians(35.0)
+    grounded, ignoring = optimize_swing(fast), optimize_swing(fast, ground=False)
+    assert grounded.min_clearance > 0.01 and ignoring.min_clearance < 0.005
+    assert ignoring.final_position_error > grounded.final_position_error + 0.03
+
+
+# -- the source's interpretations ------------------------------------------------------------------
+def test_hip_segment_joins_the_two_hip_joints_and_sets_the_tilt_lever(env):
+    """Table 1's hip segment l_hip = 0.15 m is the distance between the stance and swing hip joint
+    centres (human hip joint centres are 0.16-0.20 m apart; 0.30 m would be wider than the pelvis),
+    with the trunk's centre of mass on the midline between them.  The gravity moment the robot's
+    tilt must hold at rest is then MuJoCo's inverse dynamics of that geometry with Table 2's masses."""
+    m = mujoco.MjModel.from_xml_path(str(__import__("gaitgym.assets", fromlist=["asset_path"]).asset_path("pelvis", "pelvis_swing.xml")))
+    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT  # the straight leg reaches the belt's plane
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    np.testing.assert_allclose(np.linalg.norm(d.site("swing_hip").xpos - d.site("stance_hip").xpos), 0.15, atol=1e-12)
+    hip_y = d.site("stance_hip").xpos[1]
+    np.testing.assert_allclose(d.body("upper_trunk").xipos[1], hip_y - 0.075, atol=1e-12)
+    # static tilt moment about the stance hip (+ tilt drops the swing side): m g times lateral lever
+    d.qacc[:] = 0.0  # at rest
+    mujoco.mj_inverse(m, d)
+    masses = {"upper_trunk": 46.05, "thigh": 9.54, "shank": 3.56, "foot": 1.44}
+    lever = sum(mass * (hip_y - d.body(b).xipos[1]) for b, mass in masses.items())
+    tilt = env.unwrapped.task.angle_v[0]
+    np.testing.assert_allclose(d.qfrc_inverse[tilt], -9.81 * lever, rtol=1e-9)
+    # the leg's own share: its weight 0.15 m (plus its centre of mass's small lateral offset) out
+    leg = sum(mass * (hip_y - d.body(b).xipos[1]) for b, mass in masses.items() if b != "upper_trunk") / 14.54
+    assert 0.15 <= leg < 0.17
+
+
+def test_printed_hip_flexion_signs_are_not_a_passive_spring():
+    """The printed hip-flexion polynomial (+1.0863 +1.5721 q +6.3488 q^2 -23.0405 q^3, rest angle
+    31.7 deg) is restoring at the bounds but has negative stiffness around neutral: no passive
+    tissue does that, so the linear term's sign is overridden (rest angle 22.9 deg)."""
+    q = np.radians(np.linspace(-35.0, 70.0, 20001))
+    printed = np.polynomial.Polynomial((1.0863, 1.5721, 6.3488, -23.0405))
+    rest = q[np.argmin(np.abs(printed(q)))]
+    assert np.degrees(rest) == pytest.approx(31.7, abs=0.05)
+    anti = q[printed.deriv()(q) > 0]  # moment rising with the angle: negative stiffness
+    assert np.degrees(anti.min()) == pytest.approx(-4.9, abs=0.1) and np.degrees(anti.max()) == pytest.approx(15.4, abs=0.1)
+    ours = np.polynomial.Polynomial(passive.POLYNOMIALS[0])
+    assert np.all(ours.deriv()(q) < 0)
+    assert np.degrees(q[np.argmin(np.abs(ours(q)))]) == pytest.approx(22.9, abs=0.05)
+
+
+# -- the treadmill ---------------------------------------------------------------------------------
+def _settle_on_the_belt(hip_drop=0.06):
+    """An env whose straight leg has been lowered onto a still belt (pelvis held level)."""
+    env = gym.make(ID, reset_noise_scale=0.0)
+    u = env.unwrapped
+    env.reset(seed=0)
+    u.data.qpos[u.task.angle_q] = 0.0  # the leg straight down, the foot a few cm into the belt's plane
+    u.data.qvel[:] = 0.0
+    mujoco.mj_forward(u.model, u.data)
+    return u, _hold_pelvis(u, hip_drop, 0.0, 2.5)
+
+
+def _hold_pelvis(u, hip_drop: float, belt_speed: float, seconds: float):
+    """Raw physics with the env's passive leg moments: pelvis held level (stiff PD moments), stance
+    hip lowered by ``hip_drop`` (m) over 0.5 s, belt at ``belt_speed``; returns per-step records
+    (sole clearances, belt force, the foot's forward velocity, the belt's)."""
+    m, d, t = u.model, u.data, u.task
+    hold = d.qpos[t.slide_q].copy()
+    out = []
+    for k in range(int(round(seconds / m.opt.timestep))):
+        t.substep(u._state, d.time)
+        d.ctrl[t.servo_ctrl] = hold - np.array([0.0, 0.0, hip_drop]) * min(1.0, k * m.opt.timestep / 0.5)
+        t.treadmill.run(d.ctrl, belt_speed)
+        d.qfrc_applied[t.angle_v[:2]] = -5e3 * d.qpos[t.angle_q[:2]] - 5e2 * d.qvel[t.angle_v[:2]]
+        mujoco.mj_step(m, d)
+        foot = np.empty(6)
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, m.body("foot").id, foot, 0)  # [angular, linear], world
+        out.append((t.sole_clearance(d.sensordata).copy(), float(t.treadmill.normal_force(d.sensordata)), foot[3],
+                    float(t.treadmill.velocity(d.qvel))))  # fmt: skip
+    return out
+
+
+def test_a_leg_lowered_onto_the_belt_rests_on_it_within_the_contact_softness():
+    _, records = _settle_on_the_belt()
+    clearance, force = records[-1][0], records[-1][1]
+    assert force > 20.0  # the belt carries part of the leg's weight (the hip joint the rest)
+    assert -2e-3 < clearance.min() < 1e-3  # resting on the surface, sunk less than 2 mm
+    assert max(abs(r[2]) for r in records[-200:]) < 1e-2  # at rest
+
+
+def test_a_foot_resting_on_the_belt_is_carried_at_the_belt_speed():
+    u, _ = _settle_on_the_belt()
+    records = _hold_pelvis(u, 0.06, 1.25, 0.3)[200:]  # the belt starts; after 0.2 s the foot rides it
+    touching = [r for r in records if r[1] > 1.0]
+    assert len(touching) > 0.8 * len(records)
+    for _, _, foot_vx, belt in touching:  # the foot rides the belt (its sole pitches as the leg swings back)
+        assert belt == pytest.approx(-1.25, rel=1e-3)
+        assert foot_vx == pytest.approx(belt, rel=0.05)
+
+
+@pytest.mark.parametrize("name", ["zero", "pd"])
+def test_baseline_feet_stay_on_top_of_the_belt(name):
+    """Over 3 seeds at default settings: the foot never sinks more than 5 mm into the belt, and the
+    belt is touched."""
+    from gaitgym.policies import make_policy
+
+    env = gym.make(ID)
+    policy = make_policy(name, env)
+    touched = 0.0
+    for seed in range(3):
+        obs, _ = env.reset(seed=seed)
+        done = False
+        while not done:
+            obs, _, term, trunc, info = env.step(policy.predict(obs)[0])
+            done = term or trunc
+            assert info["foot_clearance"] > -5e-3, (name, seed, info["foot_clearance"])
+            touched = max(touched, info["belt_force"])
+    assert touched > 10.0
+
+
+def test_scuffing_is_penalized_and_reported():
+    from gaitgym.policies import make_policy
+    from gaitgym.training.evaluate import run_episode
+
+    env = gym.make(ID)
+    metrics, _ = run_episode(env, make_policy("zero", env), seed=0)
+    assert metrics["scuff_duration"] > 0.02 and metrics["peak_scuff_force"] > 50.0 and metrics["max_foot_slip"] > 0.1
+    obs, _ = env.reset(seed=0)
+    weights, leg_weight = SwingConfig().reward_weights, env.unwrapped.task.leg_weight
+    terms, done, first = [], False, True
+    while not done:
+        obs, _, term, trunc, info = env.step(np.zeros(2))
+        done = term or trunc
+        if first:
+            assert info["reward/scuff"] == 0.0  # toe-off: the toe leaving the belt is no scuff
+            first = False
+        assert info["reward/scuff"] == pytest.approx(weights.scuff * info["scuff_force"] / leg_weight)
+        terms.append(info["reward/scuff"])
+    assert min(terms) < 0 and terms[-1] == 0.0  # scuffs cost; the heel-strike step is not one

@@ -170,7 +170,7 @@ def test_shipped_policies_load_without_any_pickle_and_act_as_sb3_loads_them(monk
     ``weights_only`` reader), and the actions equal those of SB3's own (unpickling) loader."""
     import cloudpickle
 
-    from gaitgym.policies.normalization import load_statistics
+    from gaitgym.policies.normalization import load_statistics, zip_statistics
     from gaitgym.policies.sb3 import _algorithms, algorithm_of, run_config
 
     def refuse(*args, **kwargs):
@@ -185,7 +185,7 @@ def test_shipped_policies_load_without_any_pickle_and_act_as_sb3_loads_them(monk
                 m.setattr(module, name, refuse)
             policy = make_policy("pretrained", env, env_id)
         model = _algorithms()[algorithm_of(folder / "model.zip")].load(folder / "model.zip", device="cpu")
-        stats = load_statistics(folder / "vecnormalize.json")
+        stats = zip_statistics(folder / "model.zip") or load_statistics(folder / "vecnormalize.json")
         obs = np.random.default_rng(0).normal(size=(64,) + env.observation_space.shape) * 2
         expected, _ = model.predict(stats.normalize(obs.astype(np.float32)).astype(np.float32), deterministic=True)
         np.testing.assert_array_equal(policy.predict(obs)[0], expected, err_msg=folder.name)

@@ -13,7 +13,6 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 
 
 def main() -> int:
-    sys.path.insert(0, str(ROOT))
     from gaitgym.envs import ALL_ENV_IDS
 
     parts = []

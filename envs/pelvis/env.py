@@ -1,30 +1,28 @@
 """gaitgym/PelvisSwingAssist-v0: a robot at the pelvis swings a paralyzed leg over a treadmill.
 
-Body-weight-supported treadmill training (source: "Robotic configuration for paralyzed swing leg
-with effort minimization of stance hip torques and bounded stance hip orientation").  A robot
-attached to the pelvis holds the upper trunk at the stance hip: it prescribes the stance hip's
-three translations (stiff servos, from the gait model) and applies the two stance-hip moments
-tau_4 (tilt, about the forward axis: abducts the stance hip) and tau_5 (swivel, about the
-vertical).  The paralyzed swing leg (3-DOF hip, knee, ankle; tau_6..tau_10 = 0) moves only
-through the pelvis motion, gravity and its passive joint moments (envs/pelvis/passive.py).  One
-episode is one swing phase, toe-off to heel strike (envs/pelvis/task.py); the robot should bring
-the leg to the heel-strike state with little effort and a bounded pelvis orientation.
+Source: "Robotic configuration for paralyzed swing leg with effort minimization of stance hip
+torques and bounded stance hip orientation" (body-weight-supported treadmill training).  The env
+is documented in :class:`PelvisSwingAssistEnv` (``help()`` shows it); the task logic is in
+:mod:`gaitgym.envs.pelvis.task`, the passive leg moments in :mod:`gaitgym.envs.pelvis.passive`,
+the treadmill in :mod:`gaitgym.envs.core.treadmill`.
 
-Action (normalized to [-1, 1]): tau_4, tau_5 (+-``moment_limit`` N m).  Observation: the 7
-angles (tilt, swivel, hip flexion/adduction/rotation, knee, ankle) and rates, the stance hip
-translation, swing progress and time remaining, the reference angles and rates now, the target
-(heel-strike) angles, the heel's error to its target position, foot clearance above the belt,
-previous action.  Reward terms: leg tracking (exp kernel), terminal error (heel-strike angles and
-heel position, last step only), effort ``sum w tau^2`` (normalized), pelvis bound violation
-(tilt, swivel), foot-belt contact before heel strike (penetration, cm), action rate.
+Deviations from the source, and the readings of what it leaves open:
 
-Upper-leg inertia (deviation from Table 2): the printed diag(30.16, 0.035, 1.15) kg m^2 violates
-the triangle inequality (30.16 > 0.035 + 1.15; MuJoCo rejects it).  1.15 is also impossible for
-a 9.54 kg segment 0.47 m long whose centre of mass is 0.17 m below the hip: its radius of
-gyration (0.347 m) exceeds the largest distance of any of its points from the centre of mass
-(about 0.30 m).  Both transverse moments are therefore set from de Leva's (1996) radius of
-gyration of the thigh, 0.329 of the segment length: 9.54 (0.329 * 0.47)^2 = 0.228 kg m^2; the
-longitudinal 0.035 is kept.  ``thigh_inertia`` overrides them; impossible values are refused.
+* Hip segment: Table 1's ``hip`` 0.15 m is read as the segment joining the two hip joints, so the
+  hip joint centres are 0.15 m apart (human hip joint centres are 0.16-0.20 m apart; reading it
+  as half the pelvis width would put them 0.30 m apart, wider than the pelvis), and the trunk's
+  centre of mass is on the midline between them.  This halves the lever of the swing leg's
+  weight about the stance hip -- the tilt moment the source found most of the effort going to --
+  compared with the 0.30 m reading (tested: the geometry, and MuJoCo's static tilt moment).
+* Upper-leg inertia: the printed diag(30.16, 0.035, 1.15) kg m^2 violates the triangle
+  inequality (30.16 > 0.035 + 1.15; MuJoCo rejects it).  1.15 is also impossible for a 9.54 kg
+  segment 0.47 m long whose centre of mass is 0.17 m below the hip: its radius of gyration
+  (0.347 m) exceeds the largest distance of any of its points from the centre of mass (about
+  0.30 m).  Both transverse moments are therefore set from de Leva's (1996) radius of gyration of
+  the thigh, 0.329 of the segment length: 9.54 (0.329 * 0.47)^2 = 0.228 kg m^2; the
+  longitudinal 0.035 is kept.  ``thigh_inertia`` overrides them; impossible values are refused.
+* Ground: the belt is simulated (friction contact with heel and toe spheres, shank and thigh; a
+  moving surface at the treadmill speed), not only a constraint of the optimization.
 """
 
 from __future__ import annotations
@@ -52,7 +50,7 @@ class SwingRewardWeights(RewardWeights):
     terminal_error: float = param(-1.0, high=0.0, doc="heel-strike angle and heel position error (last step)")
     effort: float = param(-0.5, high=0.0, doc="sum w tau^2 of the robot moments, normalized by the limit")
     pelvis_bound: float = param(-10.0, high=0.0, doc="squared excursion (rad^2) of tilt/swivel past their bounds")
-    ground_contact: float = param(-0.1, high=0.0, doc="foot penetration below the belt before heel strike (cm)")
+    scuff: float = param(-0.5, high=0.0, doc="belt normal force (in leg weights) while the foot scuffs, before heel strike")
     action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized moments")
 
 
@@ -140,22 +138,27 @@ class PelvisSwingAssistEnv(GaitEnv):
     (last step only: angle errors over ``terminal_angle_scale`` and heel error over
     ``terminal_position_scale``, squared; -1), ``effort`` (sum w tau^2 normalized by the limit,
     ``effort_weights``; -0.5), ``pelvis_bound`` (squared excursion past +-``tilt_bound``,
-    +-``swivel_bound``; -10), ``ground_contact`` (foot below the belt before heel strike, cm;
-    -0.1), ``action_rate`` (-0.05).  Metrics in ``info``: heel position and joint errors, the
-    moments, pelvis tilt and swivel, foot clearance, stance-hip servo force, heel slip.
+    +-``swivel_bound``; -10), ``scuff`` (the belt's normal force in leg weights while the foot
+    touches it from 10 % of the swing until the step before heel strike; -0.5), ``action_rate``
+    (-0.05).  Metrics in ``info``: heel position and joint errors, the moments, pelvis tilt and
+    swivel, foot clearance (a real gap: the belt is simulated), stance-hip servo force, heel slip
+    against the belt, ``belt_force`` (N), ``scuff_force`` (N), ``scuff_time`` (s), ``foot_slip``
+    (m/s of the sole against the belt where it touches).
 
     ## Starting State
 
-    The gait model's toe-off pose and rates, plus uniform noise of ``reset_noise_scale`` on the 7
-    angles (rad) and rates (rad/s).
+    The gait model's toe-off pose and rates, the belt running, plus uniform noise of
+    ``reset_noise_scale`` on the 7 angles (rad) and rates (rad/s), drawn again while the foot
+    would start inside the belt (the reference toe touches it at toe-off).
 
     ## Episode End
 
-    Truncation at heel strike, after ``swing_duration``; no termination.
+    Truncation at heel strike, after ``swing_duration`` (the foot arriving on the belt is the
+    goal); no termination.
 
     ## Version History
 
-    - v0: initial version (gaitgym 0.1).
+    - v0: initial version (gaitgym 0.1): hip joints 0.15 m apart, the treadmill belt simulated.
     """
 
     config_class = SwingConfig
@@ -182,6 +185,9 @@ class PelvisSwingAssistEnv(GaitEnv):
         EpisodeMetric("peak_swivel_moment", "swivel_moment", "max_abs", "N m"),
         EpisodeMetric("peak_stance_hip_force", "stance_hip_force", "max_abs", "N"),
         EpisodeMetric("heel_strike_slip", "heel_slip", "final", "m/s"),
+        EpisodeMetric("peak_scuff_force", "scuff_force", "max", "N"),
+        EpisodeMetric("scuff_duration", "scuff_time", "sum", "s"),
+        EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s"),
     )
     tracked_signals = (
         TrackedSignal("pelvis_tilt", ("q", 0), ("reference", 0), "deg", _DEG),
@@ -201,8 +207,8 @@ class PelvisSwingAssistEnv(GaitEnv):
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
-        belt = self.model.geom("belt")  # drawn where the task placed the belt surface
-        self.model.geom_pos[belt.id, 2] = self.task.belt_height - self.model.geom_size[belt.id, 2]
+        belt = self.model.body("belt").id  # the running surface where the reference heel lands and toe leaves
+        self.model.body_pos[belt, 2] += self.task.belt_height - self.task.treadmill.top(self.model)
 
 
 def vector_env(num_envs: int, **kwargs):

@@ -10,11 +10,16 @@ Every joint of the impaired leg carries only passive moments (tau_6..tau_10 = 0)
   ``0 <= d <= 0.1`` rad, 1 beyond (``beta``, ``beta'`` and ``beta''`` vanish at ``d = 0`` and
   reach 1, 0, 0 at ``d = 0.1``).
 
-Signs (deviation from the source: the printed coefficients lost their signs in extraction).
-Joint conventions are those of the MJCF: hip flexion, hip adduction, hip internal rotation, knee
-flexion and ankle dorsiflexion positive.  The signs were reconstructed so that every elastic
-moment is restoring -- positive at the lower bound, negative at the upper bound, with one
-equilibrium inside the range -- and strictly decreasing over the range (tested):
+Signs (deviation from the source).  Joint conventions are those of the MJCF: hip flexion, hip
+adduction, hip internal rotation, knee flexion and ankle dorsiflexion positive.  A passive joint
+moment must be restoring -- positive at the lower bound, negative at the upper bound, with one
+equilibrium inside the range -- and strictly decreasing over the range (positive stiffness: a
+tissue that pushed harder the further it is moved would be a source of energy).  Where the
+printed signs break that rule they are overridden: the printed hip-flexion polynomial
+``1.0863 + 1.5721 q + 6.3488 q^2 - 23.0405 q^3`` (rest angle 31.7 deg) is restoring at the bounds
+but has negative stiffness between -4.9 and 15.4 deg, around neutral standing, so its linear
+term's sign is flipped (rest angle 22.9 deg; tested).  The other polynomials' printed signs are
+not recorded in this repository; their signs follow the same rule (tested):
 
 * odd powers carry a minus sign (a stiffening restoring spring);
 * the constant term pushes from q = 0 towards the middle of the range (positive for hip flexion,

@@ -14,12 +14,17 @@ toe-off), so that
 * the start state is the reference at toe-off, the target state the reference at heel strike;
   the target foot position is the heel's position in the target state.
 
-The belt is placed under the lower of the heel at heel strike and the toe at toe-off, so that
-the reference touches it at both ends.  Foot clearance is the lower of heel and toe above the
-belt; contact before heel strike is penalized by its penetration depth.  The gait model's curves
-do not depend on speed: the treadmill speed sets the belt, and through it the heel's landing
-slip, and -- when ``swing_duration`` is None -- the normative swing duration
-``(1 - s_TO) / stride_frequency(speed)``.
+The treadmill (:mod:`gaitgym.envs.core.treadmill`) runs at ``treadmill_speed`` and collides with
+the leg: heel and toe spheres, shank, thigh.  Its surface is placed under the lower of the heel
+sphere at heel strike and the toe sphere at toe-off, so that the reference touches it at both
+ends.  Foot clearance is the lower of the two spheres' lowest points above the surface (a real
+gap: contact keeps it >= 0 up to the contact's few mm of softness).  Scuffing is contact from 10 %
+of the swing (the toe has left the belt) until the step before heel strike: the ``scuff`` reward
+term is the belt's normal force then, in units of the leg's weight; the foot arriving on the
+belt at heel strike is the goal, not a fault.  The start state's noise is drawn until the foot
+does not start inside the belt.  The gait model's curves do not depend on speed: the treadmill
+speed sets the belt, and through it the heel's landing slip, and -- when ``swing_duration`` is
+None -- the normative swing duration ``(1 - s_TO) / stride_frequency(speed)``.
 
 Passive leg moments (envs/pelvis/passive.py) follow the state at every physics step: the
 polynomial springs and the hard limits' stiffness as applied joint forces, the hard limits'
@@ -36,6 +41,7 @@ from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
 from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
 from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment
 
@@ -46,16 +52,19 @@ ANGLES = PELVIS_JOINTS + LEG_JOINTS  # the 7 rotational coordinates q4..q10
 SLIDES = ("stance_hip_x", "stance_hip_y", "stance_hip_z")
 _GAIT_SIGNALS = ("pelvis_obliquity", "pelvis_rotation", "hip_flexion", "hip_adduction", "hip_rotation",
                  "knee_flexion", "ankle_dorsiflexion", "pelvis_lateral", "pelvis_vertical")  # fmt: skip
-_OBSERVED_SIGNALS = 16  # progress, time remaining, references and rates; then the heel-strike flag
+_OBSERVED_SIGNALS = 16  # progress, time remaining, references and rates; then the heel-strike and scuff-window flags
 # swing progress window in which the foot must clear the belt (toe-off and heel strike touch it)
 CLEARANCE_WINDOW = (0.1, 0.9)
+SCUFF_START = 0.1  # swing progress from which touching the belt (before heel strike) is a scuff
+TOUCH_FORCE = 1.0  # N: a belt contact of at least this normal force counts as touching
+_START_TRIES = 100  # draws of the start noise before falling back to the noise-free start
 
 
 class SwingTask(Task):
     state_fields = ("qpos", "qvel", "ctrl", "qfrc_applied", "sensordata", "actuator_force")
     model_fields = ("dof_damping",)
     has_substep = True
-    reward_terms = ("leg_tracking", "terminal_error", "effort", "pelvis_bound", "ground_contact", "action_rate")
+    reward_terms = ("leg_tracking", "terminal_error", "effort", "pelvis_bound", "scuff", "action_rate")
 
     def __init__(self, config, model, dt, action_scale):
         super().__init__(config, model, dt, action_scale)
@@ -80,7 +89,13 @@ class SwingTask(Task):
         p = np.minimum(np.arange(int(round(self.swing_duration / self.timestep)) + 2) * self.timestep / self.swing_duration, 1.0)
         self._servo_targets = self.stance_hip(p) + self.servo_lead * self.stance_hip(p, 1)
         adr = lambda s: model.sensor(s).adr[0]
-        self._heel, self._toe, self._heel_vel = (slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity"))
+        self._heel, self._toe, self._heel_vel, self._toe_vel = (
+            slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity", "toe_velocity")
+        )
+        self.treadmill = Treadmill.from_model(model)
+        # the sole's contact spheres: their centres are the heel and toe sites
+        self.sole_radius = np.array([float(model.geom(g).size[0]) for g in ("heel", "toe")])
+        self.leg_weight = float(sum(model.body_mass[model.body(b).id] for b in ("thigh", "shank", "foot")) * -model.opt.gravity[2])
         self.effort_weights = np.asarray(config.effort_weights, dtype=float)
         self.base_damping = model.dof_damping[self.leg_v].copy()
         self.qpos0 = model.qpos0.copy()
@@ -90,7 +105,9 @@ class SwingTask(Task):
         self.target_rate = self.reference(1.0, 1)
         self._model, self._data = model, mujoco.MjData(model)  # scratch data for reference kinematics
         self.heel_target = self.site_reference(1.0, "heel")
-        self.belt_height = min(self.heel_target[2], self.site_reference(0.0, "toe")[2])
+        # the running surface, where the reference's heel sphere lands and its toe sphere leaves
+        heel_low, toe_low = self.heel_target[2] - self.sole_radius[0], self.site_reference(0.0, "toe")[2] - self.sole_radius[1]
+        self.belt_height = min(heel_low, toe_low)
         self.observation_layout = Layout((
             ("q", 7, "rad"), ("q_rate", 7, "rad/s"), ("stance_hip", 3, "m"), ("progress", 1, "1"),
             ("time_remaining", 1, "s"), ("reference", 7, "rad"), ("reference_rate", 7, "rad/s"),
@@ -128,17 +145,20 @@ class SwingTask(Task):
         return data.site(site).xpos.copy()
 
     def signals(self, progress):
-        """progress, time remaining, the 7 references and rates (the observed ones), heel-strike flag."""
+        """progress, time remaining, the 7 references and rates (the observed ones), heel-strike and
+        scuff-window flags."""
         p = np.asarray(progress, dtype=float)
+        final = p >= 1.0 - 0.5 * self.dt / self.swing_duration
         return np.concatenate([
             p[..., None], ((1.0 - p) * self.swing_duration)[..., None], self.reference(p), self.reference(p, 1),
-            (p >= 1.0 - 0.5 * self.dt / self.swing_duration)[..., None],
+            final[..., None], ((p >= SCUFF_START) & ~final)[..., None],
         ], -1)  # fmt: skip
 
     # -- actuation and passive moments -----------------------------------------------------------
     def actuate(self, state, action, signals):
         ctrl = state["ctrl"]
         ctrl[..., self.ctrl_index] = self.action_scale.to_physical(action)
+        self.treadmill.run(ctrl, self.belt_speed)
 
     def substep(self, state, time):
         # the stance hip servos follow the prescribed translation continuously (not per control step)
@@ -150,9 +170,24 @@ class SwingTask(Task):
         state["dof_damping"][..., self.leg_v] = self.base_damping + damping
 
     # -- observation, reward, metrics ------------------------------------------------------------
+    def sole_clearance(self, sensordata):
+        """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (..., 2)."""
+        s = sensordata
+        centres = np.stack([s[..., self._heel][..., 2], s[..., self._toe][..., 2]], -1)
+        return centres - self.sole_radius - self.belt_height
+
     def clearance(self, state):
+        """The foot's clearance above the belt (m): the lower of heel and toe."""
+        return np.min(self.sole_clearance(state["sensordata"]), -1)
+
+    def foot_slip(self, state):
+        """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
         s = state["sensordata"]
-        return np.minimum(s[..., self._heel][..., 2], s[..., self._toe][..., 2]) - self.belt_height
+        belt = self.treadmill.velocity(state["qvel"])[..., None]
+        v = np.stack([s[..., self._heel_vel], s[..., self._toe_vel]], -2)  # (..., 2, 3)
+        relative = np.hypot(v[..., 0] - belt, v[..., 1])
+        touching = (self.sole_clearance(s) <= 1e-3) & (self.treadmill.normal_force(s) >= TOUCH_FORCE)[..., None]
+        return np.max(np.where(touching, relative, 0.0), -1)
 
     def observe(self, state, signals, previous_action):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
@@ -177,15 +212,18 @@ class SwingTask(Task):
         leg_error = obs[..., s["q"]][..., 2:] - obs[..., s["reference"]][..., 2:]
         final = signals[..., _OBSERVED_SIGNALS]
         terminal = final * self.terminal_error(obs)
-        penetration = np.where(final > 0, 0.0, np.maximum(-obs[..., s["foot_clearance"]][..., 0], 0.0))
         return stack_terms(
             np.exp(-np.mean(np.square(leg_error / track), -1)),
             terminal,
             normalized_effort(action * np.sqrt(self.effort_weights), 1.0),
             bound_violation(obs[..., s["q"]][..., 0:2], -self.bounds, self.bounds),
-            penetration / 0.01,  # cm
+            self.scuff_force(state, signals) / self.leg_weight,
             action_rate(action, previous_action),
         )
+
+    def scuff_force(self, state, signals):
+        """The belt's normal force (N) while contact is a scuff (from 10 % of the swing to the step before heel strike), else 0."""
+        return signals[..., _OBSERVED_SIGNALS + 1] * self.treadmill.normal_force(state["sensordata"])
 
     def metrics(self, obs, state):
         s = self._s
@@ -193,6 +231,8 @@ class SwingTask(Task):
         q = obs[..., s["q"]]
         servo = state["actuator_force"][..., self.servo_ctrl]
         heel_vx = state["sensordata"][..., self._heel_vel][..., 0]
+        belt_force = self.treadmill.normal_force(state["sensordata"])
+        in_window = (obs[..., s["progress"]][..., 0] >= SCUFF_START) & (obs[..., s["time_remaining"]][..., 0] > 0.5 * self.dt)
         return {
             "swing_progress": obs[..., s["progress"]][..., 0],
             "tilt_moment": tau[..., 0],
@@ -203,19 +243,39 @@ class SwingTask(Task):
             "position_error": np.linalg.norm(obs[..., s["heel_error"]], axis=-1),
             "joint_error": np.sqrt(np.mean(np.square(q - self.target), -1)),
             "foot_clearance": obs[..., s["foot_clearance"]][..., 0],
-            "heel_slip": heel_vx + self.belt_speed,
+            "heel_slip": heel_vx - self.treadmill.velocity(state["qvel"]),
             "stance_hip_force": np.linalg.norm(servo, axis=-1),
+            "belt_force": belt_force,
+            "scuff_force": np.where(in_window, belt_force, 0.0),
+            "scuff_time": (in_window & (belt_force >= TOUCH_FORCE)) * self.dt,  # s of scuffing this step
+            "foot_slip": self.foot_slip(state),
         }
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
-        """The reference at toe-off (angles, rates, stance hip), plus uniform noise on the 7 angles."""
+        """The reference at toe-off (angles, rates, stance hip), belt running, plus uniform noise on
+        the 7 angles and rates -- drawn again while the foot would start inside the belt (the
+        reference toe just touches it), up to 100 times, then the noise-free start."""
         qpos, qvel = self.qpos0.copy(), np.zeros(self.nv)
         qpos[self.angle_q] = self.reference(0.0)
         qvel[self.angle_v] = self.reference(0.0, 1)
         qpos[self.slide_q] = self.stance_hip(0.0)
         qvel[self.slide_v] = self.stance_hip(0.0, 1)
+        self.treadmill.start(qvel, self.belt_speed)
         if noise_scale > 0:
-            qpos[self.angle_q] += rng.uniform(-noise_scale, noise_scale, 7)
-            qvel[self.angle_v] += rng.uniform(-noise_scale, noise_scale, 7)
+            for _ in range(_START_TRIES):
+                dq, dv = rng.uniform(-noise_scale, noise_scale, 7), rng.uniform(-noise_scale, noise_scale, 7)
+                if self._start_clearance(qpos, dq) >= 0.0:
+                    qpos[self.angle_q] += dq
+                    qvel[self.angle_v] += dv
+                    break
         return qpos, qvel
+
+    def _start_clearance(self, qpos, angle_noise) -> float:
+        """Clearance (m) of the foot in the start pose ``qpos`` with ``angle_noise`` added."""
+        data = self._data
+        data.qpos[:] = qpos
+        data.qpos[self.angle_q] += angle_noise
+        mujoco.mj_kinematics(self._model, data)
+        centres = np.array([data.site("heel").xpos[2], data.site("toe").xpos[2]])
+        return float(np.min(centres - self.sole_radius - self.belt_height))

@@ -42,6 +42,7 @@ from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
 from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.prosthesis.model import JOINTS, RigModel
 
 __all__ = ["ProsthesisTask"]
@@ -62,25 +63,19 @@ class ProsthesisTask(Task):
         self.dof_index = np.array([model.joint(j).dofadr[0] for j in JOINTS])
         if list(self.qpos_index) != [0, 1, 2] or list(self.dof_index) != [0, 1, 2]:
             raise ValueError("prosthesis MJCF: hip_slide, thigh and knee must be the first three joints")
-        self.belt_q = model.joint("belt").qposadr[0]
-        self.belt_v = model.joint("belt").dofadr[0]
-        self.deck_q = model.joint("belt_deck").qposadr[0]
-        self.deck_v = model.joint("belt_deck").dofadr[0]
+        self.treadmill = Treadmill.from_model(model)
+        if self.treadmill.deck_q is None:
+            raise ValueError("prosthesis MJCF: the treadmill needs its compliant deck (slide belt_deck)")
         self.damper_ctrl = model.actuator("knee_damper").id
-        self.belt_ctrl = model.actuator("belt_drive").id
         kv = -model.actuator_gainprm[self.damper_ctrl][2]  # the damper actuator's full-scale coefficient
         self.flexion_gain, self.extension_gain = p.b_flexion / kv, p.b_extension / kv
-        adr = {s: model.sensor(s).adr[0] for s in ("load_cell_force", "belt_normal_force", "foot_velocity")}
+        adr = {s: model.sensor(s).adr[0] for s in ("load_cell_force", "foot_velocity")}
         self._load_cell = slice(adr["load_cell_force"], adr["load_cell_force"] + 3)
-        self._grf = adr["belt_normal_force"]
         self._foot_vx = adr["foot_velocity"]
         self.hip_height = float(model.body("carriage").pos[2])  # hip axis height at q1 = 0
         self.qpos0 = model.qpos0.copy()
         self.nv = model.nv
-        self.deck_stiffness = float(model.jnt_stiffness[model.joint("belt_deck").id])
-        self.deck_damping = float(model.dof_damping[self.deck_v])
-        deck_mass = float(model.body_mass[model.body("belt_deck").id])
-        self.deck_rest = -deck_mass * -model.opt.gravity[2] / self.deck_stiffness  # deck sag under its own weight
+        self.deck_rest = self.treadmill.deck_rest  # deck sag under its own weight
 
         gait = normative_gait()
         self.stride_frequency = float(gait.stride_frequency(config.walking_speed))
@@ -225,7 +220,7 @@ class ProsthesisTask(Task):
         ctrl[..., self.ctrl_index] = self._centre + self._gain * action
         flexing = state["qvel"][..., 2] < 0.0
         ctrl[..., self.damper_ctrl] = np.where(flexing, self.flexion_gain, self.extension_gain)
-        ctrl[..., self.belt_ctrl] = -self.belt_speed
+        self.treadmill.run(ctrl, self.belt_speed)
 
     # -- observation, reward, metrics ------------------------------------------------------------
     def observe(self, state, signals, previous_action):
@@ -256,14 +251,13 @@ class ProsthesisTask(Task):
 
     def belt_force(self, state):
         """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
-        q, v = state["qpos"], state["qvel"]
-        return -self.deck_stiffness * (q[..., self.deck_q] - self.deck_rest) - self.deck_damping * v[..., self.deck_v]
+        return self.treadmill.deck_support_force(state["qpos"], state["qvel"])
 
     def foot_slip(self, state):
         """Foot minus belt speed while the foot touches the belt (m/s), else 0."""
-        s = state["sensordata"]
-        touching = s[..., self._grf] > 1.0
-        return np.where(touching, s[..., self._foot_vx] - state["qvel"][..., self.belt_v], 0.0)
+        s, belt = state["sensordata"], self.treadmill
+        touching = belt.normal_force(s) > 1.0
+        return np.where(touching, s[..., self._foot_vx] - belt.velocity(state["qvel"]), 0.0)
 
     def metrics(self, obs, state):
         err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
@@ -303,6 +297,6 @@ class ProsthesisTask(Task):
         qpos[2] = min(qpos[2], 0.0)  # the knee cannot hyperextend
         foot_z = self.hip_height + qpos[0] + self.sole_height(qpos[0:3])
         # the deck under the foot, its spring carrying the load: no start-up impact through the contact
-        qpos[self.deck_q] = min(foot_z, self.deck_rest) if on_path else self.deck_rest
-        qvel[self.belt_v] = -self.belt_speed
+        qpos[self.treadmill.deck_q] = min(foot_z, self.deck_rest) if on_path else self.deck_rest
+        self.treadmill.start(qvel, self.belt_speed)
         return qpos, qvel
