@@ -1,9 +1,13 @@
 """Full vs simplified ankle dynamics: error along the walking trajectory and speed-up.
 
-The source reports the simplified model's actuator-force error along the walking trajectory as
-<= 2e-3 (slider force, relative) and <= 4e-4 (arc torque), at about 30x lower cost.  This prints
-the same quantities for gaitgym's MJCF, with and without the 60 kg stance load, and the cost per
-call for one state (what a controller pays per step) and for a batch of states.
+The source reports its simplified model's actuator-force error along the walking trajectory as
+<= 2e-3 (slider force, relative to its peak) and <= 4e-4 (arc torque), in its ADAMS model (the
+links alone, no load), at about 30x lower cost.  This prints the same quantities for gaitgym's
+MJCF in four conditions -- unloaded and under the 60 kg stance load, with the links alone (the
+drives' reflected inertias and friction set to zero, the source's condition) and with the
+drives -- for the source's simplification (``l = L - r cos(theta_x) sin(theta_y)``) and for the
+same simplification with the exact slider IK, and the cost per call for one state (what a
+controller pays per step) and for a batch of states.
 
     python benchmarks/ankle_dynamics.py
 """
@@ -11,11 +15,14 @@ call for one state (what a controller pays per step) and for a batch of states.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import gymnasium as gym
 import numpy as np
 
 import gaitgym  # noqa: F401
+
+BOUNDS = {"arc torque": 4e-4, "slider force": 2e-3}  # the source's, relative to the peak
 
 
 def per_call(fn, repeat: int) -> float:
@@ -33,26 +40,34 @@ def main():
     theta, rate, accel = ref.evaluate(phase, 0), ref.evaluate(phase, 1) * f, ref.evaluate(phase, 2) * f * f
     force, cop = env.foot_load(phase)
     load = (cop, np.column_stack([0 * force, 0 * force, force]))
-    print("| load | quantity | peak (full) | max error / peak (simplified) |")
-    print("|---|---|---|---|")
-    for label, ld in (("60 kg stance load", load), ("no load", None)):
-        full = dyn.inverse_dynamics(theta, rate, accel, load=ld)
-        simple = dyn.simplified_inverse_dynamics(theta, rate, accel, load=ld)
-        peak = np.abs(full).max(0)
-        rel = np.abs(full - simple).max(0) / peak
-        print(f"| {label} | arc torque | {peak[0]:.3g} N m | {rel[0]:.2e} |")
-        print(f"| {label} | slider force | {peak[1]:.3g} N | {rel[1]:.2e} |")
+    links = replace(dyn, armature=np.zeros_like(dyn.armature), damping=np.zeros_like(dyn.damping))
+    print("| condition | quantity | peak (full model) | source's simplification | with the exact slider IK | source's bound |")
+    print("|---|---|---|---|---|---|")
+    for mechanism, d in (("links only", links), ("with drives", dyn)):
+        for label, ld in (("no load", None), ("60 kg stance load", load)):
+            full = d.inverse_dynamics(theta, rate, accel, load=ld)
+            peak = np.abs(full).max(0)
+            errors = [np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, load=ld, exact_slider=e)).max(0) / peak
+                      for e in (False, True)]  # fmt: skip
+            for i, (quantity, unit) in enumerate((("arc torque", "N m"), ("slider force", "N"))):
+                bound = BOUNDS[quantity]
+                cells = [f"{err[i]:.2e} {'(meets)' if err[i] <= bound else '(exceeds)'}" for err in errors]
+                print(f"| {mechanism}, {label} | {quantity} | {peak[i]:.3g} {unit} | {cells[0]} | {cells[1]} | {bound:.0e} |")
     k = 37
     one = (theta[k], rate[k], accel[k])
     t_full = per_call(lambda: dyn.inverse_dynamics(*one), 300)
     t_simple = per_call(lambda: dyn.simplified_inverse_dynamics(*one), 3000)
+    t_exact = per_call(lambda: dyn.simplified_inverse_dynamics(*one, exact_slider=True), 3000)
     b_full = per_call(lambda: dyn.inverse_dynamics(theta, rate, accel), 20)
     b_simple = per_call(lambda: dyn.simplified_inverse_dynamics(theta, rate, accel), 200)
+    b_exact = per_call(lambda: dyn.simplified_inverse_dynamics(theta, rate, accel, exact_slider=True), 200)
     print()
-    print("| evaluation | full (us) | simplified (us) | speed-up |")
-    print("|---|---|---|---|")
-    print(f"| one state | {t_full * 1e6:.0f} | {t_simple * 1e6:.0f} | {t_full / t_simple:.0f}x |")
-    print(f"| batch of 400 states | {b_full * 1e6:.0f} | {b_simple * 1e6:.0f} | {b_full / b_simple:.0f}x |")
+    print("| evaluation | full (us) | simplified (us) | speed-up | with the exact slider IK (us) | speed-up | source |")
+    print("|---|---|---|---|---|---|---|")
+    print(f"| one state | {t_full * 1e6:.0f} | {t_simple * 1e6:.0f} | {t_full / t_simple:.0f}x | {t_exact * 1e6:.0f} | "
+          f"{t_full / t_exact:.0f}x | ~30x |")  # fmt: skip
+    print(f"| batch of 400 states | {b_full * 1e6:.0f} | {b_simple * 1e6:.0f} | {b_full / b_simple:.0f}x | {b_exact * 1e6:.0f} | "
+          f"{b_full / b_exact:.0f}x | |")  # fmt: skip
 
 
 if __name__ == "__main__":

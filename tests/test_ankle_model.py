@@ -205,9 +205,55 @@ def test_simplified_model_close_to_full_along_gait(dynamics, geometry):
     rel = np.abs(full - simple).max(0) / np.abs(full).max(0)
     assert rel[1] < 2.5e-3
     assert rel[0] < 1.5e-2
-    # the simplification's premise: u1, u2 <= 0.15 rad along the gait and over the workspace
+    # the simplification's premise: u1, u2 <= 0.15 rad along the gait and over the workspace; the
+    # rod's spin u3 ("u3 = 0") only along the gait: at the workspace's corners it reaches 0.24 rad
     assert np.abs(geometry.branch_angles(theta)[:, :2]).max() < 0.15
     assert np.abs(geometry.branch_angles(workspace_grid())[:, :2]).max() < 0.15
+    assert np.abs(geometry.branch_angles(theta)[:, 2]).max() < 0.025
+    assert np.abs(geometry.branch_angles(workspace_grid())[:, 2]).max() == pytest.approx(0.238, abs=0.002)
+
+
+@pytest.mark.parametrize("loaded", [False, True])
+@pytest.mark.parametrize("drives", [False, True])
+def test_simplified_model_with_the_exact_slider_ik_meets_the_sources_bounds(dynamics, loaded, drives):
+    """The source's bounds (<= 4e-4 arc torque, <= 2e-3 slider force, relative to the peak) hold for
+    the simplification (rods translating with the slider) once the slider is mapped with the exact
+    IK; with the source's l = L - r cos(theta_x) sin(theta_y) its Jacobian error exceeds them."""
+    from dataclasses import replace
+
+    f = SOURCE_STRIDE_FREQUENCY
+    ref = ankle_reference()
+    phase = np.linspace(0, 1, 400, endpoint=False)
+    theta, rate, accel = ref.evaluate(phase, 0), ref.evaluate(phase, 1) * f, ref.evaluate(phase, 2) * f * f
+    d = dynamics if drives else replace(dynamics, armature=0 * dynamics.armature, damping=0 * dynamics.damping)
+    load = None
+    if loaded:
+        force, cop = gym.make("gaitgym/BionicAnkle-v0").unwrapped.foot_load(phase)
+        load = (cop, np.column_stack([0 * force, 0 * force, force]))
+    full = d.inverse_dynamics(theta, rate, accel, load=load)
+    peak = np.abs(full).max(0)
+    exact = np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, load=load, exact_slider=True)).max(0) / peak
+    source = np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, load=load)).max(0) / peak
+    assert exact[0] <= 4e-4 and exact[1] <= 2e-3
+    assert source[0] > 4e-4  # the arc torque's bound is what the source's approximation misses
+
+
+def test_the_velocity_index_reproduces_the_sources_table_3(geometry):
+    """eta_v = mean of 1/cond(J) over +-25 deg, lengths in cm: 0.267, 0.214, 0.178, 0.153, 0.134
+    for r = 4 ... 8 cm (the index is close to 1.07 / r: at theta = 0, cond(J) = r in cm)."""
+    radii = [0.04, 0.05, 0.06, 0.07, 0.08]
+    eta = [performance_index(replace(geometry, platform_radius=r, slider_offset=r)) for r in radii]
+    np.testing.assert_allclose(eta, [0.267, 0.214, 0.178, 0.153, 0.134], atol=6e-4)
+
+
+def test_drive_inertias_are_config_values(ankle_model):
+    """0 and 0 is the source's ADAMS mechanism (links only); None keeps the MJCF's drives."""
+    env = gym.make("gaitgym/BionicAnkle-v0", arc_drive_inertia=0.0, slider_drive_mass=0.0).unwrapped
+    dofs = [env.model.joint(j).dofadr[0] for j in ("arc_rotation", "slider")]
+    np.testing.assert_array_equal(env.model.dof_armature[dofs], [0.0, 0.0])
+    np.testing.assert_array_equal(env.dynamics.armature[[0, 3]], [0.0, 0.0])  # the controllers' model follows
+    default = [ankle_model.dof_armature[ankle_model.joint(j).dofadr[0]] for j in ("arc_rotation", "slider")]
+    assert default == [0.1, 100.0]
 
 
 def test_performance_index_falls_as_platform_radius_grows(geometry):

@@ -53,6 +53,37 @@ def test_dh_foot_pose_equals_mujoco_ankle_site(fixed_base):
             np.testing.assert_allclose(rot @ h[:3, :3], data.site_xmat[site].reshape(3, 3), atol=1e-12)
 
 
+def test_the_dh_table_is_in_the_modified_convention_not_the_printed_eq_1(fixed_base):
+    """The source prints eq. (1) as the standard product Rz(theta) Tz(d) Tx(a) Rx(alpha) but lays
+    its table out in the modified (Craig) order (alpha_{i-1}, a_{i-1}, d_i, theta_i).  Applied with
+    the printed eq. (1) the table is no leg: the hip roll, knee and ankle axes all come out vertical
+    and the ankle 0.285 m to the side at hip height.  Applied with the modified transform it is the
+    robot: every joint axis is the MJCF's."""
+    from gaitgym.envs.biped.kinematics import BASE
+
+    model, data, kin = fixed_base
+    rot, _ = pose(model, data, np.zeros(11))
+
+    def standard(alpha, a, d, theta):
+        ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
+        return np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
+
+    names = ["waist", *LEG_JOINTS["left"]]
+    mujoco_axes = np.array([rot.T @ data.xaxis[model.joint(n).id] for n in names])
+    modified_axes = np.array([f[:3, 2] for f in kin.frames("left", np.zeros(6))])
+    np.testing.assert_allclose(modified_axes, mujoco_axes, atol=1e-12)
+    t = np.eye(4)
+    t[:3, :3] = BASE["left"]
+    standard_axes = []
+    for row in kin.table("left", np.zeros(6)):
+        standard_axes.append(t[:3, 2].copy())  # standard DH: joint i turns about z_{i-1}
+        t = t @ standard(*row)
+    standard_axes = np.array(standard_axes)
+    vertical = np.abs(standard_axes[:, 2]) > 1 - 1e-9
+    assert vertical[[1, 3, 4, 5]].all() and not np.allclose(standard_axes, mujoco_axes, atol=1e-3)
+    np.testing.assert_allclose(t[:3, 3], [kin.hip_offset + kin.thigh + kin.shank, 0, 0], atol=1e-12)
+
+
 def test_geometric_jacobian_equals_mj_jac(fixed_base):
     model, data, kin = fixed_base
     rng = np.random.default_rng(1)

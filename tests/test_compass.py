@@ -86,6 +86,43 @@ def test_passive_walker_limit_cycle_matches_the_simplest_walking_model(passive):
     np.testing.assert_allclose(passive.z, START["passive_slope"], atol=1e-6)  # the env's start state
 
 
+def test_the_passive_walker_has_garcias_two_gaits():
+    """Garcia et al. (1998), gamma = 0.009: a stable long-period gait (stance angle 0.2003 rad) and
+    an unstable short-period one (0.1939 rad); our walker has M = 1000, m = 1 instead of the
+    limit m/M -> 0, which moves both by well under 1e-3 rad."""
+    from gaitgym.envs.biped.limit_cycle import passive_slope_cycles
+
+    long, short = passive_slope_cycles()
+    assert long.z[0] == pytest.approx(0.2003, abs=5e-4) and long.stable
+    assert short.z[0] == pytest.approx(0.1939, abs=1e-3) and not short.stable
+    assert short.step_period < long.step_period and max(abs(short.eigenvalues)) > 1.5
+
+
+def test_limit_cycle_command_reports_both_passive_gaits(capsys):
+    from gaitgym.training.cli import main
+
+    assert main(["limit-cycle", "--model", "passive_slope"]) == 0
+    out = capsys.readouterr().out
+    long = next(line for line in out.splitlines() if "long period" in line)
+    short = next(line for line in out.splitlines() if "short period" in line)
+    assert "| 0.20016 |" in long and "| yes |" in long
+    assert "| 0.19338 |" in short and "| no |" in short
+
+
+@pytest.mark.slow
+def test_continuation_follows_both_gaits_until_the_long_one_loses_stability():
+    """Over the slope: the long-period gait loses stability near gamma = 0.015 (Garcia: 0.0151),
+    the short-period gait is unstable all along."""
+    from gaitgym.envs.biped.limit_cycle import continuation, passive_slope_cycles, stability_boundary
+
+    long, short = passive_slope_cycles()
+    gammas = np.arange(0.009, 0.0171, 0.001)
+    long_branch, short_branch = continuation(PASSIVE_SLOPE, long.z, gammas), continuation(PASSIVE_SLOPE, short.z, gammas)
+    assert len(long_branch) == len(short_branch) == len(gammas)
+    assert stability_boundary(long_branch) == pytest.approx(0.0151, abs=5e-4)
+    assert not any(c.stable for _, c in short_branch)
+
+
 @pytest.mark.slow
 def test_passive_gait_loses_stability_by_period_doubling():
     """Continuation in slope: an eigenvalue leaves through -1 near gamma = 0.015 (Garcia et al.: 0.0151)."""

@@ -55,6 +55,29 @@ def test_inertia_bias_and_gravity_equal_mujoco():
         np.testing.assert_allclose(rig.gravity(q), d.qfrc_bias[:3], rtol=1e-12, atol=1e-10)
 
 
+def test_mujoco_mass_matrix_is_the_appendix_d_plus_the_drives_with_table_1():
+    """M(q) = D(q) + diag(m0, i^2 Jm, 0), D from the appendix with Table 1's numbers (the stage
+    output J_o counted once, inside I2z = 0.435: Sec. 4.4), against MuJoCo's mj_fullM."""
+    m1, m2, m3, l2, a2, c3, i2z, i3z = 21.29, 8.57, 2.33, 0.425, 0.086, 0.320, 0.435, 0.062
+    m0, i2jm = 2.59e-4 / (0.5 * 0.0254 / (2 * np.pi)) ** 2, 80**2 * 1.82e-4
+    m = rig_model()
+    d = mujoco.MjData(m)
+    full = np.zeros((m.nv, m.nv))
+    for q in ([0.0, -np.pi / 2, 0.0], [0.1, -1.2, -0.6], [-0.1, -2.2, -1.5]):
+        q2, q3 = q[1], q[2]
+        expected = np.array([
+            [m1 + m2 + m3 + m0, m2 * a2 * np.cos(q2) + m3 * (l2 * np.cos(q2) + c3 * np.cos(q2 + q3)), m3 * c3 * np.cos(q2 + q3)],
+            [0, i2z + m2 * a2**2 + i3z + m3 * (l2**2 + c3**2 + 2 * l2 * c3 * np.cos(q3)) + i2jm, i3z + m3 * (c3**2 + l2 * c3 * np.cos(q3))],
+            [0, 0, i3z + m3 * c3**2],
+        ])  # fmt: skip
+        expected = np.triu(expected) + np.triu(expected, 1).T
+        d.qpos[:] = 0
+        d.qpos[:3] = q
+        mujoco.mj_forward(m, d)
+        mujoco.mj_fullM(m, d, full)
+        np.testing.assert_allclose(full[:3, :3], expected, rtol=0.01, atol=1e-9)
+
+
 def test_printed_d12_would_be_wrong():
     """The appendix's D12 drops m3 from the shank terms; MuJoCo confirms the restored form."""
     m = rig_model()

@@ -1,4 +1,5 @@
-"""Copy the comparison tables of ``results/<EnvName>/compare.md`` into the README's Results section.
+"""Copy the comparison tables of ``results/<EnvName>/compare.md`` into the README's Results
+section, and the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section.
 
 make demo && python tools/update_readme_results.py
 """
@@ -10,6 +11,25 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 START, END = "<!-- results:start -->", "<!-- results:end -->"
+CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
+
+
+def _replace(text: str, markers, content: str) -> str:
+    head, rest = text.split(markers[0], 1)
+    _, tail = rest.split(markers[1], 1)
+    return head + markers[0] + "\n" + content + "\n" + markers[1] + tail
+
+
+def limit_cycles() -> str:
+    import contextlib
+    import io
+
+    from gaitgym.training.cli import main as cli
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        cli(["limit-cycle", "--continuation"])
+    return out.getvalue().strip()
 
 
 def main() -> int:
@@ -24,10 +44,8 @@ def main() -> int:
         rows = [line for line in table.read_text().splitlines() if line.startswith("|")]
         parts.append(f"**{env_id}**\n\n" + "\n".join(rows))
     readme = ROOT / "README.md"
-    text = readme.read_text()
-    head, rest = text.split(START, 1)
-    _, tail = rest.split(END, 1)
-    readme.write_text(head + START + "\n" + "\n\n".join(parts) + "\n" + END + tail)
+    text = _replace(readme.read_text(), (START, END), "\n\n".join(parts))
+    readme.write_text(_replace(text, CYCLES, limit_cycles()))
     print(f"updated {readme}")
     return 0
 

@@ -332,15 +332,17 @@ def _add_train_settings(p):
 
 
 def _cmd_limit_cycle(args) -> int:
-    """Period-1 limit cycles of the compass-gait presets: fixed point, eigenvalues, stability."""
-    from dataclasses import replace
+    """Period-1 limit cycles of the compass-gait presets: fixed point, eigenvalues, stability;
+    with ``--continuation`` both passive gaits followed over the slope."""
+    import numpy as np
 
     from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, HipSwing
-    from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING, find_limit_cycle
+    from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING, continuation, find_limit_cycle, passive_slope_cycles, stability_boundary
 
     rows = []
     if args.model in ("passive_slope", "both"):
-        rows.append(("passive slope", find_limit_cycle(replace(PASSIVE_SLOPE, gamma=args.gamma), (0.2, 0.2, 0.18)), "zero torque"))
+        long, short = passive_slope_cycles(args.gamma)
+        rows += [("passive slope, long period", long, "zero torque"), ("passive slope, short period", short, "zero torque")]
     if args.model in ("flat_hip", "both"):
         law = HipSwing(args.P, args.D, args.q3ref) if args.P is not None else FLAT_HIPSWING
         rows.append(
@@ -353,6 +355,30 @@ def _cmd_limit_cycle(args) -> int:
         eig = ", ".join(f"{e.real:.4f}{e.imag:+.4f}i" if abs(e.imag) > 1e-12 else f"{e.real:.4f}" for e in c.eigenvalues)
         print(f"| {name} | {law} | {c.z[0]:.5f} | {c.z[1]:.5f} | {c.z[2]:.5f} | {eig} | {max(abs(c.eigenvalues)):.4f} | "
               f"{'yes' if c.stable else 'no'} | {c.step_length:.4f} | {c.step_period:.4f} |")  # fmt: skip
+    if args.continuation and args.model in ("passive_slope", "both"):
+        gammas = np.round(np.arange(args.gamma, args.gamma_max + 1e-12, args.gamma_step), 6)
+        branches = {name: continuation(PASSIVE_SLOPE, c.z, gammas) for name, c in (("long", long), ("short", short))}
+        print("\n| slope (rad) | long period: theta* | max abs eigenvalue | stable | short period: theta* | max abs eigenvalue | stable |")
+        print("|---|---|---|---|---|---|---|")
+        for k, gamma in enumerate(gammas):
+            cells = []
+            for name in ("long", "short"):
+                branch = branches[name]
+                if k < len(branch):
+                    c = branch[k][1]
+                    cells += [f"{c.z[0]:.5f}", f"{max(abs(c.eigenvalues)):.4f}", "yes" if c.stable else "no"]
+                else:
+                    cells += ["(none)", "", ""]
+            print(f"| {gamma:.4f} | " + " | ".join(cells) + " |")
+        boundary = stability_boundary(branches["long"])
+        print(f"\nlong-period gait: loses stability at gamma = {boundary:.4f}" if boundary else "\nlong-period gait: stable over the range")
+        ends = {name: gammas[len(b) - 1] if b else None for name, b in branches.items()}
+        meet = [g for (g, a), (_, b) in zip(branches["long"], branches["short"]) if np.allclose(a.z, b.z, atol=1e-4)]
+        print(
+            f"branches meet at gamma = {meet[0]:.4f}"
+            if meet
+            else f"branches do not meet up to gamma = {min(e for e in ends.values() if e is not None):.4f}"
+        )
     return 0
 
 
@@ -434,6 +460,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--P", type=float, help="Hipswing stiffness (default: gaitgym's stable choice)")
     p.add_argument("--D", type=float, default=0.1, help="Hipswing damping")
     p.add_argument("--q3ref", type=float, default=0.4, help="Hipswing reference inter-leg angle (rad)")
+    p.add_argument("--continuation", action="store_true", help="follow both passive gaits over the slope (about a minute)")
+    p.add_argument("--gamma-max", type=float, default=0.02, help="continuation: the largest slope (rad)")
+    p.add_argument("--gamma-step", type=float, default=0.001, help="continuation: the slope step (rad)")
     p.set_defaults(func=_cmd_limit_cycle)
     p = sub.add_parser("hyperparams", help="the installed hyperparameter YAMLs (paths or contents)")
     p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")

@@ -19,11 +19,13 @@
     k1 u1 with k1 = 482 N/V (gear), amplifier +-8 V (ctrlrange);
   - rotary stage: worm i = 80, Jm = 1.82e-4 kg m^2 -> i^2 Jm = 1.165 kg m^2 (armature); the
     identified G2(s) = 1/(0.1 s + 0.65) with k2 = 15 N m/V (gear) gives J = 0.1 k2 = 1.5 kg m^2
-    and b_r = 0.65 k2 = 9.75 N m s (damping), so the stage's output flange carries the remaining
-    0.335 kg m^2; amplifier +-10 V.
+    and b_r = 0.65 k2 = 9.75 N m s (damping): the stage's output J_o = 1.5 - i^2 Jm = 0.33 kg m^2
+    (body rotary_flange); amplifier +-10 V.
   Table 1 (Mauch knee): l2 = 0.425, l3 = 0.527, m1 = 21.29 (carriage 20.29 + flange 1.0),
   m2 = 8.57 (COM l2 + c2 = 0.086 m below the hip), m3 = 2.33 (COM c3 = 0.320 m below the knee),
-  I2z = 0.435, I3z = 0.062 kg m^2.
+  I2z = 0.435, I3z = 0.062 kg m^2.  Sec. 4.4: I2z = J_o + J_r already holds the stage output, with
+  J_r = 0.105 kg m^2 the prosthesis' thigh part (SolidWorks): rotary_flange carries J_o = 0.33,
+  thigh_link J_r = 0.105, so the link-2 inertia is I2z once (not I2z + J_o).
 
   Treadmill: belt body on slide "belt" driven at the belt speed by a stiff velocity servo; deck
   "belt_deck" on a vertical spring of the belt stiffness k_b (joint stiffness) under the belt
@@ -67,11 +69,11 @@
 
       <body name="rotary_flange" pos="0 0 0">
         <joint name="thigh" type="hinge" axis="0 -1 0" range="-2.5 -0.6" armature="1.165" damping="9.75"/>
-        <inertial pos="0 0 0" mass="1.0" diaginertia="0.335 0.335 0.335"/>
+        <inertial pos="0 0 0" mass="1.0" diaginertia="0.33 0.33 0.33"/>
         <geom name="flange" type="cylinder" fromto="0 0.03 0 0 0.055 0" size="0.06" rgba="0.35 0.37 0.42 1"/>
 
         <body name="thigh_link" pos="0 0 0">
-          <inertial pos="0.086 0 0" mass="8.57" diaginertia="0.02 0.435 0.435"/>
+          <inertial pos="0.086 0 0" mass="8.57" diaginertia="0.02 0.105 0.105"/>
           <geom name="socket" type="capsule" fromto="0.02 0 0 0.2 0 0" size="0.055" rgba="0.75 0.7 0.6 1"/>
           <geom name="thigh_pylon" type="capsule" fromto="0.2 0 0 0.4 0 0" size="0.018"/>
           <site name="damper_thigh" pos="0.425 0 0.029"/>

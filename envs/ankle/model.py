@@ -452,23 +452,51 @@ class AnkleDynamics:
                      d_arc=self.damping[0], d_pitch=self.damping[1], d_slider=self.damping[3])  # fmt: skip
         return cache
 
-    def simplified_inverse_dynamics(self, theta, dtheta, ddtheta, load=None) -> np.ndarray:
-        """Actuator forces from the source's simplified model (closed form, batch)."""
+    def _slider_gradient(self, sa, ca, sb, cb, da, db, exact: bool):
+        """dl/dtheta (..., 2) and theta'^T Hess(l) theta' of the slider height: the source's
+        ``l = L - r cos(theta_x) sin(theta_y)``, or the exact IK ``l = P_z + sqrt(L^2 - (P_x - r2)^2 - P_y^2)``."""
+        r = self.geometry.platform_radius
+        if not exact:
+            gl = np.stack([r * sa * sb, -r * ca * cb], -1)
+            return gl, r * ca * sb * (da**2 + db**2) + 2 * r * sa * cb * da * db
+        g = self.geometry
+        u, v = r * cb - g.slider_offset, r * sa * sb  # P_x - r2, P_y
+        root = np.sqrt(g.rod_length**2 - u * u - v * v)
+        du, dv, dw = (np.zeros_like(sb), -r * sb), (r * ca * sb, r * sa * cb), (r * sa * sb, -r * ca * cb)
+        ddu = {(0, 0): 0.0, (0, 1): 0.0, (1, 1): -r * cb}
+        ddv = {(0, 0): -r * sa * sb, (0, 1): r * ca * cb, (1, 1): -r * sa * sb}
+        ddw = {(0, 0): r * ca * sb, (0, 1): r * sa * cb, (1, 1): r * ca * sb}
+        dq = [2 * (u * du[i] + v * dv[i]) for i in range(2)]  # Q = u^2 + v^2
+        gl = np.stack([dw[i] - dq[i] / (2 * root) for i in range(2)], -1)
+        rates = (da, db)
+        hl = 0.0
+        for i, j in ((0, 0), (0, 1), (1, 1)):
+            ddq = 2 * (du[i] * du[j] + u * ddu[(i, j)] + dv[i] * dv[j] + v * ddv[(i, j)])
+            lij = ddw[(i, j)] - ddq / (2 * root) - dq[i] * dq[j] / (4 * root**3)
+            hl = hl + (1 if i == j else 2) * lij * rates[i] * rates[j]
+        return gl, hl
+
+    def simplified_inverse_dynamics(self, theta, dtheta, ddtheta, load=None, exact_slider: bool = False) -> np.ndarray:
+        """Actuator forces from the source's simplified model (closed form, batch).
+
+        ``exact_slider=True`` keeps the simplification of the rods (they translate with the
+        slider) but maps the slider with the exact IK instead of the source's
+        ``l = L - r cos(theta_x) sin(theta_y)``: that approximation's Jacobian is what limits the
+        source's model (``benchmarks/ankle_dynamics.py``)."""
         k = self._simplified_constants
         theta, dtheta, ddtheta = (np.asarray(x, dtype=float) for x in (theta, dtheta, ddtheta))
         a, b = theta[..., 0], theta[..., 1]
         da, db = dtheta[..., 0], dtheta[..., 1]
         sa, ca, sb, cb = np.sin(a), np.cos(a), np.sin(b), np.cos(b)
-        ip, r = k["i_plate"], k["r"]
+        ip = k["i_plate"]
         # platform about O: M = E^T I E, E = [[cb, 0], [0, 1], [sb, 0]] (body-frame angular velocity)
         m11 = cb**2 * ip[0, 0] + 2 * sb * cb * ip[0, 2] + sb**2 * ip[2, 2] + k["i_arc"]
         m12 = cb * ip[0, 1] + sb * ip[1, 2]
         m22 = ip[1, 1]
         dm11 = 2 * cb * sb * (ip[2, 2] - ip[0, 0]) + 2 * (cb**2 - sb**2) * ip[0, 2]
         dm12 = -sb * ip[0, 1] + cb * ip[1, 2]
-        # slider and rods translate with l = L - r cos(a) sin(b)
-        gl = np.stack([r * sa * sb, -r * ca * cb], -1)
-        hl_dd = r * ca * sb * (da**2 + db**2) + 2 * r * sa * cb * da * db  # theta'^T Hess(l) theta'
+        # slider and rods translate with l (the source's approximation, or the exact IK)
+        gl, hl_dd = self._slider_gradient(sa, ca, sb, cb, da, db, exact_slider)
         ms = k["m_slider"]
         tau0 = m11 * ddtheta[..., 0] + m12 * ddtheta[..., 1] + dm11 * da * db + dm12 * db**2
         tau1 = m12 * ddtheta[..., 0] + m22 * ddtheta[..., 1] - 0.5 * dm11 * da**2

@@ -1,8 +1,13 @@
 """Denavit-Hartenberg kinematics and Lagrangian mass matrix of the 11-DOF servo biped.
 
 Source: "Kinematic, dynamic modeling and simulation of biped robot", DH table (i, alpha_{i-1},
-a_{i-1}, d_i, theta_i) with the modified (Craig) transform of its eq. (1),
-``T_{i-1,i} = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)``:
+a_{i-1}, d_i, theta_i).  Deviation: the source prints its eq. (1) as the standard DH product
+``Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)``, but its table is laid out in the modified
+(Craig) convention, and read with the printed eq. (1) it is no leg (the hip roll, knee and ankle
+axes come out vertical, the ankle 0.285 m to the side at hip height; tested).  The table is
+therefore applied with the modified transform its layout implies,
+``T_{i-1,i} = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(theta_i) Trans_z(d_i)``, which gives the
+robot's joint axes:
 
     left:  (1, 0, 0, 0, T1), (2, 90, l2, 0, T2+90), (3, 90, 0, 0, T3), (4, 0, l4, 0, T4), (5, 0, l5, 0, T5), (6, -90, 0, 0, T6)
     right: (1, 0, 0, 0, T1), (7, -90, l7, 0, T7+90), (8, -90, 0, 0, T8), (9, 0, l9, 0, T9), (10, 0, l10, 0, T10), (11, 90, 0, 0, T11)

@@ -5,11 +5,19 @@ The stride function maps the post-impact state z = (theta, theta1', theta2') of 
 legs at +-theta: theta1 = -theta, theta2 = +theta) to that of the next.  Fixed points solve
 g(z) = f(z) - z = 0 (scipy's root finder); the Jacobian of f is taken by central differences
 with perturbation 1e-5; the gait is stable if every eigenvalue lies inside the unit circle.
+
+The passive walker has two period-1 gaits at each slope, as Garcia et al. (1998) found for the
+simplest walking model: a stable long-period gait and an unstable short-period one
+(:func:`passive_slope_cycles`).  :func:`continuation` follows a gait over the slope from its
+fixed point; on the long-period branch the largest eigenvalue crosses the unit circle near
+gamma = 0.015 (Garcia: 0.0151, where the gait period-doubles), while the short-period branch stays
+unstable and the two do not meet below gamma = 0.02 in this (M = 1000, m = 1) model.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import root
@@ -19,10 +27,14 @@ from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameter
 __all__ = [
     "FLAT_HIPSWING",
     "LimitCycle",
+    "SHORT_PERIOD_GUESS",
     "basin_samples",
+    "continuation",
     "find_limit_cycle",
     "flat_hipswing_cycle",
     "passive_slope_cycle",
+    "passive_slope_cycles",
+    "stability_boundary",
     "return_map",
     "stride",
     "stride_jacobian",
@@ -32,6 +44,9 @@ PERTURBATION = 1e-5  # source's central-difference step
 
 # a stable period-1 gait of the flat-ground walker (found by forward simulation, refined by the root finder)
 FLAT_HIPSWING = HipSwing(P=0.2, D=0.1, q3ref=0.4)
+# near the passive walker's two period-1 gaits at gamma = 0.009 (found from a grid of guesses)
+LONG_PERIOD_GUESS = (0.2, 0.2, 0.18)
+SHORT_PERIOD_GUESS = (0.193, 0.203, 0.188)
 
 
 def _state(z) -> np.ndarray:
@@ -96,10 +111,53 @@ def find_limit_cycle(params: CompassParameters, guess, controller=None) -> Limit
 
 
 def passive_slope_cycle(gamma: float = PASSIVE_SLOPE.gamma) -> LimitCycle:
-    """The source's passive slope walker (M = 1000, m = 1, point feet) at slope ``gamma``."""
+    """The source's passive slope walker (M = 1000, m = 1, point feet) at slope ``gamma``: its
+    stable long-period gait."""
     from dataclasses import replace
 
-    return find_limit_cycle(replace(PASSIVE_SLOPE, gamma=gamma), (0.2, 0.2, 0.18))
+    return find_limit_cycle(replace(PASSIVE_SLOPE, gamma=gamma), LONG_PERIOD_GUESS)
+
+
+def passive_slope_cycles(gamma: float = PASSIVE_SLOPE.gamma) -> tuple[LimitCycle, LimitCycle]:
+    """Both period-1 gaits of the passive walker at ``gamma``: (long period, short period); cached."""
+    return _passive_slope_cycles(float(gamma))
+
+
+@lru_cache(maxsize=32)
+def _passive_slope_cycles(gamma: float) -> tuple[LimitCycle, LimitCycle]:
+    from dataclasses import replace
+
+    params = replace(PASSIVE_SLOPE, gamma=gamma)
+    long, short = find_limit_cycle(params, LONG_PERIOD_GUESS), find_limit_cycle(params, SHORT_PERIOD_GUESS)
+    if np.allclose(long.z, short.z, atol=1e-6):
+        raise ValueError(f"only one period-1 gait found at gamma = {gamma}")
+    return long, short
+
+
+def continuation(params: CompassParameters, z0, gammas, controller=None) -> list[tuple[float, LimitCycle]]:
+    """Follow the gait through ``z0`` over the slopes ``gammas`` (in order), each fixed point
+    seeding the next; stops at the first slope without one (the branch ends or turns back)."""
+    from dataclasses import replace
+
+    out, z = [], np.asarray(z0, float)
+    for gamma in gammas:
+        try:
+            cycle = find_limit_cycle(replace(params, gamma=float(gamma)), z, controller)
+        except ValueError:
+            break
+        out.append((float(gamma), cycle))
+        z = cycle.z
+    return out
+
+
+def stability_boundary(branch: list[tuple[float, LimitCycle]]) -> float | None:
+    """The slope where the branch's largest eigenvalue modulus crosses 1 (linear interpolation
+    between the continuation points), or None if it does not within the branch."""
+    radius = [float(np.abs(c.eigenvalues).max()) for _, c in branch]
+    for (g0, _), (g1, _), r0, r1 in zip(branch, branch[1:], radius, radius[1:]):
+        if (r0 - 1.0) * (r1 - 1.0) <= 0 and r0 != r1:
+            return g0 + (1.0 - r0) * (g1 - g0) / (r1 - r0)
+    return None
 
 
 def flat_hipswing_cycle(controller: HipSwing = FLAT_HIPSWING) -> LimitCycle:

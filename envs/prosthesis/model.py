@@ -12,7 +12,7 @@ Inertia (paper's appendix, with the corrections below), a2 = l2 + c2::
     D13 = m3 c3 cos(q2 + q3)
     D22 = I2z + m2 a2^2 + I3z + m3 (l2^2 + c3^2 + 2 l2 c3 cos q3)
     D23 = I3z + m3 (c3^2 + l2 c3 cos q3),     D33 = I3z + m3 c3^2
-    M = D + diag(m0, i^2 Jm + J_f, 0)
+    M = D + diag(m0, i^2 Jm, 0)
 
 Coriolis/centrifugal forces are the Christoffel-symbol form of this D (h = m3 l2 c3 sin q3)::
 
@@ -43,10 +43,20 @@ Corrections and the one consistent actuator set (documented in the MJCF too):
   m0 = 63.39 kg.  (``J_b/(gamma l)`` = 3.2 kg is not the inertia of anything.)  gamma = r / 0.84
   = 2.406e-3 m (the paper's 0.0024), f = 0.2 N m / gamma = 83.3 N, k1 = 482 N/V.
 * Rotary stage: G2(s) = 1/(0.1 s + 0.65) rad/s per V with k2 = 15 N m/V means J = 1.5 kg m^2
-  and b_r = 9.75 N m s; the reflected rotor i^2 Jm = 1.165 kg m^2 leaves J_f = 0.335 kg m^2 for
-  the stage's output flange, which the paper's M omits; it is added to M22.  The real worm drive
-  is self-locking; like the paper's own model J q'' + b q' = k u + tau_d, the MJCF is
-  back-drivable through b_r (an unpowered stage yields to the leg's weight at < 2.6 rad/s).
+  and b_r = 9.75 N m s; the reflected rotor i^2 Jm = 1.165 kg m^2 leaves J_o = 0.335 kg m^2 for
+  the stage's output.  Sec. 4.4 counts it inside the link-2 inertia: I2z = J_o + J_r = 0.435 with
+  the prosthesis part J_r = 0.105 (SolidWorks), so J_o = 0.33 -- the MJCF splits I2z so between
+  the stage's output flange and the thigh link, and M22 holds it once (MuJoCo's M equals
+  D(q) + diag(m0, i^2 Jm, 0) with Table 1's values; tested).  The stage alone then has
+  J_o + i^2 Jm = 1.495 kg m^2, G2's 1.5 within 0.3 %.  The real worm drive is self-locking; like
+  the paper's own model J q'' + b q' = k u + tau_d, the MJCF is back-drivable through b_r (an
+  unpowered stage yields to the leg's weight at < 2.6 rad/s).
+* Table 1's first row, "l_1 = 53.49 kg", is a mass, not a length; it matches none of the rig's
+  masses (m1 = 21.29 kg) and is closest to the ballscrew's reflected inertia J / (gamma r) =
+  53.39 kg -- the paper's "J_b / (gamma l)" with the lead radius r for l.  That expression mixes
+  the friction lever gamma (= r / 0.84) into an inertia and is not what the free-fall experiment
+  implies (``J / r^2`` = 63.39 kg, which fits the paper's fall within 1 %, tested): the row is not
+  used.
 """
 
 from __future__ import annotations
@@ -73,11 +83,10 @@ class RigParameters:
     c2: float  # thigh COM from the knee along the thigh (negative: towards the hip), m
     c3: float  # shank COM from the knee, m
     l3: float  # knee to foot tip, m
-    i2z: float  # thigh inertia about its COM (hinge axis), kg m^2
+    i2z: float  # link-2 inertia about its COM (hinge axis), the stage output J_o included (Sec. 4.4), kg m^2
     i3z: float  # shank inertia about its COM, kg m^2
     m0: float  # ballscrew reflected inertia (armature of q1), kg
     i2jm: float  # worm reflected rotor inertia (armature of q2), kg m^2
-    j_flange: float  # rotary-stage output flange, kg m^2
     friction: float  # Coulomb friction of the slide, N
     b_slide: float  # viscous friction of the slide, N s/m
     b_rotary: float  # viscous friction of the rotary stage, N m s
@@ -124,11 +133,11 @@ class RigParameters:
             c2=float(model.body_ipos[thigh.id][0] - l2),
             c3=c3,
             l3=float(foot.pos[0] + model.geom_pos[tip.id][0] + model.geom_size[tip.id][0]),
-            i2z=float(model.body_inertia[thigh.id][1]),
+            # I2z = J_o + J_r: the stage's output flange (on the hinge axis) and the thigh link
+            i2z=float(model.body_inertia[thigh.id][1] + model.body_inertia[body("rotary_flange").id][1]),
             i3z=i3z,
             m0=float(model.dof_armature[dof["hip_slide"]]),
             i2jm=float(model.dof_armature[dof["thigh"]]),
-            j_flange=float(model.body_inertia[body("rotary_flange").id][1]),
             friction=float(model.dof_frictionloss[dof["hip_slide"]]),
             b_slide=float(model.dof_damping[dof["hip_slide"]]),
             b_rotary=float(model.dof_damping[dof["thigh"]]),
@@ -153,7 +162,7 @@ class RigModel:
         return cls(RigParameters.from_model(model, **damping))
 
     def inertia(self, q, with_actuators: bool = True) -> np.ndarray:
-        """D(q), or M(q) = D + diag(m0, i^2 Jm + J_f, 0) with the drives (..., 3, 3)."""
+        """D(q), or M(q) = D + diag(m0, i^2 Jm, 0) with the drives (..., 3, 3)."""
         p = self.p
         q = np.asarray(q, dtype=float)
         q2, q3 = q[..., 1], q[..., 2]
@@ -168,7 +177,7 @@ class RigModel:
         d[..., 2, 2] = p.i3z + p.m3 * p.c3**2
         if with_actuators:
             d[..., 0, 0] += p.m0
-            d[..., 1, 1] += p.i2jm + p.j_flange
+            d[..., 1, 1] += p.i2jm
         return d
 
     def coriolis(self, q, qd) -> np.ndarray:
