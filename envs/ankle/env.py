@@ -45,10 +45,14 @@ class AnkleConfig(Config):
     platform_radius: float | None = param(None, unit="m", low=0.04, high=0.08, optional=True,
                                           doc="rod joint radius r = r2 on the plate (None: MJCF's 0.06)")  # fmt: skip
     rod_length: float | None = param(None, unit="m", low=0.10, high=0.12, optional=True, doc="rod length L (None: MJCF's 0.11)")
-    arc_drive_inertia: float | None = param(None, unit="kg m^2", low=0.0, high=10.0, optional=True,
-                                            doc="gear motor's reflected inertia on the arc (None: MJCF's 0.1; 0: links only, the source's ADAMS model)")  # fmt: skip
-    slider_drive_mass: float | None = param(None, unit="kg", low=0.0, high=1000.0, optional=True,
-                                            doc="ballscrew's reflected inertia on the slider (None: MJCF's 100; 0: links only)")  # fmt: skip
+    arc_drive_inertia: float | None = param(
+        None, unit="kg m^2", low=0.0, high=10.0, optional=True,
+        doc="gear motor's reflected inertia on the arc (None: MJCF's 0.1; 0: links only, the source's ADAMS model)",
+    )  # fmt: skip
+    slider_drive_mass: float | None = param(
+        None, unit="kg", low=0.0, high=1000.0, optional=True,
+        doc="ballscrew's reflected inertia on the slider (None: MJCF's 100; 0: links only)",
+    )  # fmt: skip
     reward_weights: AnkleRewardWeights = param(AnkleRewardWeights(), doc="weights of the reward terms")
 
 
