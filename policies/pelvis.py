@@ -41,8 +41,8 @@ class _SwingController(Controller):
         """``wn`` (rad/s) and ``zeta`` set the PD loop on tilt and swivel through the model's inertia."""
         super().__init__(env)
         u = env.unwrapped
-        self.task = u.task
-        self.model = u.model
+        self.task = u.task  # the nominal task and model, never an episode's draw
+        self.model = u.nominal_model
         self.data = mujoco.MjData(self.model)
         self.wn, self.zeta = float(wn), float(zeta)
         self.pelvis_v = self.task.angle_v[:2]

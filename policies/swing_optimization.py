@@ -112,7 +112,8 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     options = dict(knots=int(knots), swivel_bounded=bool(swivel_bounded), ground=bool(ground),
                    terminal_weight=float(terminal_weight), maxiter=int(maxiter), fd_step=float(fd_step),
                    starts=tuple(float(h) for h in starts))  # fmt: skip
-    config = replace(config, reset_noise_scale=0.0)
+    # the nominal model, noise-free: no randomization, no start or sensor noise (a plan on true states)
+    config = replace(config, reset_noise_scale=0.0, randomize=(), observation_noise=(), sensor_bias=())
     key = (config, tuple(sorted(options.items())))
     if key in _CACHE:
         return _CACHE[key]

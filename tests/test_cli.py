@@ -126,3 +126,27 @@ def test_sweep_workers_get_different_sampler_seeds():
     code = "from gaitgym.training.sweep import worker_seed; print(worker_seed(0))"
     seeds = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout for _ in range(2)}
     assert len(seeds) == 2
+
+
+def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path, capsys):
+    """``--vary`` / ``--randomize``: the controllers keep the nominal model while the episodes run
+    with a heavier or lighter wearer; PD (no load model) tracks worse under the heavier load."""
+    argv = ["compare", "--env", ID, "--policies", "pd", "smc", "--seeds", "0", "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)]
+    assert main([*argv, "--vary", "robot_mass=40,120", "--randomize", "walking_speed=0.8:1.6"]) == 0
+    folder = tmp_path / "BionicAnkle-v0"
+    text = (folder / "robustness.md").read_text()
+    assert "| policy | nominal | robot_mass = 40 | robot_mass = 120 |" in text and "| policy | nominal | randomized |" in text
+    for name in ("robot_mass=40", "robot_mass=120", "randomized"):
+        assert (folder / "robustness" / f"{name}.csv").is_file()
+    assert (folder / "plots" / "vary_robot_mass.png").stat().st_size > 10_000
+    pd = {
+        r["metric"]: float(r["mean"]) for r in csv.DictReader((folder / "robustness" / "robot_mass=120.csv").open()) if r["policy"] == "pd"
+    }
+    light = {
+        r["metric"]: float(r["mean"]) for r in csv.DictReader((folder / "robustness" / "robot_mass=40.csv").open()) if r["policy"] == "pd"
+    }
+    assert pd["rmse_worst_axis"] > 1.5 * light["rmse_worst_axis"]
+    capsys.readouterr()
+    assert main([*argv, "--vary", "nope=1,2"]) == 2
+    assert "'nope' is not a parameter; randomizable: [" in capsys.readouterr().err
+    assert not (tmp_path / "nope").exists()

@@ -8,6 +8,7 @@ import pytest
 from gymnasium.envs.registration import load_env_creator
 
 from gaitgym.envs import ALL_ENV_IDS
+from gaitgym.envs.core.config import shared_fields
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
 
@@ -16,13 +17,21 @@ def test_quick_start_commands():
     assert "make demo" in README and "make test" in README
 
 
+def test_the_shared_arguments_are_documented_with_the_conventions():
+    conventions = README.split("Shared conventions, for every env:", 1)[1].split("\n## ", 1)[0]
+    for name in shared_fields():
+        assert f"`{name}`" in conventions, f"shared argument {name} is not documented"
+
+
 @pytest.mark.parametrize("env_id", ALL_ENV_IDS)
 def test_every_argument_and_observation_is_documented(env_id):
     assert f"## {env_id}" in README
     section = README.split(f"## {env_id}", 1)[1].split("\n## ", 1)[0]
     cls = load_env_creator(gym.spec(env_id).entry_point)
+    shared = shared_fields()  # documented once, with the shared conventions
     for f in dataclasses.fields(cls.config_class):
-        assert f"`{f.name}`" in section, f"argument {f.name} of {env_id} is not documented"
+        if f.name not in shared:
+            assert f"`{f.name}`" in section, f"argument {f.name} of {env_id} is not documented"
     for name in cls().observation_structure:
         assert f"`{name}`" in section, f"observation {name} of {env_id} is not documented"
 

@@ -12,6 +12,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
+ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 
 
 def _replace(text: str, markers, content: str) -> str:
@@ -35,16 +36,20 @@ def limit_cycles() -> str:
 def main() -> int:
     from gaitgym.envs import ALL_ENV_IDS
 
-    parts = []
+    parts, robust = [], []
     for env_id in ALL_ENV_IDS:
-        table = ROOT / "results" / env_id.split("/")[-1] / "compare.md"
-        if not table.is_file():
-            print(f"missing {table}: run `make demo` first", file=sys.stderr)
+        folder = ROOT / "results" / env_id.split("/")[-1]
+        if not (folder / "compare.md").is_file() or not (folder / "robustness.md").is_file():
+            print(f"missing {folder}/compare.md or robustness.md: run `make demo` first", file=sys.stderr)
             return 1
-        rows = [line for line in table.read_text().splitlines() if line.startswith("|")]
+        rows = [line for line in (folder / "compare.md").read_text().splitlines() if line.startswith("|")]
         parts.append(f"**{env_id}**\n\n" + "\n".join(rows))
+        sections = (folder / "robustness.md").read_text().split("\n## ")[1:]  # drop the file's title and preamble
+        titled = [f"*{head}*\n{body}" for head, _, body in (section.strip().partition("\n") for section in sections)]
+        robust.append(f"**{env_id}**\n\n" + "\n\n".join(titled))
     readme = ROOT / "README.md"
     text = _replace(readme.read_text(), (START, END), "\n\n".join(parts))
+    text = _replace(text, ROBUSTNESS, "\n\n".join(robust))
     readme.write_text(_replace(text, CYCLES, limit_cycles()))
     print(f"updated {readme}")
     return 0

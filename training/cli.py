@@ -131,9 +131,35 @@ def _cmd_compare(args) -> int:
     if not policies:
         raise SystemExit(f"error: no baselines are registered for {args.env}; pass --policies")
     kwargs = parse_env_kwargs(args.env_kwargs)
+    if args.vary or args.randomize or args.suite:
+        return _robustness(args, policies, kwargs)
     text = _compare(args.env, policies, args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, "compare", args.trust)
     print(text)
     print(f"written under {Path(args.out) / _env_name(args.env)}/")
+    return 0
+
+
+def _robustness(args, policies, kwargs, env_id=None) -> int:
+    """``--vary`` / ``--randomize`` / ``--suite``: scores under model mismatch (training/robustness.py).
+
+    ``--suite`` starts from the env's own suite; an explicit ``--vary`` or ``--randomize`` replaces
+    that part of it."""
+    import gymnasium as gym
+    from tqdm.auto import tqdm
+
+    from gaitgym.training.evaluate import count_episodes
+    from gaitgym.training.robustness import parse_randomize_args, parse_vary_args, run_suite
+
+    env_id = env_id or args.env
+    suite = gym.make(env_id).unwrapped.robustness_suite if getattr(args, "suite", False) else {}
+    vary = parse_vary_args(args.vary) if getattr(args, "vary", None) else dict(suite.get("vary", {}))
+    spec = parse_randomize_args(args.randomize) if getattr(args, "randomize", None) else suite.get("randomize")
+    conditions = 1 + sum(len(v) for v in vary.values()) + bool(spec)
+    total = conditions * count_episodes(policies, args.seeds, args.episodes)
+    with tqdm(total=total, desc=f"{_env_name(env_id)} robustness", unit="episode", file=sys.stderr, leave=False) as bar:
+        text = run_suite(env_id, policies, args.seeds, args.episodes, kwargs, Path(args.out), getattr(args, "trust", False),
+                         lambda *a: bar.update(), vary_spec=vary, randomize_spec=spec or {})  # fmt: skip
+    print(text)
     return 0
 
 
@@ -146,6 +172,9 @@ def _cmd_demo(args) -> int:
         policies = baseline_names(env_id) + (["pretrained"] if pretrained_path(env_id) else [])
         print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies x {len(args.seeds)} seeds", file=sys.stderr, flush=True)
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
+        if not args.no_robustness:
+            args.suite = True
+            _robustness(args, policies, {}, env_id)
     print(f"tables and plots written under {args.out}/")
     return 0
 
@@ -416,6 +445,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_eval)
     p = sub.add_parser("compare", help="compare policies on the same seeds (Markdown + CSV + PNG)")
     _add_eval_args(p, multi=True)
+    p.add_argument("--vary", nargs="+", metavar="FIELD=V1,V2", help="score under mismatch: FIELD drawn at each value (controllers "
+                   "read the nominal model); one table per value and the primary metric against it")  # fmt: skip
+    p.add_argument("--randomize", nargs="+", metavar="FIELD=LOW:HIGH", help="score over episodes with FIELD drawn uniformly")
+    p.add_argument("--suite", action="store_true", help="the env's own robustness suite (its variations and ranges)")
     p.set_defaults(func=_cmd_compare)
     p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
     p.add_argument("--env", help="registered env id")
@@ -468,9 +501,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
     p.set_defaults(func=_cmd_hyperparams)
-    p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env")
+    p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env, nominal and on its robustness suite")
     p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2])
     p.add_argument("--episodes", type=positive_int, default=1)
+    p.add_argument("--no-robustness", action="store_true", help="skip the robustness suites")
     p.add_argument("--out", default="results")
     p.set_defaults(func=_cmd_demo)
     return parser

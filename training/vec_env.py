@@ -36,8 +36,11 @@ class BatchVecEnv(VecEnv):
     def reset(self):
         obs = self.sim.reset(seeds=self._seeds)
         self._seeds = [None] * self.num_envs
-        self.reset_infos = [{"sim_unstable": False} for _ in range(self.num_envs)]
+        self.reset_infos = [{"sim_unstable": False, **self._draws(i)} for i in range(self.num_envs)]
         return obs.copy()
+
+    def _draws(self, i: int) -> dict:
+        return {f"randomized/{k}": v for k, v in self.sim.draws[i].items()}
 
     def step_async(self, actions) -> None:
         self._actions = actions
@@ -52,6 +55,8 @@ class BatchVecEnv(VecEnv):
             infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         if len(done_ids):
             obs[done_ids] = self.sim.reset(done_ids)
+            for i in done_ids:
+                self.reset_infos[i] = {"sim_unstable": False, **self._draws(i)}
         return obs, reward.astype(np.float32), dones, infos
 
     def seed(self, seed: int | None = None):

@@ -11,16 +11,23 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from gaitgym.envs.ankle.mjcf import ankle_spec
 from gaitgym.envs.ankle.task import AnkleTask
 from gaitgym.envs.core.base import GaitEnv
-from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
 
 __all__ = ["AnkleConfig", "AnkleRewardWeights", "BionicAnkleEnv"]
 
 _DEG = 180.0 / math.pi
+
+
+def _worst_axis_rms(values) -> float:
+    """The larger of the two ankle angles' RMS tracking errors (rad)."""
+    return max(float(np.sqrt(np.mean(np.square(values[k])))) for k in ("tracking_error_x", "tracking_error_y"))
 
 
 @dataclass(frozen=True)
@@ -31,26 +38,28 @@ class AnkleRewardWeights(RewardWeights):
 
 
 @dataclass(frozen=True)
-class AnkleConfig(Config):
+class AnkleConfig(GaitConfig):
     control_dt: float = param(0.005, unit="s", low=0.0005, high=0.05, doc="control period (multiple of the 0.5 ms timestep)")
     n_cycles: int = param(3, low=1, high=1000, doc="gait cycles per episode")
-    robot_mass: float = param(60.0, unit="kg", low=0.0, high=300.0, doc="mass of the humanoid carried in stance (0: no load)")
-    walking_speed: float | None = param(None, unit="m/s", low=0.3, high=2.5, optional=True,
+    robot_mass: float = param(
+        60.0, unit="kg", low=0.0, high=300.0, randomizable=True, doc="mass of the humanoid carried in stance (0: no load)"
+    )
+    walking_speed: float | None = param(None, unit="m/s", low=0.3, high=2.5, optional=True, randomizable=True,
                                         doc="sets the cadence via the normative speed model; None: the source's 5.3 rad/s")  # fmt: skip
     reset_noise_scale: float = param(0.01, unit="rad", low=0.0, high=0.2, doc="uniform noise on the start angles (and rad/s on rates)")
     random_start_phase: bool = param(False, doc="start each episode at a uniformly random gait phase")
     preview_times: tuple[float, ...] = param((0.05, 0.1), unit="s", low=0.0, high=2.0, doc="reference preview horizons", interface=True)
     tracking_scale: float = param(0.05, unit="rad", low=1e-4, high=1.0, doc="width of the tracking kernel")
-    cop_lateral: float = param(0.0, unit="m", low=-0.05, high=0.05, doc="lateral (+Y) offset of the centre of pressure")
+    cop_lateral: float = param(0.0, unit="m", low=-0.05, high=0.05, randomizable=True, doc="lateral (+Y) offset of the centre of pressure")
     platform_radius: float | None = param(None, unit="m", low=0.04, high=0.08, optional=True,
                                           doc="rod joint radius r = r2 on the plate (None: MJCF's 0.06)")  # fmt: skip
     rod_length: float | None = param(None, unit="m", low=0.10, high=0.12, optional=True, doc="rod length L (None: MJCF's 0.11)")
     arc_drive_inertia: float | None = param(
-        None, unit="kg m^2", low=0.0, high=10.0, optional=True,
+        None, unit="kg m^2", low=0.0, high=10.0, optional=True, randomizable=True,
         doc="gear motor's reflected inertia on the arc (None: MJCF's 0.1; 0: links only, the source's ADAMS model)",
     )  # fmt: skip
     slider_drive_mass: float | None = param(
-        None, unit="kg", low=0.0, high=1000.0, optional=True,
+        None, unit="kg", low=0.0, high=1000.0, optional=True, randomizable=True,
         doc="ballscrew's reflected inertia on the slider (None: MJCF's 100; 0: links only)",
     )  # fmt: skip
     reward_weights: AnkleRewardWeights = param(AnkleRewardWeights(), doc="weights of the reward terms")
@@ -141,15 +150,34 @@ class BionicAnkleEnv(GaitEnv):
         EpisodeMetric("peak_slider_force", "slider_force", "max_abs", "N"),
         EpisodeMetric("rms_slider_force", "slider_force", "rms", "N"),
         EpisodeMetric("max_loop_residual", "loop_residual", "max", "mm", 1e3),
+        EpisodeMetric("rmse_worst_axis", "tracking_error_x", _worst_axis_rms, "deg", _DEG, keys=("tracking_error_x", "tracking_error_y")),
     )
+    primary_metric = "rmse_worst_axis"
+    # a heavier or lighter humanoid, another cadence, a ballscrew that is not the model's, encoder
+    # noise (0.1 deg) and up to two control periods of latency
+    robustness_suite = {
+        "vary": {"robot_mass": [40, 80, 100]},
+        "randomize": {"robot_mass": [40, 100], "walking_speed": [0.8, 1.6], "slider_drive_mass": [50, 150],
+                      "observation_noise.theta": [0, 0.002], "action_latency": [0, 2]},
+    }  # fmt: skip
     tracked_signals = (
         TrackedSignal("theta_x", ("theta", 0), ("reference", 0), "deg", _DEG),
         TrackedSignal("theta_y", ("theta", 1), ("reference", 1), "deg", _DEG),
     )
     effort_signals = (("arc_torque", "N m"), ("slider_force", "N"))
 
+    model_config_fields = GaitEnv.model_config_fields + ("arc_drive_inertia", "slider_drive_mass")
+    model_config_arrays = ("dof_armature",)
+
     def build_spec(self, config):
-        return ankle_spec(config.platform_radius, config.rod_length, config.arc_drive_inertia, config.slider_drive_mass)
+        return ankle_spec(config.platform_radius, config.rod_length)
+
+    def apply_model_config(self, arrays, config):
+        """The drives' reflected inertias (joint armature; None: the MJCF's)."""
+        super().apply_model_config(arrays, config)
+        for joint, value in (("arc_rotation", config.arc_drive_inertia), ("slider", config.slider_drive_mass)):
+            dof = self.model.joint(joint).dofadr[0]
+            arrays["dof_armature"][dof] = self._mjcf_arrays["dof_armature"][dof] if value is None else value
 
     # the published model a controller may use (never MjData)
     @property

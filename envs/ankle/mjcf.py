@@ -3,9 +3,8 @@
 ``ankle_spec(platform_radius=r, rod_length=L)`` moves the plate-side rod joint to (r, 0, 0), the
 slider line to x = r2 = r and resizes the two rod halves to L / 2, keeping the neutral pose
 (theta = 0, rod vertical) as the model's reference configuration.  Masses follow from the steel
-geoms.  ``arc_drive_inertia`` (kg m^2) and ``slider_drive_mass`` (kg) set the drives' reflected
-inertias (joint armature of the arc and the slider; 0 is the source's ADAMS model, links only).
-``None`` keeps the value of ``assets/ankle/ankle.xml``.
+geoms.  ``None`` keeps the value of ``assets/ankle/ankle.xml``.  (The drives' inertias are set on
+the compiled model: ``BionicAnkleEnv.apply_model_config``.)
 """
 
 from __future__ import annotations
@@ -18,12 +17,8 @@ from gaitgym.assets import asset_path
 __all__ = ["ankle_spec"]
 
 
-def ankle_spec(platform_radius: float | None = None, rod_length: float | None = None,
-               arc_drive_inertia: float | None = None, slider_drive_mass: float | None = None) -> mujoco.MjSpec:  # fmt: skip
+def ankle_spec(platform_radius: float | None = None, rod_length: float | None = None) -> mujoco.MjSpec:
     spec = mujoco.MjSpec.from_file(str(asset_path("ankle", "ankle.xml")))
-    for joint, armature in (("arc_rotation", arc_drive_inertia), ("slider", slider_drive_mass)):
-        if armature is not None:
-            spec.joint(joint).armature = float(armature)
     slider = spec.body("slider")
     r = float(spec.body("plate_cross").pos[0]) if platform_radius is None else float(platform_radius)
     length = float(slider.pos[2]) if rod_length is None else float(rod_length)

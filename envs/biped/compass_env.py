@@ -29,11 +29,13 @@ import numpy as np
 from gymnasium import spaces
 
 from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
-from gaitgym.envs.core.config import Config, RewardWeights, configure, param
+from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
 from gaitgym.envs.core.contract import RewardComposer, check_action
 from gaitgym.envs.core.docs import document_arguments
+from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.layout import ActionScale, Layout
 from gaitgym.envs.core.metrics import EpisodeMetric
+from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.rewards import exp_tracking, normalized_effort
 
 __all__ = ["CompassConfig", "CompassGaitEnv", "CompassRewardWeights"]
@@ -53,11 +55,11 @@ class CompassRewardWeights(RewardWeights):
 
 
 @dataclass(frozen=True)
-class CompassConfig(Config):
+class CompassConfig(GaitConfig):
     model: str = param("flat_hip", choices=tuple(PRESETS), doc="parameter preset")
-    gamma: float | None = param(None, unit="rad", low=-0.2, high=0.2, optional=True, doc="slope (None: the preset's)")
-    hip_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, doc="M (None: the preset's)")
-    leg_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, doc="m (None: the preset's)")
+    gamma: float | None = param(None, unit="rad", low=-0.2, high=0.2, optional=True, randomizable=True, doc="slope (None: the preset's)")
+    hip_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, randomizable=True, doc="M (None: the preset's)")
+    leg_mass: float | None = param(None, low=1e-3, high=1e4, optional=True, randomizable=True, doc="m (None: the preset's)")
     foot_radius: float | None = param(None, low=0.0, high=0.9, optional=True, doc="r (None: the preset's)")
     control_dt: float = param(0.05, unit="sqrt(l/g)", low=1e-3, high=1.0, doc="control tick (nondimensional time)")
     max_torque: float = param(0.5, unit="M g l", low=1e-3, high=100.0, doc="hip torque at action +-1")
@@ -134,15 +136,14 @@ class CompassGaitEnv(gym.Env):
     )
     tracked_signals = ()
     effort_signals = (("hip_torque", "M g l"), ("speed", "l sqrt(g/l)"))
+    primary_metric = "cost_of_transport"
+    # legs heavier or lighter than the model's, ground that is not flat
+    robustness_suite = {"vary": {"leg_mass": [0.4, 0.6]}, "randomize": {"leg_mass": [0.4, 0.6], "gamma": [-0.01, 0.01]}}
 
     def __init__(self, render_mode: str | None = None, config=None, **overrides):
         self.config = cfg = configure(CompassConfig, config, overrides)
         self._init_args = dict(render_mode=render_mode, config=cfg)
-        preset = PRESETS[cfg.model]
-        changes = {
-            k: v for k, v in (("gamma", cfg.gamma), ("M", cfg.hip_mass), ("m", cfg.leg_mass), ("r", cfg.foot_radius)) if v is not None
-        }
-        self.params = replace(preset, **changes)
+        self.params = self.parameters(cfg)
         self.walker = CompassWalker(self.params)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
@@ -157,8 +158,28 @@ class CompassGaitEnv(gym.Env):
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
         self._rewards = RewardComposer(cfg.reward_weights, self.reward_terms, type(self).__name__)
-        self.start = np.asarray(START[cfg.model] if not changes else (0.2, 0.25, 0.2), dtype=float)
+        overridden = any(v is not None for v in (cfg.gamma, cfg.hip_mass, cfg.leg_mass, cfg.foot_radius))
+        self.start = np.asarray(START[cfg.model] if not overridden else (0.2, 0.25, 0.2), dtype=float)
+        self._episode_config, self._draws = cfg, {}
+        self._sensing, self._delay = Sensing(cfg, self.observation_layout), ActionDelay(cfg.action_latency, 1)
         self._reset_episode(self.start)
+
+    @staticmethod
+    def parameters(cfg):
+        """The walker's parameters: the preset with the config's overrides."""
+        changes = {
+            k: v for k, v in (("gamma", cfg.gamma), ("M", cfg.hip_mass), ("m", cfg.leg_mass), ("r", cfg.foot_radius)) if v is not None
+        }
+        return replace(PRESETS[cfg.model], **changes)
+
+    def _use_config(self, cfg) -> None:
+        """An episode of ``cfg`` (a draw of ``randomize``): its walker, sensing and latency; the
+        published ``params`` stay the nominal ones (what a controller reads)."""
+        if cfg is self._episode_config:
+            return
+        self.walker = CompassWalker(self.parameters(cfg))
+        self._sensing, self._delay = Sensing(cfg, self.observation_layout), ActionDelay(cfg.action_latency, 1)
+        self._episode_config = cfg
 
     # -- state --------------------------------------------------------------------------------------
     def nominal_state(self) -> np.ndarray:
@@ -186,14 +207,20 @@ class CompassGaitEnv(gym.Env):
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
+        if self.config.randomize:
+            self._draws = sample(self.config, self.np_random)
+            self._use_config(episode_config(self.config, self._draws))
         noise = self.config.reset_noise_scale
         z = self.start * (1.0 + (self.np_random.uniform(-noise, noise, 3) if noise > 0 else 0.0))
         self._reset_episode(z)
-        return self._obs(), {"sim_unstable": False, **self._metrics(0.0, 0.0)}
+        self._delay.reset()
+        info = {"sim_unstable": False, **self._metrics(0.0, 0.0), **{f"randomized/{k}": v for k, v in self._draws.items()}}
+        return self._sensing.observe(self._obs(), self.np_random), info
 
     def _metrics(self, torque, speed):
         distance = self._distance()
-        weight = (self.params.M + 2 * self.params.m) * self.params.g * self.params.l
+        p = self.walker.p  # the episode's walker
+        weight = (p.M + 2 * p.m) * p.g * p.l
         return {
             "speed": speed,
             "hip_torque": torque,
@@ -207,7 +234,7 @@ class CompassGaitEnv(gym.Env):
     # -- dynamics ---------------------------------------------------------------------------------------
     def step(self, action):
         a = check_action(action, self.action_space.shape, self.action_scale.names)
-        torque = float(self.action_scale.to_physical(a)[0])
+        torque = float(self.action_scale.to_physical(self._delay.push(a))[0]) * self._episode_config.actuator_strength
         law = lambda t, x: torque  # noqa: E731  held over the tick
         x_before, t_end = self._distance(), self.time + self.dt
         fell, periodic = False, 0.0
@@ -223,7 +250,7 @@ class CompassGaitEnv(gym.Env):
                     break
                 if reason == "strike":
                     x_hip = self._distance()
-                    self.step_length = 2.0 * (self.params.l - self.params.r) * float(np.sin(self.state[0]))
+                    self.step_length = 2.0 * (self.walker.p.l - self.walker.p.r) * float(np.sin(self.state[0]))
                     self.state = self.walker.heel_strike(self.state)
                     self.x_offset = x_hip - float(self.walker.hip(self.state)[0])  # hip continuity across the swap
                     z = np.array([self.state[1], self.state[2], self.state[3]])
@@ -242,7 +269,7 @@ class CompassGaitEnv(gym.Env):
         info["sim_unstable"] = False
         terminated = fell or abs(self.state[0]) > math.pi / 2
         truncated = (not terminated) and self.strikes >= self.config.n_steps
-        return self._obs(), reward, bool(terminated), bool(truncated), info
+        return self._sensing.observe(self._obs(), self.np_random), reward, bool(terminated), bool(truncated), info
 
     def _unstable(self, action):
         """As the MuJoCo envs: truncate, flag, and return the last finite observation (the state

@@ -22,7 +22,7 @@ import numpy as np
 from gaitgym.assets import asset_path
 from gaitgym.envs.biped.task import BipedTask
 from gaitgym.envs.core.base import GaitEnv
-from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.layout import ActionScale
 from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
@@ -42,7 +42,7 @@ class BipedRewardWeights(RewardWeights):
 
 
 @dataclass(frozen=True)
-class BipedConfig(Config):
+class BipedConfig(GaitConfig):
     control_dt: float = param(0.02, unit="s", low=0.002, high=0.1, doc="control period (multiple of the 2 ms timestep)")
     action_mode: str = param("position", choices=("position", "torque", "residual"),
                              doc="servo position targets, torques, or targets as offsets from the walking pattern",
@@ -60,6 +60,9 @@ class BipedConfig(Config):
     tracking_scale: float = param(0.1, unit="rad", low=1e-3, high=2.0, doc="RMS joint error of the tracking kernel")
     velocity_scale: float = param(0.05, unit="m/s", low=1e-3, high=2.0, doc="width of the velocity kernel")
     fall_height: float = param(0.18, unit="m", low=0.05, high=0.3, doc="torso height below which the robot has fallen")
+    link_mass_scale: float = param(1.0, low=0.5, high=2.0, randomizable=True, doc="scale of every link's mass and inertia")
+    friction: float | None = param(None, low=0.1, high=2.0, optional=True, randomizable=True,
+                                   doc="sliding friction of the soles on the floor (None: the MJCF's 1.0)")  # fmt: skip
     reward_weights: BipedRewardWeights = param(BipedRewardWeights(), doc="weights of the reward terms")
 
 
@@ -163,6 +166,12 @@ class BipedEnv(GaitEnv):
         TrackedSignal("left_hip_roll", ("joint_angles", 1), ("reference", 0), "deg", _DEG),
     )
     effort_signals = (("speed", "m/s"), ("power", "W"))
+    primary_metric = "cost_of_transport"
+    # heavier or lighter links (batteries, brackets), floor friction, joint encoder noise (0.3 deg)
+    robustness_suite = {
+        "vary": {"link_mass_scale": [0.9, 1.15]},
+        "randomize": {"link_mass_scale": [0.9, 1.15], "friction": [0.6, 1.2], "observation_noise.joint_angles": [0, 0.005]},
+    }
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
@@ -184,6 +193,20 @@ class BipedEnv(GaitEnv):
                 keys=("power", "torso_x"),
             ),  # fmt: skip
         )
+
+    model_config_fields = GaitEnv.model_config_fields + ("link_mass_scale", "friction")
+    model_config_arrays = ("body_mass", "body_inertia", "geom_friction")
+
+    def apply_model_config(self, arrays, config):
+        """Link masses and inertias scaled; the soles' and floor's sliding friction (MuJoCo uses
+        the larger of a pair's, so both are set)."""
+        super().apply_model_config(arrays, config)
+        arrays["body_mass"][1:] = self._mjcf_arrays["body_mass"][1:] * config.link_mass_scale
+        arrays["body_inertia"][1:] = self._mjcf_arrays["body_inertia"][1:] * config.link_mass_scale
+        for geom in ("floor", "left_sole", "right_sole"):
+            g = self.model.geom(geom).id
+            nominal = self._mjcf_arrays["geom_friction"][g, 0]
+            arrays["geom_friction"][g, 0] = nominal if config.friction is None else config.friction
 
     def make_action_scale(self):
         scale = super().make_action_scale()

@@ -13,7 +13,14 @@ The base owns what all robots share (DESIGN.md, "The shared core"):
   them as ``info["reward/<term>"]`` (the reward equals the sum of the reported terms);
 * divergence: a step whose physics reset itself or turned non-finite ends the episode with
   ``truncated=True`` and ``info["sim_unstable"]=True`` and returns the last finite observation;
-* episode length (``episode_duration``) and pickling (rebuild from the config + physics state).
+* episode length (``episode_duration``) and pickling (rebuild from the config + physics state);
+* per-episode randomization (``randomize``): each reset draws the episode's config from the env's
+  generator, writes its model-level fields into the model (:meth:`apply_model_config`, then
+  ``mj_setConst``) and, if task-level fields changed, simulates the episode with a task built for
+  it -- while :attr:`task`, the model a controller reads (``nominal_model``), stays the nominal
+  one: a controller learns the episode's parameters only through the observation;
+* the sensing and actuation imperfections of :mod:`gaitgym.envs.core.imperfections` (the policy
+  sees noisy, biased observations; rewards and metrics use the true state).
 
 The robot-specific logic is a :class:`~gaitgym.envs.core.task.Task` (batch-ready, shared with the batched
 vector env).  Subclasses set ``config_class``, ``task_class`` and ``model_asset``.
@@ -21,6 +28,8 @@ vector env).  Subclasses set ``config_class``, ``task_class`` and ``model_asset`
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
 from typing import Any, ClassVar
 
@@ -32,8 +41,10 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.config import configure
 from gaitgym.envs.core.contract import RewardComposer, check_action
+from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.inertia import check_spec_inertias
 from gaitgym.envs.core.layout import ActionScale
+from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.task import Task
 
 __all__ = ["GaitEnv", "action_scale_of"]
@@ -62,8 +73,20 @@ class GaitEnv(MujocoEnv):
     episode_metrics: ClassVar[tuple] = ()
     tracked_signals: ClassVar[tuple] = ()
     effort_signals: ClassVar[tuple[tuple[str, str], ...]] = ()
+    # robustness: the episode metric that sums up how well a policy does its job (lower is
+    # better), and the variations that matter for the device (``training/robustness.py``)
+    primary_metric: ClassVar[str] = "return"
+    robustness_suite: ClassVar[dict] = {}
+    # config fields that apply_model_config writes into the compiled model (the task need not be
+    # rebuilt when only they change), and the MjModel arrays it writes (per simulation in a batch)
+    model_config_fields: ClassVar[tuple[str, ...]] = ("actuator_strength",)
+    model_config_arrays: ClassVar[tuple[str, ...]] = ("actuator_gainprm", "actuator_biasprm", "actuator_forcerange")
+    # config fields the base env handles itself (no model change, no task rebuild)
+    _SENSING_FIELDS: ClassVar[tuple[str, ...]] = ("action_latency", "observation_noise", "sensor_bias")
     # the episode state besides MuJoCo's physics (for pickling)
-    episode_attributes: ClassVar[tuple[str, ...]] = ("_prev_action", "_phase0", "_step_index", "_schedule", "_last_obs", "_last_metrics")
+    episode_attributes: ClassVar[tuple[str, ...]] = (
+        "_prev_action", "_phase0", "_step_index", "_schedule", "_last_obs", "_last_metrics", "_draws", "_delay",
+    )  # fmt: skip
 
     def __init__(self, render_mode: str | None = None, width: int = 480, height: int = 480,
                  camera_name: str | None = None, config=None, **overrides):  # fmt: skip
@@ -94,7 +117,15 @@ class GaitEnv(MujocoEnv):
         self.action_scale = self.make_action_scale()
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.action_scale.names),), dtype=np.float32)
         self.action_structure = {name: slice(i, i + 1) for i, name in enumerate(self.action_scale.names)}
-        self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)
+        # the config's model-level fields (drive inertias, actuator strength, ...) before the task reads the model
+        self._actuator_ids = np.array([self.model.actuator(name).id for name in self.action_scale.names])
+        self._mjcf_arrays = {name: a.copy() for name, a in self.model_arrays(self.model).items()}
+        # the model fields a task changes during an episode (joint damping, ...), as compiled: a task
+        # built later (a randomized episode's) must read these, not the last physics step's
+        self._mjcf_task_fields = {name: getattr(self.model, name).copy() for name in self.task_class.model_fields}
+        self._write_model_config(self.config)
+        self.task = self.task_class(self.config, self.model, self.dt, self.action_scale)  # nominal: what controllers read
+        self._task = self.task  # the episode's (the nominal one unless a randomized field changes it)
         self._rewards = RewardComposer(self.config.reward_weights, self.task.reward_terms, type(self.task).__name__)
         self._weights, self._reward_keys = self._rewards.weights, self._rewards.keys
         self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
@@ -112,10 +143,81 @@ class GaitEnv(MujocoEnv):
         self._schedule = self.task.signals(self.task.phase(0.0, np.arange(self._episode_steps + 1)))
         self._last_obs = np.zeros(self.observation_layout.size)
         self._last_metrics: dict[str, float] = {}
+        self._nominal_model: mujoco.MjModel | None = None
+        self._draws: dict[str, float] = {}
+        self._episode_config = None
+        self._use_config(self.config)
 
     @property
     def reward_terms(self) -> tuple[str, ...]:
         return self.task.reward_terms
+
+    # -- the episode's config: randomization, model-level fields, imperfections -----------------
+    @property
+    def nominal_model(self) -> mujoco.MjModel:
+        """A copy of the model with the nominal config's values (what controllers may read)."""
+        if self._nominal_model is None:
+            self._nominal_model = copy.copy(self.model)
+        return self._nominal_model
+
+    def apply_model_config(self, arrays: dict, config) -> None:
+        """Write ``config``'s model-level fields into ``arrays`` (MjModel field name -> array: the
+        model's own, or one simulation's rows of a batch), from the compiled MJCF's values
+        (``self._mjcf_arrays``).  Subclasses extend it for their ``model_config_fields``."""
+        ids, s = self._actuator_ids, config.actuator_strength
+        for name in GaitEnv.model_config_arrays:
+            arrays[name][ids] = self._mjcf_arrays[name][ids] * s
+
+    def model_arrays(self, model) -> dict:
+        """The MjModel arrays :meth:`apply_model_config` writes, by name."""
+        return {name: getattr(model, name) for name in dict.fromkeys(GaitEnv.model_config_arrays + self.model_config_arrays)}
+
+    def task_for(self, config, model: mujoco.MjModel | None = None) -> Task:
+        """The task that simulates an episode of ``config`` on ``model`` (default the env's, with the
+        episode's model-level fields written): the nominal task if no task-level field differs."""
+        skip = set(self.model_config_fields) | set(self._SENSING_FIELDS) | {"randomize"}
+        differs = [
+            f.name for f in dataclasses.fields(config) if f.name not in skip and getattr(config, f.name) != getattr(self.config, f.name)
+        ]
+        if not differs:
+            return self.task
+        model = self.model if model is None else model
+        for name, value in self._mjcf_task_fields.items():
+            getattr(model, name)[...] = value
+        return self.task_class(config, model, self.dt, self.action_scale)
+
+    def draw_config(self, rng: np.random.Generator):
+        """The next episode's config: the nominal one, or a draw of its ``randomize`` fields."""
+        if not self.config.randomize:
+            self._draws = {}
+            return self.config
+        self._draws = sample(self.config, rng)
+        return episode_config(self.config, self._draws)
+
+    def _write_model_config(self, config) -> bool:
+        """Apply ``config``'s model-level fields to the simulation's model; True if it changed."""
+        arrays = self.model_arrays(self.model)
+        before = {name: a.copy() for name, a in arrays.items()}
+        self.apply_model_config(arrays, config)
+        if all(np.array_equal(before[name], a) for name, a in arrays.items()):
+            return False
+        mujoco.mj_setConst(self.model, self.data)  # the constants derived from masses, armature, ...
+        mujoco.mj_resetData(self.model, self.data)
+        return True
+
+    def _use_config(self, config) -> None:
+        if config is self._episode_config:
+            return
+        if config is not self.config:
+            self.nominal_model  # noqa: B018  (the nominal copy, taken before the model changes)
+        self._write_model_config(config)
+        self._task = self.task_for(config)
+        self._sensing = Sensing(config, self.observation_layout)
+        self._delay = ActionDelay(config.action_latency, self.action_space.shape[0])
+        self.stride_frequency = self._task.stride_frequency
+        self.episode_duration = self._task.episode_duration
+        self._episode_steps = int(math.ceil(self.episode_duration / self._dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
+        self._episode_config = config
 
     def make_action_scale(self) -> ActionScale:
         """The normalized-action map; default: the controlled actuators' ``ctrlrange``."""
@@ -137,11 +239,11 @@ class GaitEnv(MujocoEnv):
     @property
     def phase(self) -> float:
         """Gait phase in [0, 1) (0 = heel strike of the reference leg)."""
-        return float(self.task.phase(self._phase0, self._step_index))
+        return float(self._task.phase(self._phase0, self._step_index))
 
     def _signals(self, k: int) -> np.ndarray:
         if k >= len(self._schedule):  # stepping past the episode end: extend the schedule
-            self._schedule = self.task.signals(self.task.phase(self._phase0, np.arange(k + self._episode_steps + 1)))
+            self._schedule = self._task.signals(self._task.phase(self._phase0, np.arange(k + self._episode_steps + 1)))
         return self._schedule[k]
 
     # -- Gymnasium API ----------------------------------------------------------------------
@@ -150,18 +252,22 @@ class GaitEnv(MujocoEnv):
         return self.task.initial_state(self.np_random, 0.0, self._phase0)
 
     def reset_model(self):
-        self._phase0 = self.task.start_phase(self.np_random)
+        self._use_config(self.draw_config(self.np_random))
+        task = self._task
+        self._phase0 = task.start_phase(self.np_random)
         self._step_index = 0
-        self._schedule = self.task.signals(self.task.phase(self._phase0, np.arange(self._episode_steps + 1)))
-        qpos, qvel = self.task.initial_state(self.np_random, self.config.reset_noise_scale, self._phase0)
+        self._schedule = task.signals(task.phase(self._phase0, np.arange(self._episode_steps + 1)))
+        qpos, qvel = task.initial_state(self.np_random, self._episode_config.reset_noise_scale, self._phase0)
         self.set_state(qpos, qvel)
         self._prev_action = np.zeros(self.action_space.shape[0])
-        self._last_obs = self.task.observe(self._state, self._schedule[0], self._prev_action)
-        self._last_metrics = {k: float(v) for k, v in self.task.metrics(self._last_obs, self._state).items()}
+        self._delay.reset()
+        obs = task.observe(self._state, self._schedule[0], self._prev_action)
+        self._last_metrics = {k: float(v) for k, v in task.metrics(obs, self._state).items()}
+        self._last_obs = self._sensing.observe(obs, self.np_random)
         return self._last_obs
 
     def _get_reset_info(self) -> dict[str, Any]:
-        return {"sim_unstable": False, **self._last_metrics}
+        return {"sim_unstable": False, **self._last_metrics, **{f"randomized/{k}": v for k, v in self._draws.items()}}
 
     def step(self, action):
         a = check_action(action, self.action_space.shape, self.action_scale.names)
@@ -170,31 +276,34 @@ class GaitEnv(MujocoEnv):
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
         # time running backwards, except in a first step, where the warning counters are read
         warnings = self._bad_state_warnings() if t_min < self._dt else None
-        self.task.actuate(self._state, a, self._signals(k))
+        task = self._task
+        task.actuate(self._state, self._delay.push(a), self._signals(k))
         self._physics_steps()
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
         self._step_index = k + 1
-        obs = self.task.observe(self._state, self._signals(k + 1), a)
+        obs = task.observe(self._state, self._signals(k + 1), a)  # the true state: rewards and metrics
         if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        reward, info, _ = self._rewards.weigh(self.task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state))
-        self._last_metrics = {name: float(v) for name, v in self.task.metrics(obs, self._state).items()}
+        reward, info, _ = self._rewards.weigh(task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state))
+        self._last_metrics = {name: float(v) for name, v in task.metrics(obs, self._state).items()}
         info.update(self._last_metrics)
         info["sim_unstable"] = False
         self._prev_action = a
-        self._last_obs = obs
+        terminated = bool(task.terminated(obs, self._state))
+        self._last_obs = obs = self._sensing.observe(obs, self.np_random)  # what the policy sees
         truncated = self.data.time >= self._end_time
         if self.render_mode == "human":
             self.render()
-        return obs, reward, bool(self.task.terminated(obs, self._state)), bool(truncated), info
+        return obs, reward, terminated, bool(truncated), info
 
     def _physics_steps(self) -> None:
-        if not self.task.has_substep:
+        task = self._task
+        if not task.has_substep:
             mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
             return
         for _ in range(self.frame_skip):
-            self.task.substep(self._state, self.data.time)
+            task.substep(self._state, self.data.time)
             mujoco.mj_step(self.model, self.data)
 
     @property
@@ -219,10 +328,12 @@ class GaitEnv(MujocoEnv):
         physics = np.empty(mujoco.mj_stateSize(self.model, mujoco.mjtState.mjSTATE_INTEGRATION))
         mujoco.mj_getState(self.model, self.data, physics, mujoco.mjtState.mjSTATE_INTEGRATION)
         episode = {k: getattr(self, k) for k in self.episode_attributes}
-        return {"init": self._init_args, "physics": physics, "episode": episode, "np_random": self._np_random}
+        return {"init": self._init_args, "physics": physics, "episode": episode, "np_random": self._np_random,
+                "config": self._episode_config}  # fmt: skip
 
     def __setstate__(self, state):
         type(self).__init__(self, **state["init"])
+        self._use_config(state["config"])
         mujoco.mj_setState(self.model, self.data, state["physics"], mujoco.mjtState.mjSTATE_INTEGRATION)
         mujoco.mj_forward(self.model, self.data)
         for k, v in state["episode"].items():

@@ -24,6 +24,7 @@ fields, e.g. ``vec.batch.body("foot_plate").mass = masses`` or ``vec.batch.expan
 
 from __future__ import annotations
 
+import copy
 import math
 
 import mujoco
@@ -33,6 +34,8 @@ from gymnasium import spaces
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
+from gaitgym.envs.core.imperfections import ActionDelay, Sensing
+
 __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
 # rows of MjData.warning that mean MuJoCo reset a diverged simulation; the batch stores (lastinfo, number)
@@ -40,7 +43,14 @@ _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarni
 
 
 class BatchedSimulation:
-    """N simulations of ``env_class(**env_kwargs)`` with the env's task over the batch axis."""
+    """N simulations of ``env_class(**env_kwargs)`` with the env's task over the batch axis.
+
+    With ``randomize`` every simulation draws its own episode config at its reset, from its own
+    generator, as N single envs would: model-level fields go into the batch's per-simulation
+    model arrays (``Batch.expand``, then ``set_const``), and each simulation runs the task built
+    for its draw -- the task logic then runs per simulation (a Python loop; the physics stays
+    batched), which keeps the batch bit-identical to single envs.
+    """
 
     def __init__(self, env_class, num_envs: int, env_kwargs: dict | None = None, nthread: int = 0):
         if int(num_envs) < 1:
@@ -56,8 +66,6 @@ class BatchedSimulation:
         self.weights = env._weights
         self.reward_keys = env._reward_keys
         self.dt = env.dt
-        self.end_time = env.episode_duration - 0.5 * self.dt
-        self.noise = env.config.reset_noise_scale
         self.rngs = [seeding.np_random()[0] for _ in range(n)]
         self.phase0 = np.zeros(n)
         self.steps = np.zeros(n, dtype=np.int64)
@@ -65,35 +73,118 @@ class BatchedSimulation:
         self.previous_action = np.zeros((n, self.nu))
         self.obs = np.zeros((n, env.observation_layout.size))
         self.metrics = {k: np.zeros(n) for k in self.task.metrics(self.env._last_obs, self.env._state)}
+        # the episodes' configs: one shared (the nominal one) or one per simulation (randomize)
+        self.randomized = bool(env.config.randomize)
+        self.configs = [env.config] * n
+        self.tasks = [self.task] * n
+        self.draws: list[dict] = [{} for _ in range(n)]
+        self.sensing = [env._sensing] * n
+        self.schedules: list[np.ndarray | None] = [None] * n  # per-simulation signal tables (randomized)
+        self.delays = [ActionDelay(env.config.action_latency, self.nu) for _ in range(n)]
+        self.end_time = np.full(n, env.episode_duration - 0.5 * self.dt)
+        self._flags()
+        if self.randomized:
+            self.model_arrays = {name: self.batch.expand(name) for name in env.model_arrays(env.model)}
+
+    def _flags(self) -> None:
+        self._sensed = any(s.noisy or s.biased for s in self.sensing)
+        self._delayed = any(d.latency for d in self.delays)
+
+    @property
+    def shared(self) -> bool:
+        """Whether one task serves every simulation (no randomization): task logic batched."""
+        return not self.randomized
+
+    def _row(self, state: dict, i: int) -> dict:
+        return {name: value[i] for name, value in state.items()}
 
     def _signals(self, ids=None):
-        if ids is None:
-            return self.task.signals(self.task.phase(self.phase0, self.steps))
-        return self.task.signals(self.task.phase(self.phase0[ids], self.steps[ids]))
+        ids = np.arange(self.num_envs) if ids is None else ids
+        if self.shared:
+            return self.task.signals(self.task.phase(self.phase0[ids], self.steps[ids]))
+        return [self._schedule(i, self.steps[i]) for i in ids]
+
+    def _schedule(self, i: int, k: int) -> np.ndarray:
+        """Simulation ``i``'s time-only signals at step ``k``, from a per-episode table computed as
+        the single env computes it (bit for bit)."""
+        table = self.schedules[i]
+        if k >= len(table):  # past the episode's end: extend, as the single env does
+            task, steps = self.tasks[i], int(math.ceil((self.end_time[i] + 0.5 * self.dt) / self.dt - 0.5))
+            self.schedules[i] = table = task.signals(task.phase(self.phase0[i], np.arange(k + steps + 1)))
+        return table[k]
+
+    def _use_configs(self, ids) -> None:
+        """Draw each reset simulation's episode config and set up its model, task and sensing."""
+        env = self.env
+        changed = False
+        for i in ids:
+            cfg = env.draw_config(self.rngs[i])  # the prototype's draw_config: the same draws as a single env
+            self.draws[i] = dict(env._draws)
+            # the episode's model: the nominal one with the draw's model-level fields, as a single env's
+            model = copy.copy(env.model)
+            arrays = env.model_arrays(model)
+            env.apply_model_config(arrays, cfg)
+            for name, value in arrays.items():
+                changed |= not np.array_equal(self.model_arrays[name][i], value)
+                self.model_arrays[name][i] = value
+            self.configs[i], self.tasks[i] = cfg, env.task_for(cfg, model)
+            self.sensing[i] = Sensing(cfg, env.observation_layout)
+            self.delays[i] = ActionDelay(cfg.action_latency, self.nu)
+            self.end_time[i] = self.tasks[i].episode_duration - 0.5 * self.dt
+        self._flags()
+        if changed:
+            self.batch.set_const(ids)
 
     def reset(self, ids=None, seeds=None) -> np.ndarray:
         """Reset ``ids`` (default all); ``seeds`` (one per id, None keeps the stream). Returns obs[ids]."""
         ids = np.arange(self.num_envs) if ids is None else np.asarray(ids, dtype=np.int64)
         if len(ids) == 0:
             return self.obs[ids]
-        qpos = np.empty((len(ids), self.model.nq))
-        qvel = np.empty((len(ids), self.model.nv))
         for j, i in enumerate(ids):
             if seeds is not None and seeds[j] is not None:
                 self.rngs[i] = seeding.np_random(int(seeds[j]))[0]
-            self.phase0[i] = self.task.start_phase(self.rngs[i])
-            qpos[j], qvel[j] = self.task.initial_state(self.rngs[i], self.noise, self.phase0[i])
+        if self.randomized:
+            self._use_configs(ids)
+        qpos = np.empty((len(ids), self.model.nq))
+        qvel = np.empty((len(ids), self.model.nv))
+        for j, i in enumerate(ids):
+            task = self.tasks[i]
+            self.phase0[i] = task.start_phase(self.rngs[i])
+            if not self.shared:
+                duration = task.episode_duration
+                steps = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000
+                self.schedules[i] = task.signals(task.phase(self.phase0[i], np.arange(steps + 1)))
+            qpos[j], qvel[j] = task.initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
+            self.delays[i].reset()
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         self.batch.qpos[ids] = qpos
         self.batch.qvel[ids] = qvel
         self.batch.forward(ids)
         self.steps[ids] = 0
         self.previous_action[ids] = 0.0
-        sub = {name: value[ids] for name, value in self.state.items()}
-        self.obs[ids] = self.task.observe(sub, self._signals(ids), self.previous_action[ids])
-        for name, value in self.task.metrics(self.obs[ids], sub).items():
+        if self.shared:
+            sub = {name: value[ids] for name, value in self.state.items()}
+            true = self.task.observe(sub, self._signals(ids), self.previous_action[ids])
+            metrics = self.task.metrics(true, sub)
+        else:
+            rows = [(self.tasks[i], self._row(self.state, i), sig) for i, sig in zip(ids, self._signals(ids))]
+            true = np.stack([task.observe(st, sig, self.previous_action[i]) for (task, st, sig), i in zip(rows, ids)])
+            per = [task.metrics(true[j], st) for j, (task, st, _) in enumerate(rows)]
+            metrics = {k: np.array([m[k] for m in per]) for k in per[0]}
+        for name, value in metrics.items():
             self.metrics[name][ids] = value
+        self.obs[ids] = self._sense(true, ids)
         return self.obs[ids]
+
+    def _sense(self, true: np.ndarray, ids) -> np.ndarray:
+        """What the policies see: each simulation's noise and bias, from its own generator."""
+        if not self._sensed:
+            return true
+        out = true.copy()
+        for j, i in enumerate(ids):
+            if self.sensing[i].noisy or self.sensing[i].biased:
+                out[j] = self.sensing[i].observe(true[j], self.rngs[i])
+        return out
 
     def step(self, actions):
         """Advance every simulation one control step.
@@ -107,23 +198,43 @@ class BatchedSimulation:
             bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
         a = a.clip(-1.0, 1.0)
+        applied = np.stack([delay.push(a[i]) for i, delay in enumerate(self.delays)]) if self._delayed else a
         t_min = self._time + 0.5 * self.dt
         warnings = self.batch.warning[:, _BAD_STATE, 1].sum(axis=1)
-        self.task.actuate(self.state, a, self._signals())
+        ids = np.arange(self.num_envs)
+        if self.shared:
+            self.task.actuate(self.state, applied, self._signals())
+        else:
+            for i, sig in zip(ids, self._signals()):
+                self.tasks[i].actuate(self._row(self.state, i), applied[i], sig)
         if self.task.has_substep:
             for _ in range(self.frame_skip):
-                self.task.substep(self.state, self._time)
+                if self.shared:
+                    self.task.substep(self.state, self._time)
+                else:
+                    for i in ids:
+                        self.tasks[i].substep(self._row(self.state, i), self._time[i])
                 self.batch.step(nstep=1)
         else:
             self.batch.step(nstep=self.frame_skip)
         self.steps += 1
         signals = self._signals()
-        obs = self.task.observe(self.state, signals, a)
+        if self.shared:
+            obs = self.task.observe(self.state, signals, a)
+            terms = self.task.reward(obs, a, self.previous_action, signals, self.state)
+            metrics = self.task.metrics(obs, self.state)
+            terminated = np.asarray(self.task.terminated(obs, self.state), dtype=bool)
+        else:
+            rows = [self._row(self.state, i) for i in ids]
+            obs = np.stack([self.tasks[i].observe(rows[i], signals[i], a[i]) for i in ids])
+            terms = np.stack([self.tasks[i].reward(obs[i], a[i], self.previous_action[i], signals[i], rows[i]) for i in ids])
+            per = [self.tasks[i].metrics(obs[i], rows[i]) for i in ids]
+            metrics = {k: np.array([m[k] for m in per]) for k in per[0]}
+            terminated = np.array([bool(self.tasks[i].terminated(obs[i], rows[i])) for i in ids])
         unstable = (self._time < t_min) | (self.batch.warning[:, _BAD_STATE, 1].sum(axis=1) != warnings) | ~np.isfinite(obs).all(axis=1)
-        weighted = self.weights * self.task.reward(obs, a, self.previous_action, signals, self.state)
-        metrics = self.task.metrics(obs, self.state)
-        terminated = np.asarray(self.task.terminated(obs, self.state), dtype=bool)
+        weighted = self.weights * terms
         truncated = self._time >= self.end_time
+        obs = self._sense(obs, ids)
         if unstable.any():  # as the single env: last finite observation, no reward, truncated
             obs[unstable] = self.obs[unstable]
             weighted[unstable] = 0.0
@@ -133,6 +244,11 @@ class BatchedSimulation:
         self.obs, self.metrics = obs, {k: np.array(v, dtype=float) for k, v in metrics.items()}
         self.previous_action = a
         return obs.copy(), weighted.sum(axis=1), terminated, truncated, weighted, self.metrics, unstable
+
+    def reset_infos(self, ids) -> dict:
+        """Per-simulation draws of ``randomize`` for ``ids``: {"randomized/<field>": array}."""
+        keys = sorted({k for i in ids for k in self.draws[i]})
+        return {f"randomized/{k}": np.array([self.draws[i].get(k, np.nan) for i in ids]) for k in keys}
 
     def infos(self, weighted, unstable) -> list[dict]:
         """Per-env info dicts as the single env returns them (built in one pass)."""
@@ -184,6 +300,7 @@ class BatchVectorEnv(VectorEnv):
         self._autoreset[:] = False
         info = {k: v.copy() for k, v in self.sim.metrics.items()}
         info["sim_unstable"] = np.zeros(self.num_envs, dtype=bool)
+        info.update(self.sim.reset_infos(np.arange(self.num_envs)))  # randomized/<field>: the draws
         return obs.copy(), info
 
     def step(self, actions):
@@ -197,6 +314,11 @@ class BatchVectorEnv(VectorEnv):
         info = {key: weighted[:, j].copy() for j, key in enumerate(self.sim.reward_keys)}
         info.update({k: v.copy() for k, v in metrics.items()})
         info["sim_unstable"] = unstable.copy()
+        if len(ids) and self.sim.randomized:  # the new episodes' draws, masked as Gymnasium's vector infos are
+            for key, values in self.sim.reset_infos(ids).items():
+                info[key] = np.full(self.num_envs, np.nan)
+                info[key][ids] = values
+                info[f"_{key}"] = self._autoreset.copy()
         self._autoreset = terminated | truncated
         return obs, reward, terminated, truncated, info
 

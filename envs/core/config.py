@@ -5,6 +5,12 @@ declared with :func:`param`, whose metadata carries the unit, the allowed range 
 one-line description; :class:`Config` validates every field in ``__post_init__``, so
 ``dataclasses.replace`` and :func:`configure` can never produce an invalid configuration.
 Nested dataclasses (reward weights) accept a mapping of overrides.
+
+:class:`GaitConfig` is the base of every env's config: it adds the fields all envs share --
+``randomize`` (per-episode distributions of the fields declared ``randomizable=True``, see
+:mod:`gaitgym.envs.core.randomization`) and the sensing and actuation imperfections
+(``observation_noise`` and ``sensor_bias`` per observation group, ``action_latency``,
+``actuator_strength``; :mod:`gaitgym.envs.core.imperfections`).
 """
 
 from __future__ import annotations
@@ -19,18 +25,33 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Config", "RewardWeights", "as_dict", "configure", "describe", "interface_fields", "param"]
+__all__ = [
+    "Config",
+    "GaitConfig",
+    "RewardWeights",
+    "as_dict",
+    "configure",
+    "describe",
+    "group_values",
+    "interface_fields",
+    "param",
+    "randomizable_fields",
+    "shared_fields",
+]
 
 
 def param(default, *, unit: str = "", low: float | None = None, high: float | None = None, choices=None,
-          doc: str = "", optional: bool = False, interface: bool = False):  # fmt: skip
+          doc: str = "", optional: bool = False, interface: bool = False, randomizable: bool = False,
+          kind: str | None = None):  # fmt: skip
     """A config field with unit, closed range [low, high] or a set of choices, and a description.
 
     ``interface=True`` marks a field that changes what actions or observations mean (an action
     mode): a trained policy is only valid in an env configured as the one it was trained in.
+    ``randomizable=True``: the field may be drawn per episode (``randomize``).  ``kind`` marks the
+    shared mapping-valued fields: ``"groups"`` (a value per observation group) or ``"randomize"``.
     """
     meta = dict(unit=unit, low=low, high=high, choices=None if choices is None else tuple(choices), doc=doc,
-                optional=optional, interface=interface)  # fmt: skip
+                optional=optional, interface=interface, randomizable=randomizable, kind=kind)  # fmt: skip
     if isinstance(default, (list, dict, set)):
         raise TypeError("use an immutable default (tuple or frozen dataclass)")
     if dataclasses.is_dataclass(default):
@@ -67,18 +88,46 @@ def _field_types(cls) -> dict:
     return typing.get_type_hints(cls)
 
 
+def _check_groups(owner: str, f: dataclasses.Field, value) -> tuple[tuple[str, float], ...]:
+    """A mapping {observation group: number} as sorted (name, value) pairs (the env checks the names)."""
+    if isinstance(value, Mapping):
+        items = value.items()
+    elif isinstance(value, (tuple, list)) and all(isinstance(v, (tuple, list)) and len(v) == 2 for v in value):
+        items = value
+    else:
+        raise ValueError(f"{owner}.{f.name} must map observation groups to numbers, e.g. {{'theta': 0.01}}, got {value!r}")
+    out = {}
+    for name, v in items:
+        if not isinstance(name, str):
+            raise ValueError(f"{owner}.{f.name}: group names must be strings, got {name!r}")
+        out[name] = _check_number(owner, f, v, False)
+    return tuple(sorted(out.items()))
+
+
+def group_values(pairs) -> dict[str, float]:
+    """The {group: value} mapping of a ``kind="groups"`` field."""
+    return dict(pairs)
+
+
 class Config:
     """Mixin for frozen config dataclasses: validates fields on construction."""
 
     def __post_init__(self):
         owner = type(self).__name__
         hints = _field_types(type(self))
+        deferred = []
         for f in dataclasses.fields(self):
             if not f.init:
                 continue
             value = getattr(self, f.name)
             hint = hints.get(f.name)
             meta = f.metadata
+            if meta.get("kind") == "groups":
+                object.__setattr__(self, f.name, _check_groups(owner, f, value))
+                continue
+            if meta.get("kind") == "randomize":  # checked against the other fields, after them
+                deferred.append(f)
+                continue
             if value is None:
                 if meta.get("optional"):
                     continue
@@ -108,6 +157,11 @@ class Config:
             elif base is str and not isinstance(value, str):
                 raise ValueError(f"{owner}.{f.name} must be a string, got {value!r}")
         self.validate()
+        if deferred:
+            from gaitgym.envs.core.randomization import parse_randomize
+
+            for f in deferred:
+                object.__setattr__(self, f.name, parse_randomize(self, getattr(self, f.name)))
 
     def validate(self) -> None:
         """Cross-field checks; subclasses raise ValueError naming the fields."""
@@ -151,11 +205,18 @@ def configure(cls, base=None, overrides: Mapping[str, Any] | None = None):
 
 
 def as_dict(cfg) -> dict[str, Any]:
-    """Plain nested dict of a config (for YAML/JSON run records)."""
+    """Plain nested dict of a config (for YAML/JSON run records); ``configure`` reads it back."""
+    from gaitgym.envs.core.randomization import plain_randomize
+
     out = {}
     for f in dataclasses.fields(cfg):
         value = getattr(cfg, f.name)
-        if dataclasses.is_dataclass(value):
+        kind = f.metadata.get("kind")
+        if kind == "groups":
+            value = dict(value)
+        elif kind == "randomize":
+            value = plain_randomize(value)
+        elif dataclasses.is_dataclass(value):
             value = as_dict(value)
         elif isinstance(value, tuple):
             value = list(value)
@@ -174,6 +235,33 @@ def describe(cls) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def randomizable_fields(cls) -> tuple[str, ...]:
+    """The fields that ``randomize`` may draw per episode (plus ``<groups field>.<group>`` keys)."""
+    return tuple(f.name for f in dataclasses.fields(cls) if f.metadata.get("randomizable"))
+
+
+def shared_fields() -> tuple[str, ...]:
+    """The fields every env's config has (:class:`GaitConfig`)."""
+    return tuple(f.name for f in dataclasses.fields(GaitConfig))
+
+
 def interface_fields(cls) -> tuple[str, ...]:
     """The fields declared with ``param(..., interface=True)``: those a trained policy depends on."""
     return tuple(f.name for f in dataclasses.fields(cls) if f.metadata.get("interface"))
+
+
+@dataclasses.dataclass(frozen=True)
+class GaitConfig(Config):
+    """The fields every gaitgym env shares (its config class derives from this one)."""
+
+    randomize: tuple = param(
+        (), kind="randomize",
+        doc="per-episode draws of config fields: {field: [low, high] (uniform) | {uniform|loguniform: [low, high]} | "
+        "{normal: [mean, std]} | {choice: [v, ...]}}",
+    )  # fmt: skip
+    observation_noise: tuple = param((), kind="groups", low=0.0, unit="group's units",
+                                     doc="std of Gaussian noise per observation group, e.g. {'theta': 0.002}")  # fmt: skip
+    sensor_bias: tuple = param((), kind="groups", unit="group's units", doc="constant offset per observation group")
+    action_latency: int = param(0, low=0, high=10, randomizable=True, doc="control periods between an action and the actuators")
+    actuator_strength: float = param(1.0, low=0.1, high=2.0, randomizable=True,
+                                     doc="scale of the controlled actuators' force (gain, bias and force limit)")  # fmt: skip

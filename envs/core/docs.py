@@ -41,6 +41,7 @@ def arguments_table(config_class) -> str:
         if f.init:
             meta = f.metadata
             meaning = meta.get("doc", "") + (" (changes what actions/observations mean)" if meta.get("interface") else "")
+            meaning += " (randomizable)" if meta.get("randomizable") else ""
             lines.append(f"| `{f.name}` | {_default(f)} | {meta.get('unit') or '–'} | {_allowed(f)} | {meaning} |")
     return "\n".join(lines)
 

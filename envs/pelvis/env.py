@@ -34,7 +34,7 @@ import mujoco
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
-from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
 from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
@@ -55,17 +55,19 @@ class SwingRewardWeights(RewardWeights):
 
 
 @dataclass(frozen=True)
-class SwingConfig(Config):
+class SwingConfig(GaitConfig):
     control_dt: float = param(0.01, unit="s", low=0.001, high=0.05, doc="control period (multiple of the 1 ms timestep)")
-    swing_duration: float | None = param(0.45, unit="s", low=0.2, high=1.0, optional=True,
+    swing_duration: float | None = param(0.45, unit="s", low=0.2, high=1.0, optional=True, randomizable=True,
                                          doc="toe-off to heel strike (source: 0.45, 0.60); None: normative at the speed")  # fmt: skip
-    treadmill_speed: float = param(1.25, unit="m/s", low=0.3, high=2.0, doc="belt speed (source: 0.75, 1.25, 1.75)")
+    treadmill_speed: float = param(1.25, unit="m/s", low=0.3, high=2.0, randomizable=True, doc="belt speed (source: 0.75, 1.25, 1.75)")
     moment_limit: float = param(300.0, unit="N m", low=1.0, high=2000.0, doc="the robot's stance-hip moment limit")
     tilt_bound: float = param(30.0, unit="deg", low=1.0, high=90.0, doc="pelvis tilt bound (penalized beyond)")
     swivel_bound: float = param(30.0, unit="deg", low=1.0, high=90.0, doc="pelvis swivel bound (source: 30)")
     effort_weights: tuple[float, ...] = param((1.0, 1.0), low=0.0, doc="w_4, w_5 of the effort sum w tau^2")
     thigh_inertia: tuple[float, ...] = param((0.228, 0.228, 0.035), unit="kg m^2", low=0.0,
                                              doc="upper-leg principal inertia (MuJoCo x, y, z axes)")  # fmt: skip
+    leg_mass_scale: float = param(1.0, low=0.5, high=2.0, randomizable=True,
+                                  doc="scale of the swing leg's masses and inertias (the subject's build)")  # fmt: skip
     tracking_scale: float = param(0.3, unit="rad", low=1e-3, doc="leg tracking kernel width")
     terminal_angle_scale: float = param(0.1, unit="rad", low=1e-3, doc="terminal angle error scale")
     terminal_position_scale: float = param(0.05, unit="m", low=1e-3, doc="terminal heel position error scale")
@@ -189,6 +191,12 @@ class PelvisSwingAssistEnv(GaitEnv):
         EpisodeMetric("scuff_duration", "scuff_time", "sum", "s"),
         EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s"),
     )
+    primary_metric = "final_position_error"
+    # the source's treadmill speeds and swing durations, a lighter or heavier leg
+    robustness_suite = {
+        "vary": {"treadmill_speed": [0.75, 1.25, 1.75]},
+        "randomize": {"swing_duration": {"choice": [0.45, 0.6]}, "treadmill_speed": [0.75, 1.75], "leg_mass_scale": [0.8, 1.25]},
+    }
     tracked_signals = (
         TrackedSignal("pelvis_tilt", ("q", 0), ("reference", 0), "deg", _DEG),
         TrackedSignal("pelvis_swivel", ("q", 1), ("reference", 1), "deg", _DEG),
@@ -197,6 +205,17 @@ class PelvisSwingAssistEnv(GaitEnv):
         TrackedSignal("ankle_dorsiflexion", ("q", 6), ("reference", 6), "deg", _DEG),
     )
     effort_signals = (("tilt_moment", "N m"), ("swivel_moment", "N m"), ("foot_clearance", "m"))
+
+    model_config_arrays = ("body_mass", "body_inertia")
+    LEG = ("thigh", "shank", "foot")
+
+    def apply_model_config(self, arrays, config):
+        """The swing leg's masses and inertias scaled by ``leg_mass_scale`` (the subject's build)."""
+        super().apply_model_config(arrays, config)
+        for body in self.LEG:
+            b = self.model.body(body).id
+            arrays["body_mass"][b] = self._mjcf_arrays["body_mass"][b] * config.leg_mass_scale
+            arrays["body_inertia"][b] = self._mjcf_arrays["body_inertia"][b] * config.leg_mass_scale
 
     def build_spec(self, config):
         spec = mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))

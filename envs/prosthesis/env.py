@@ -16,7 +16,7 @@ import mujoco
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
-from gaitgym.envs.core.config import Config, RewardWeights, param
+from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
 from gaitgym.envs.prosthesis.task import ProsthesisTask
@@ -38,22 +38,30 @@ class ProsthesisRewardWeights(RewardWeights):
 
 
 @dataclass(frozen=True)
-class ProsthesisConfig(Config):
+class ProsthesisConfig(GaitConfig):
     control_dt: float = param(0.005, unit="s", low=0.0005, high=0.05, doc="control period (multiple of the 0.5 ms timestep)")
     n_cycles: int = param(3, low=1, high=8, doc="gait cycles per episode (the belt is 24 m long)")
-    walking_speed: float = param(1.2, unit="m/s", low=0.5, high=1.8, doc="sets the cadence of the references (normative model)")
-    belt_speed: float | None = param(None, unit="m/s", low=0.0, high=2.5, optional=True,
+    walking_speed: float = param(
+        1.2, unit="m/s", low=0.5, high=1.8, randomizable=True, doc="sets the cadence of the references (normative model)"
+    )
+    belt_speed: float | None = param(None, unit="m/s", low=0.0, high=2.5, optional=True, randomizable=True,
                                      doc="None: the slowest belt on which the no-slip stance needs no knee hyperextension")  # fmt: skip
     contact: bool = param(True, doc="landed on the belt (True) or swinging in the air (False)")
-    target_peak_force: float = param(450.0, unit="N", low=50.0, high=1500.0, doc="peak belt force the landing bias aims at")
-    belt_stiffness: float = param(2.0e4, unit="N/m", low=5.0e3, high=1.0e6, doc="vertical stiffness of the belt deck")
-    belt_damping: float = param(500.0, unit="N s/m", low=0.0, high=1.0e4, doc="vertical damping of the belt deck")
+    target_peak_force: float = param(
+        450.0, unit="N", low=50.0, high=1500.0, randomizable=True, doc="peak belt force the landing bias aims at"
+    )
+    belt_stiffness: float = param(2.0e4, unit="N/m", low=5.0e3, high=1.0e6, randomizable=True, doc="vertical stiffness of the belt deck")
+    belt_damping: float = param(500.0, unit="N s/m", low=0.0, high=1.0e4, randomizable=True, doc="vertical damping of the belt deck")
     standoff: float | None = param(None, unit="m", low=0.7, high=1.3, optional=True,
                                    doc="hip axis height above the belt at the mean hip height (None: from target_peak_force)")  # fmt: skip
-    knee_flexion_damping: float = param(427.7, unit="N s/m", low=0.0, high=1e4, doc="damper coefficient while the knee flexes")
-    knee_extension_damping: float = param(2776.6, unit="N s/m", low=0.0, high=1e4, doc="damper coefficient while the knee extends")
+    knee_flexion_damping: float = param(
+        427.7, unit="N s/m", low=0.0, high=1e4, randomizable=True, doc="damper coefficient while the knee flexes"
+    )
+    knee_extension_damping: float = param(
+        2776.6, unit="N s/m", low=0.0, high=1e4, randomizable=True, doc="damper coefficient while the knee extends"
+    )
     knee_extension_spring: float = param(
-        10.0, unit="N m/rad", low=0.0, high=100.0, doc="extension-assist spring of the knee (0.2 rad preload)"
+        10.0, unit="N m/rad", low=0.0, high=100.0, randomizable=True, doc="extension-assist spring of the knee (0.2 rad preload)"
     )
     foot_offset: float = param(0.01, unit="m", low=-0.05, high=0.05, doc="anterior offset of the foot from the shank axis (alignment)")
     reset_noise_scale: float = param(0.005, unit="m, rad", low=0.0, high=0.1, doc="uniform start noise on q1, q2 (and rates)")
@@ -156,25 +164,41 @@ class ProsthesisRigEnv(GaitEnv):
         EpisodeMetric("max_foot_slip", "foot_slip", "max_abs", "m/s"),
         EpisodeMetric("saturated_share", "saturated", "mean", "%", 100.0),
     )
+    primary_metric = "rmse_thigh"
+    # the belt deck's compliance, damper settings +-20 %, another walking speed, amplifier gains +-10 %
+    robustness_suite = {
+        "vary": {"belt_stiffness": [15000, 20000, 30000]},
+        "randomize": {"belt_stiffness": [15000, 30000], "knee_flexion_damping": [342, 513], "knee_extension_damping": [2221, 3332],
+                      "walking_speed": [1.0, 1.4], "actuator_strength": [0.9, 1.1]},
+    }  # fmt: skip
     tracked_signals = (
         TrackedSignal("hip_height", ("q", 0), ("reference", 0), "mm", 1e3),
         TrackedSignal("thigh_angle", ("q", 1), ("reference", 1), "deg", _DEG),
     )
     effort_signals = (("hip_voltage", "V"), ("thigh_voltage", "V"), ("vertical_grf", "N"), ("knee_flexion", "rad"))
 
+    # the knee spring is the model's alone; the deck and the damper also set the task's numbers
+    model_config_fields = GaitEnv.model_config_fields + ("knee_extension_spring",)
+    model_config_arrays = ("jnt_stiffness", "dof_damping")
+
     def build_spec(self, config):
+        """The foot's alignment (geometry: fixed per env) and the knee spring's preload."""
         spec = mujoco.MjSpec.from_file(str(asset_path(*self.model_asset)))
-        deck = spec.joint("belt_deck")
-        deck.stiffness = [config.belt_stiffness, 0.0, 0.0]  # linear term of MuJoCo's stiffness polynomial
-        deck.damping = [config.belt_damping, 0.0, 0.0]
-        spec.actuator("knee_damper").gainprm[2] = -max(config.knee_flexion_damping, config.knee_extension_damping, 1.0)
-        knee = spec.joint("knee")  # extension assist: a preloaded spring towards (past) full extension
-        knee.stiffness = [config.knee_extension_spring, 0.0, 0.0]
-        knee.springref = 0.2
+        spec.joint("knee").springref = 0.2  # extension assist: a preloaded spring towards (past) full extension
         for name in ("foot_blade", "foot_tip"):  # alignment: the foot ahead of (+) or behind the shank axis
             element = spec.geom(name) if name == "foot_blade" else spec.site(name)
             element.pos = [element.pos[0], element.pos[1], config.foot_offset]
         return spec
+
+    def apply_model_config(self, arrays, config):
+        """Deck suspension, knee damper strength and extension spring on the compiled model."""
+        super().apply_model_config(arrays, config)
+        deck, knee = self.model.joint("belt_deck"), self.model.joint("knee")
+        arrays["jnt_stiffness"][deck.id] = config.belt_stiffness
+        arrays["dof_damping"][deck.dofadr[0]] = config.belt_damping
+        arrays["jnt_stiffness"][knee.id] = config.knee_extension_spring
+        damper = self.model.actuator("knee_damper").id
+        arrays["actuator_gainprm"][damper, 2] = -max(config.knee_flexion_damping, config.knee_extension_damping, 1.0)
 
     @property
     def rig(self):
