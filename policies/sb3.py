@@ -113,6 +113,8 @@ class TrainingRecord:
     env_config: dict | None = None  # the whole resolved env config (runs since gaitgym 0.1)
     normalize: bool = False  # trained with VecNormalize
     zoo_folder: Path | None = None
+    residual: str | None = None  # the baseline a residual policy corrects (gaitgym.policies.residual)
+    residual_scale: float = 0.2
 
 
 class _PlainLoader:
@@ -180,7 +182,7 @@ def training_record(path: Path | str) -> TrainingRecord | None:
     return TrainingRecord(
         source, where, data.get("algo"), data.get("env_id"), data.get("policy", "MlpPolicy"), dict(data.get("policy_kwargs") or {}),
         bool((data.get("algo_kwargs") or {}).get("use_sde", False)), dict(data.get("env_kwargs") or {}), data.get("env_config"),
-        data.get("normalize") is not None,
+        data.get("normalize") is not None, None, data.get("residual"), float(data.get("residual_scale", 0.2)),
     )  # fmt: skip
 
 
@@ -275,6 +277,10 @@ class SB3Policy:
         obs_space, act_space = env.observation_space, env.action_space
         data = model_data(path)
         record = training_record(path)
+        if record is not None and record.residual:  # the learned part also sees the base controller's action
+            from gaitgym.policies.residual import augmented_space
+
+            obs_space = augmented_space(obs_space, act_space)
         _check_fits(path, data, record, env_id, obs_space.shape, act_space.shape)
         policy_class = _alias(record) if record is not None and record.policy_kwargs is not None else None
         if policy_class is not None:  # rebuilt from the record: only the weights are read
@@ -291,7 +297,12 @@ class SB3Policy:
             raise TrustRequired(f"{path}: {why}, so its policy class and spaces are known only from the zip's pickled entries")
         policy.set_training_mode(False)
         statistics = _statistics(path, record, obs_space.shape, trust)
-        return cls(policy, statistics, name or path.parent.name)
+        learned = cls(policy, statistics, name or path.parent.name)
+        if record is not None and record.residual:
+            from gaitgym.policies.residual import ResidualPolicy, make_base
+
+            return ResidualPolicy(make_base(record.residual, env, env_id), learned, record.residual_scale, learned.name)
+        return learned
 
     def reset(self, seed: int | None = None) -> None:
         pass

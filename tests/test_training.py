@@ -6,6 +6,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -426,6 +427,26 @@ def test_batched_training_reproduces_dummy_vec_env_training(tmp_path):
     assert weights[0].keys() == weights[1].keys()
     for name, value in weights[0].items():
         assert torch.equal(value, weights[1][name]), name
+
+
+def test_a_residual_run_records_its_base_and_evaluates_as_base_plus_correction(tmp_path):
+    """``--residual smc``: the run's record names the base, and evaluation rebuilds the composition
+    (the learned part sees the observation with the base action appended)."""
+    import gymnasium as gym
+
+    from gaitgym.policies import make_policy
+    from gaitgym.policies.residual import ResidualPolicy
+
+    cli(*train_args(tmp_path, "ppo", 256, "--residual", "smc", "--residual-scale", "0.1", "--vec-env", "batch"))
+    (run,) = run_dirs(tmp_path)
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    assert config["residual"] == "smc" and config["residual_scale"] == 0.1
+    env = gym.make(ID, n_cycles=1)
+    policy = make_policy(str(run), env)
+    assert isinstance(policy, ResidualPolicy) and policy.scale == 0.1
+    obs, _ = env.reset(seed=0)
+    base = make_policy("smc", env).predict(obs)[0]
+    assert np.all(np.abs(policy.predict(obs)[0] - base) <= 0.1 + 1e-6)  # a correction spans at most the scale
 
 
 def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):

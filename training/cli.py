@@ -204,6 +204,8 @@ def _cmd_train(args) -> int:
         env_kwargs=parse_env_kwargs(args.env_kwargs),
         device=args.device,
         hyperparams=args.hyperparams,
+        residual=args.residual,
+        residual_scale=args.residual_scale,
         **_settings(args),
     )
     return _report(train(cfg, root=args.runs, quiet=args.quiet, progress=not args.quiet))
@@ -460,6 +462,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--device", default=None, help="torch device (default cpu)")
     p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
     p.add_argument("--checkpoint-freq", type=positive_int, help="environment steps between checkpoints")
+    p.add_argument("--residual", metavar="BASELINE", help="learn a correction to this baseline's actions (a residual policy)")
+    p.add_argument("--residual-scale", type=float, help="share of the action range a residual correction spans (default 0.2)")
     p.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest checkpoint")
     _add_trust(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or console logging")

@@ -20,7 +20,7 @@ __all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "lo
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc")
-RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs")
+RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "residual", "residual_scale")
 VEC_ENVS = ("dummy", "subproc", "batch")
 
 
@@ -43,6 +43,10 @@ class RunConfig:
     checkpoint_freq: int = 50_000  # environment steps between checkpoints
     # the env's whole resolved config (defaults included) it was trained in; None for a non-gaitgym id
     env_config: dict | None = None
+    # a residual policy: the baseline whose actions the learned part corrects, and the share of the
+    # action range a correction spans (gaitgym.policies.residual)
+    residual: str | None = None
+    residual_scale: float = 0.2
 
     def __post_init__(self):
         if self.algo not in ALGORITHMS:
@@ -53,6 +57,14 @@ class RunConfig:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"{name} must be a positive integer, got {value!r}")
+        if isinstance(self.residual_scale, bool) or not isinstance(self.residual_scale, (int, float)) or not 0 < self.residual_scale <= 2:
+            raise ValueError(f"residual_scale must be a number in (0, 2], got {self.residual_scale!r}")
+        if self.residual is not None:
+            from gaitgym.policies import baseline_names
+
+            names = baseline_names(self.env_id)
+            if self.residual not in names:
+                raise ValueError(f"residual base {self.residual!r} is not a baseline of {self.env_id}; allowed: {names}")
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -109,6 +121,8 @@ def resolve(
     device: str | None = None,
     hyperparams: Path | None = None,
     overrides: dict | None = None,
+    residual: str | None = None,
+    residual_scale: float | None = None,
     **settings,
 ) -> RunConfig:
     """Hyperparameters for (env, algo) with command-line values on top.
@@ -136,6 +150,8 @@ def resolve(
         vec_env=vec_env or "dummy",
         device=device or "cpu",
         env_config=env_config,
+        residual=residual if residual is not None else hp.get("residual"),
+        residual_scale=float(residual_scale if residual_scale is not None else hp.get("residual_scale", 0.2)),
         **settings,
     )
     return cfg

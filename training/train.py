@@ -119,7 +119,8 @@ def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
 
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
-    """SB3 VecEnv of ``cfg.env_id``: ``dummy``, ``subproc`` or ``batch`` (``mujoco.batch`` physics).
+    """SB3 VecEnv of ``cfg.env_id``: ``dummy``, ``subproc`` or ``batch`` (``mujoco.batch`` physics),
+    wrapped in a :class:`~gaitgym.policies.residual.ResidualVecEnv` for a residual policy.
 
     Subprocess workers get the ``gaitgym:`` form of the id so that they register it themselves.  An
     env without a batch-ready task (no ``task_class``) falls back to DummyVecEnv, saying so.
@@ -132,6 +133,7 @@ def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None =
     import gaitgym  # noqa: F401
 
     env_id = cfg.env_id if ":" in cfg.env_id else f"gaitgym:{cfg.env_id}"
+    venv = None
     if cfg.vec_env == "batch":
         env_class = load_env_creator(gym.spec(env_id.split(":", 1)[1]).entry_point)
         if getattr(env_class, "task_class", None) is not None:
@@ -140,17 +142,25 @@ def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None =
             venv = BatchVecEnv(env_class, n_envs, cfg.env_kwargs, seed=seed)
             if monitor_dir is not None:
                 monitor_dir.mkdir(parents=True, exist_ok=True)
-            return VecMonitor(venv, str(monitor_dir / "batch") if monitor_dir else None)
-        print(f"{cfg.env_id} has no batch-ready task: using DummyVecEnv instead of --vec-env batch", file=sys.stderr)
-    vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and n_envs > 1 else DummyVecEnv
-    return make_vec_env(
-        env_id,
-        n_envs=n_envs,
-        seed=seed,
-        vec_env_cls=vec_cls,
-        env_kwargs=cfg.env_kwargs,
-        monitor_dir=str(monitor_dir) if monitor_dir else None,
-    )
+            venv = VecMonitor(venv, str(monitor_dir / "batch") if monitor_dir else None)
+        else:
+            print(f"{cfg.env_id} has no batch-ready task: using DummyVecEnv instead of --vec-env batch", file=sys.stderr)
+    if venv is None:
+        vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and n_envs > 1 else DummyVecEnv
+        venv = make_vec_env(
+            env_id,
+            n_envs=n_envs,
+            seed=seed,
+            vec_env_cls=vec_cls,
+            env_kwargs=cfg.env_kwargs,
+            monitor_dir=str(monitor_dir) if monitor_dir else None,
+        )
+    if cfg.residual is not None:  # the learned part corrects a baseline's actions
+        from gaitgym.policies.residual import ResidualVecEnv, make_base
+
+        base = make_base(cfg.residual, gym.make(cfg.env_id.split(":", 1)[-1], **cfg.env_kwargs), cfg.env_id)
+        venv = ResidualVecEnv(venv, base, cfg.residual_scale)
+    return venv
 
 
 def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:

@@ -1,0 +1,104 @@
+"""Residual policies: a classical baseline's action plus a learned correction.
+
+``action = clip(base(obs) + scale * correction, -1, 1)`` in the env's normalized action space.
+The learned part sees the env's observation with the base controller's action appended (so it
+knows what it corrects) and outputs ``correction`` in [-1, 1]; ``scale`` is the share of the
+action range the correction may span.  With a zero correction the policy is the baseline, which
+is what makes residual learning a fast way to a policy at least as good as the baseline, and a
+way to correct the baseline where the device is not its model.
+
+* :class:`ResidualVecEnv` -- the training side: a Stable-Baselines3 ``VecEnvWrapper`` around any
+  of the env's vector envs (the base controller acts on all of them at once);
+* :class:`ResidualPolicy` -- the evaluation side, behind the one policy interface.
+
+``gaitgym train --residual smc`` (or ``residual: smc`` in the YAML) trains one; its run records
+the base, so evaluation rebuilds the same composition.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["ResidualPolicy", "ResidualVecEnv", "augmented_space", "make_base"]
+
+
+def make_base(name: str, env, env_id: str):
+    """The base controller ``name`` for ``env`` (a registered baseline of ``env_id``)."""
+    from gaitgym.policies import BASELINES, canonical_id
+
+    baselines = BASELINES.get(canonical_id(env_id), {})
+    if name not in baselines:
+        raise ValueError(f"residual base {name!r} is not a baseline of {canonical_id(env_id)}; allowed: {sorted(baselines)}")
+    return baselines[name](env)
+
+
+def augmented_space(observation_space, action_space):
+    """The learned part's observation space: the env's observation, then the base action."""
+    from gymnasium import spaces
+
+    low = np.concatenate([observation_space.low, action_space.low]).astype(observation_space.dtype)
+    high = np.concatenate([observation_space.high, action_space.high]).astype(observation_space.dtype)
+    return spaces.Box(low, high, dtype=observation_space.dtype)
+
+
+def compose(base_action, correction, scale: float) -> np.ndarray:
+    return np.clip(np.asarray(base_action, dtype=np.float64) + scale * np.asarray(correction, dtype=np.float64), -1.0, 1.0).astype(
+        np.float32
+    )
+
+
+class ResidualPolicy:
+    """Base controller + learned correction (see the module docstring)."""
+
+    def __init__(self, base, learned, scale: float, name: str = "residual"):
+        self.base, self.learned, self.scale, self.name = base, learned, float(scale), name
+
+    def reset(self, seed: int | None = None) -> None:
+        self.base.reset(seed)
+        self.learned.reset(seed)
+
+    def predict(self, obs, state=None, episode_start=None, deterministic: bool = True):
+        obs = np.asarray(obs, dtype=np.float64)
+        base, _ = self.base.predict(obs)
+        correction, state = self.learned.predict(np.concatenate([obs, base], -1), state, episode_start, deterministic)
+        return compose(base, correction, self.scale), state
+
+
+def _vec_env_wrapper():
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    return VecEnvWrapper
+
+
+class ResidualVecEnv(_vec_env_wrapper()):
+    """SB3 vector env whose actions are corrections to ``base``'s actions (module docstring)."""
+
+    def __init__(self, venv, base, scale: float):
+        import copy
+
+        if not 0.0 < scale <= 2.0:
+            raise ValueError(f"residual scale must be in (0, 2] (the share of the action range a correction spans), got {scale!r}")
+        super().__init__(venv, observation_space=augmented_space(venv.observation_space, venv.action_space))
+        self.base, self.scale = base, float(scale)
+        self._terminal_base = copy.deepcopy(base)  # for episodes' last states: keeps a stateful base's rows intact
+        self._base_action = None
+
+    def _augment(self, obs):
+        self._base_action, _ = self.base.predict(obs)
+        return np.concatenate([obs, self._base_action], -1).astype(self.observation_space.dtype)
+
+    def reset(self):
+        self.base.reset()
+        return self._augment(self.venv.reset())
+
+    def step_async(self, actions) -> None:
+        self.venv.step_async(compose(self._base_action, actions, self.scale))
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
+        for info in infos:
+            if "terminal_observation" in info:  # the learned part's view of the episode's last state
+                terminal = np.asarray(info["terminal_observation"])
+                base = self._terminal_base.predict(terminal)[0]
+                info["terminal_observation"] = np.concatenate([terminal, base]).astype(self.observation_space.dtype)
+        return self._augment(obs), rewards, dones, infos
