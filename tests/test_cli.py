@@ -136,6 +136,10 @@ def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path
     folder = tmp_path / "BionicAnkle-v0"
     text = (folder / "robustness.md").read_text()
     assert "| policy | nominal | robot_mass = 40 | robot_mass = 120 |" in text and "| policy | nominal | randomized |" in text
+    rows = list(csv.DictReader((folder / "robustness.csv").open()))
+    assert {r["condition"] for r in rows} == {"nominal", "robot_mass = 40", "robot_mass = 120", "randomized"}
+    means = {p: [float(r["mean"]) for r in rows if r["policy"] == p and r["condition"] != "nominal"] for p in ("pd", "smc")}
+    assert "## Suite mean" in text and f"| smc | {sum(means['smc']) / 3:.3g}" in text  # the 3 mismatched conditions
     for name in ("robot_mass=40", "robot_mass=120", "randomized"):
         assert (folder / "robustness" / f"{name}.csv").is_file()
     assert (folder / "plots" / "vary_robot_mass.png").stat().st_size > 10_000

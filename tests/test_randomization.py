@@ -195,3 +195,26 @@ def test_training_records_randomize_and_evaluation_accepts_it(tmp_path):
     assert back.env_config == cfg.env_config
     env = gym.make(ANKLE, **back.env_kwargs)  # the recorded kwargs rebuild the env
     assert env.unwrapped.config.randomize == ((("robot_mass", "uniform", (40.0, 100.0))),)
+
+
+def test_training_evaluations_score_the_same_randomized_episodes_each_time():
+    """The best model is chosen by periodic evaluations; on randomized episodes each must score
+    the same draws, or the best model is the luckiest draw (MetricEvalCallback reseeds)."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from gaitgym.training.callbacks import MetricEvalCallback
+
+    kw = {"n_cycles": 1, "randomize": {"robot_mass": [40, 100], "walking_speed": [0.8, 1.6]}}
+    from stable_baselines3.common.logger import configure
+
+    model = PPO("MlpPolicy", make_vec_env(ANKLE, 1, env_kwargs=kw), n_steps=64, device="cpu", seed=0)
+    model.set_logger(configure(None, []))
+    for seed, same in ((100, True), (None, False)):
+        callback = MetricEvalCallback(make_vec_env(ANKLE, 1, seed=100, env_kwargs=kw), eval_seed=seed, eval_freq=1, n_eval_episodes=2)
+        callback.init_callback(model)
+        scores = []
+        for _ in range(2):
+            callback.on_step()
+            scores.append(callback.last_mean_reward)
+        assert (scores[0] == scores[1]) is same, (seed, scores)

@@ -84,6 +84,7 @@ def test_each_algorithm_trains_and_evaluates(tmp_path, algo):
     assert yaml.safe_load((run / "versions.yaml").read_text())["mujoco"]
     progress = (run / "logs" / "from_0" / "progress.csv").read_text().splitlines()[0]
     assert "episode/reward/tracking" in progress and "episode/rmse_theta_y_deg" in progress  # reward terms and metrics
+    assert "eval/rmse_theta_y_deg" in progress  # the deterministic policy's metrics at each evaluation
     assert list((run / "logs" / "from_0").glob("events.out.tfevents.*"))
     out = cli(
         "eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--env-kwargs", "n_cycles=1", "--no-plots", "--out", str(tmp_path)

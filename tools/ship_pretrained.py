@@ -1,21 +1,30 @@
 """Ship a trained run as the env's pretrained policy, with a model card.
 
-    python tools/ship_pretrained.py RUN_DIR [--model best|final] [--seeds 0 1 2 3 4]
+    python tools/ship_pretrained.py RUN_DIR [--model best|final] [--seeds 0 1 2] [--other-runs RUN ...]
 
-Copies the run's model (its zip carries its normalization statistics as plain numbers) to
-``policies/pretrained/<EnvName>/model.zip``, evaluates it with ``gaitgym compare`` against the env's
-baselines on fixed seeds and writes ``card.yaml`` (machine-readable: command, timesteps,
-wall-clock time, machine, evaluation metrics with 95 % CIs -- the test suite re-evaluates the
-shipped model against it) and ``README.md`` (the same, for people).
+Copies the run's model (its zip carries its normalization statistics and training record as plain
+data) to ``policies/pretrained/<EnvName>/model.zip`` and measures it against the env's baselines:
+
+* at nominal settings on fixed seeds (``gaitgym compare``);
+* on the env's robustness suite (``gaitgym compare --suite``), with each policy's suite mean;
+* along training: every checkpoint's primary metric at nominal settings, the learning curve
+  (``learning_curve.png``) and the steps and wall clock until it first reached the best baseline;
+* over training seeds: ``--other-runs`` (the same recipe, other seeds) scored like the shipped one.
+
+``card.yaml`` is machine-readable (the test suite re-evaluates the shipped model against it);
+``README.md`` says the same for people.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import re
 import shutil
+import tempfile
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from gaitgym.policies import PRETRAINED_DIR, baseline_names
@@ -26,23 +35,34 @@ from gaitgym.training.run_config import RunConfig
 
 def wall_clock(run: Path) -> float:
     """Seconds of training summed over the run's (re)start segments."""
-    total = 0.0
+    return sum(max((t for _, t in segment), default=0.0) for segment in _clock(run))
+
+
+def _clock(run: Path) -> list[list[tuple[int, float]]]:
+    """Per (re)start segment: (total timesteps, seconds since the segment started) of each log row."""
+    segments = []
     for log in sorted((run / "logs").glob("from_*/progress.csv")):
         rows = list(csv.DictReader(log.open()))
-        times = [float(r["time/time_elapsed"]) for r in rows if r.get("time/time_elapsed")]
-        total += max(times, default=0.0)
-    return total
+        segments.append(
+            [(int(float(r["time/total_timesteps"])), float(r["time/time_elapsed"])) for r in rows if r.get("time/time_elapsed")]
+        )
+    return segments
+
+
+def seconds_at(run: Path, steps: int) -> float | None:
+    """Wall clock of training until ``steps`` environment steps (summed over segments)."""
+    done = 0.0
+    for segment in _clock(run):
+        for n, t in segment:
+            if n >= steps:
+                return done + t
+        done += max((t for _, t in segment), default=0.0)
+    return None
 
 
 def eval_history(run: Path) -> dict:
     """Periodic evaluation returns of the run (EvalCallback): the best and the last, with their steps."""
-    import numpy as np
-
-    steps, returns = [], []
-    for log in sorted((run / "eval").glob("from_*/evaluations.npz")):
-        data = np.load(log)
-        steps += data["timesteps"].tolist()
-        returns += data["results"].mean(axis=1).tolist()
+    steps, returns = _eval_returns(run)
     if not steps:
         return {}
     best = int(np.argmax(returns))
@@ -54,41 +74,117 @@ def eval_history(run: Path) -> dict:
     }
 
 
+def _eval_returns(run: Path) -> tuple[list[int], list[float]]:
+    steps, returns = [], []
+    for log in sorted((run / "eval").glob("from_*/evaluations.npz")):
+        data = np.load(log)
+        steps += data["timesteps"].tolist()
+        returns += data["results"].mean(axis=1).tolist()
+    return steps, returns
+
+
+def checkpoint_curve(run: Path, env_id: str, metric: str, seeds) -> list[tuple[int, float]]:
+    """(steps, mean ``metric`` at nominal settings over ``seeds``) of every checkpoint of ``run``."""
+    zips = sorted((run / "checkpoints").glob("model_*_steps.zip"), key=lambda p: int(re.findall(r"\d+", p.name)[0]))
+    curve = []
+    for path in zips:
+        results = evaluate(env_id, [str(path)], seeds, 1, record=False)
+        curve.append((int(re.findall(r"\d+", path.name)[0]), float(np.mean([r.metrics[metric] for r in results]))))
+    return curve
+
+
+def plot_learning_curve(run: Path, curve, metric: str, unit: str, baseline: tuple[str, float], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps, returns = _eval_returns(run)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+    if curve:
+        axes[0].plot([s for s, _ in curve], [m for _, m in curve], "o-", label="checkpoint (nominal, deterministic)")
+    axes[0].axhline(baseline[1], color="k", ls="--", label=f"best baseline ({baseline[0]})")
+    axes[0].set(xlabel="environment steps", ylabel=f"{metric} ({unit})", title=f"{metric}: lower is better")
+    axes[0].set_yscale("log")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(steps, returns, ".-")
+    axes[1].set(xlabel="environment steps", ylabel="mean return", title="evaluation return during training (as trained)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def suite(env_id: str, policies, seeds) -> tuple[str, dict]:
+    """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}})."""
+    from gaitgym.training.robustness import run_suite
+
+    with tempfile.TemporaryDirectory() as tmp:
+        text = run_suite(env_id, policies, seeds, out=Path(tmp))
+        rows = list(csv.DictReader((Path(tmp) / env_id.split("/")[-1] / "robustness.csv").open()))
+    table: dict[str, dict[str, float]] = {}
+    for r in rows:
+        table.setdefault(r["policy"], {})[r["condition"]] = float(r["mean"])
+    return text, table
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", type=Path)
     parser.add_argument("--model", choices=["best", "final"], default="best")
-    parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
+    parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     parser.add_argument("--episodes", type=int, default=1)
+    parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
     parser.add_argument("--note", default="", help="what a user should know about this policy (shown in the card)")
     args = parser.parse_args(argv)
+
+    import gymnasium as gym
 
     cfg = RunConfig.load(args.run / "config.yaml")
     versions = yaml.safe_load((args.run / "versions.yaml").read_text())
     status = yaml.safe_load((args.run / "status.yaml").read_text())
     name = cfg.env_id.split("/")[-1]
+    env = gym.make(cfg.env_id)
+    metric, units = env.unwrapped.primary_metric, metric_units(env)
     out = PRETRAINED_DIR / name
     out.mkdir(parents=True, exist_ok=True)
     model = args.run / f"{args.model}_model.zip"
     if cfg.normalize is not None and zip_statistics(model) is None:
         raise SystemExit(f"{model} carries no normalization statistics (written by an older gaitgym?): retrain or re-save it")
-    for old in ("vecnormalize.json", "vecnormalize.pkl"):  # a previous policy's statistics must not stay beside the new model
+    for old in ("vecnormalize.json", "vecnormalize.pkl", "learning_curve.png"):  # nothing of a previous policy stays beside the new one
         (out / old).unlink(missing_ok=True)
     shutil.copy(model, out / "model.zip")
 
     # provisional card: the evaluation below reads the interface env arguments (action mode) from it
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
-    policies = [*baseline_names(cfg.env_id), "pretrained"]
-    results = evaluate(cfg.env_id, policies, args.seeds, args.episodes, record=False)
-    import gymnasium as gym
-
-    rows = summarize(results, metric_units(gym.make(cfg.env_id)))
+    baselines = baseline_names(cfg.env_id)
+    rows = summarize(evaluate(cfg.env_id, [*baselines, "pretrained"], args.seeds, args.episodes, record=False), units)
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
+    nominal = {r.policy: r.mean for r in rows if r.metric == metric}
+    best = _best_baseline(cfg.env_id, rows, baselines, metric)
+    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds)
+    suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
+    best_robust = min((p for p in baselines if p in suite_mean), key=suite_mean.get)
+
+    curve = checkpoint_curve(args.run, cfg.env_id, metric, args.seeds)
+    reached = next((s for s, m in curve if m <= nominal[best]), None)
+    plot_learning_curve(args.run, curve, metric, units[metric], (best, nominal[best]), out / "learning_curve.png")
+    spread = {}
+    for run in [args.run, *args.other_runs]:
+        seed = RunConfig.load(run / "config.yaml").seed
+        results = evaluate(cfg.env_id, [str(run / f"{args.model}_model.zip")], args.seeds, args.episodes, record=False)
+        spread[seed] = float(np.mean([r.metrics[metric] for r in results]))
+
     command = (f"gaitgym train --env {cfg.env_id} --algo {cfg.algo} --seed {cfg.seed} --timesteps {cfg.n_timesteps} "
                f"--eval-freq {cfg.eval_freq} --n-envs {cfg.n_envs} --vec-env {cfg.vec_env}")  # fmt: skip
+    if cfg.residual:
+        command += f" --residual {cfg.residual} --residual-scale {cfg.residual_scale:g}"
+    randomize = (cfg.env_kwargs or {}).get("randomize") or {}
     card = {
         "env_id": cfg.env_id,
         "algo": cfg.algo,
+        "residual_base": cfg.residual,
+        "residual_scale": cfg.residual_scale if cfg.residual else None,
+        "trained_with_randomize": randomize,
         "command": command,
         "model": f"{args.model}_model.zip of {args.run.name}",
         "timesteps": int(status["timesteps"]),
@@ -100,25 +196,80 @@ def main(argv=None):
         "hyperparameters": cfg.to_dict(),
         "note": args.note,
         "evaluation": {"seeds": args.seeds, "episodes_per_seed": args.episodes, "deterministic": True, "metrics": mine},
+        "primary_metric": {
+            "name": metric,
+            "unit": units[metric],
+            "best_baseline": best,
+            "best_baseline_value": nominal[best],
+            "pretrained": nominal["pretrained"],
+            "ratio_to_best_baseline": nominal["pretrained"] / nominal[best] if nominal[best] > 0 else None,
+            "checkpoints": [[s, m] for s, m in curve],
+            "first_reached_best_baseline_at_timesteps": reached,
+            "first_reached_best_baseline_after_s": None if reached is None else seconds_at(args.run, reached),
+            "per_training_seed": spread,
+        },
+        "robustness": {
+            "per_condition": robustness,
+            "suite_mean": suite_mean,
+            "best_baseline": best_robust,
+            "ratio_to_best_baseline": suite_mean["pretrained"] / suite_mean[best_robust] if suite_mean[best_robust] > 0 else None,
+        },
     }
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
-    table = markdown_table(rows)
+    (out / "README.md").write_text(_readme(card, cfg, versions, markdown_table(rows), suite_text, args))
+    print(markdown_table(rows))
+    print(suite_text)
+    print(f"shipped to {out}")
+
+
+def _best_baseline(env_id: str, rows, baselines, metric: str) -> str:
+    """The baseline with the lowest primary metric; for the walkers, among those at >= 0.9x the
+    fastest baseline's speed (a cost of transport is only comparable at a similar speed)."""
+    value = {r.policy: r.mean for r in rows if r.metric == metric}
+    speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
+    candidates = [p for p in baselines if p in value and np.isfinite(value[p])]
+    if speed:
+        fastest = max(speed[p] for p in candidates)
+        candidates = [p for p in candidates if speed[p] >= 0.9 * fastest] or candidates
+    return min(candidates, key=value.get)
+
+
+def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
+    p, r = card["primary_metric"], card["robustness"]
     hours = card["wall_clock_s"] / 3600
-    (out / "README.md").write_text(
+    base = f", residual on `{cfg.residual}` (correction spans {cfg.residual_scale:g} of the action range)" if cfg.residual else ""
+    randomized = ", ".join(f"`{k}` {v}" for k, v in card["trained_with_randomize"].items()) or "none"
+    reached = (
+        f"it first reached the best baseline ({p['best_baseline']}) at {p['first_reached_best_baseline_at_timesteps']} steps "
+        f"({p['first_reached_best_baseline_after_s']:.0f} s)"
+        if p["first_reached_best_baseline_at_timesteps"] is not None
+        else f"no checkpoint reached the best baseline ({p['best_baseline']})"
+    )
+    seeds = ", ".join(f"seed {s}: {v:.4g}" for s, v in p["per_training_seed"].items())
+    suite_body = suite_text.split("\n", 1)[1].replace("\n## ", "\n### ")
+    return (
         f"# Pretrained {cfg.algo.upper()} policy for {cfg.env_id}\n\n"
-        f"- Command: `{command}` (hyperparameters: `training/hyperparams/{cfg.algo}.yml`, resolved in `card.yaml`)\n"
+        f"- Algorithm: {cfg.algo.upper()}{base}\n"
+        f"- Trained with randomization: {randomized}\n"
+        f"- Command: `{card['command']}` (hyperparameters: `training/hyperparams/{cfg.algo}.yml`, resolved in `card.yaml`)\n"
         f"- Model: {card['model']}, {card['timesteps']} environment steps, {card['wall_clock_s']:.0f} s ({hours:.2f} h) wall clock\n"
         + _history_line(card["eval_during_training"])
         + f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
         f"MuJoCo {versions.get('mujoco')}\n"
-        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; "
-        f"mean [95 % bootstrap CI]\n\n{table}\n\n"
+        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; mean [95 % bootstrap CI]\n\n"
+        f"## Primary metric\n\n`{p['name']}` ({p['unit']}): {p['pretrained']:.4g} against the best baseline's "
+        f"{p['best_baseline_value']:.4g} "
+        f"({p['best_baseline']}), ratio {p['ratio_to_best_baseline']:.3g}.  Along training (every checkpoint at nominal settings, "
+        f"`learning_curve.png`): {reached}.  Per training seed: {seeds}.\n\n"
+        f"On the robustness suite its mean is {r['suite_mean']['pretrained']:.4g} against the best baseline's "
+        f"{r['suite_mean'][r['best_baseline']]:.4g} ({r['best_baseline']}), ratio {r['ratio_to_best_baseline']:.3g}.\n\n"
+        f"![learning curve](learning_curve.png)\n\n"
+        f"## At nominal settings\n\n{table}\n\n"
+        f"## Robustness suite\n{suite_body}\n"
         + (f"{args.note}\n\n" if args.note else "")
-        + "Reproduce the table with `gaitgym compare --env "
-        f"{cfg.env_id} --seeds {' '.join(map(str, args.seeds))}`.\n"
+        + f"Reproduce the tables with `gaitgym compare --env {cfg.env_id} --seeds {' '.join(map(str, args.seeds))}` "
+        "(add `--suite` for the robustness suite).\n"
     )
-    print(table)
-    print(f"shipped to {out}")
 
 
 def _history_line(history: dict) -> str:

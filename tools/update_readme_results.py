@@ -1,5 +1,6 @@
-"""Copy the comparison tables of ``results/<EnvName>/compare.md`` into the README's Results
-section, and the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section.
+"""Copy the comparison tables of ``results/<EnvName>/compare.md`` and ``robustness.md`` into the
+README's Results section, the shipped policies' model cards into its learned-vs-classical table,
+and the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section.
 
 make demo && python tools/update_readme_results.py
 """
@@ -13,6 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
+LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
 
 
 def _replace(text: str, markers, content: str) -> str:
@@ -33,6 +35,32 @@ def limit_cycles() -> str:
     return out.getvalue().strip()
 
 
+def learned_vs_classical() -> str:
+    """One row per shipped policy, from its model card: the primary metric against the best
+    baseline at nominal settings and on the robustness suite (ratios below 1: the learned policy
+    is better)."""
+    import yaml
+
+    from gaitgym.policies import PRETRAINED_DIR
+
+    lines = ["| env | shipped policy | primary metric | best baseline | learned | ratio | suite: best baseline | learned | ratio |",
+             "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for card_path in sorted(PRETRAINED_DIR.glob("*/card.yaml")):
+        card = yaml.safe_load(card_path.read_text())
+        p, r = card.get("primary_metric"), card.get("robustness")
+        if p is None or r is None:
+            lines.append(f"| {card['env_id']} | {card['algo'].upper()} | (card written before primary metrics were measured) ||||||| ")
+            continue
+        policy = card["algo"].upper() + (f" + residual on {card['residual_base']}" if card.get("residual_base") else "")
+        best_suite = r["suite_mean"][r["best_baseline"]]
+        lines.append(
+            f"| {card['env_id']} | {policy}, {card['timesteps'] / 1e3:.0f} k steps | {p['name']} ({p['unit']}) | "
+            f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {p['ratio_to_best_baseline']:.2f} | "
+            f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
+        )
+    return "\n".join(lines)
+
+
 def main() -> int:
     from gaitgym.envs import ALL_ENV_IDS
 
@@ -50,6 +78,7 @@ def main() -> int:
     readme = ROOT / "README.md"
     text = _replace(readme.read_text(), (START, END), "\n\n".join(parts))
     text = _replace(text, ROBUSTNESS, "\n\n".join(robust))
+    text = _replace(text, LEARNED, learned_vs_classical())
     readme.write_text(_replace(text, CYCLES, limit_cycles()))
     print(f"updated {readme}")
     return 0

@@ -11,7 +11,39 @@ from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback,
 
 from gaitgym.training.storage import save_model, save_replay_buffer
 
-__all__ = ["EpisodeInfoCallback", "RollingCheckpointCallback", "SaveBestCallback", "TrialEvalCallback", "save_checkpoint"]
+__all__ = [
+    "EpisodeInfoCallback",
+    "MetricEvalCallback",
+    "RollingCheckpointCallback",
+    "SaveBestCallback",
+    "TrialEvalCallback",
+    "save_checkpoint",
+]
+
+
+class _Episodes:
+    """Per-env buffers of the ``info`` values an env's reward terms and episode metrics read."""
+
+    def __init__(self, metrics, num_envs: int):
+        self.metrics = metrics
+        self.keys = sorted({k for m in metrics for k in m.inputs})
+        self.buffers = [dict() for _ in range(num_envs)]
+
+    def add(self, i: int, info: dict, done: bool) -> dict[str, float] | None:
+        """Adds one step of env ``i``; at the episode's end returns its reward-term sums and metrics."""
+        buf = self.buffers[i]
+        for k, v in info.items():
+            if k.startswith("reward/") or k in self.keys:
+                buf.setdefault(k, []).append(float(v))
+        if not done:
+            return None
+        out = {k: float(np.sum(v)) for k, v in buf.items() if k.startswith("reward/")}
+        for m in self.metrics:
+            if all(k in buf for k in m.inputs):
+                out[f"{m.name}_{m.unit.replace(' ', '')}"] = m(buf if callable(m.reduce) else buf[m.key])
+        out["sim_unstable"] = float(info.get("sim_unstable", False))
+        self.buffers[i] = {}
+        return out
 
 
 class EpisodeInfoCallback(BaseCallback):
@@ -20,26 +52,41 @@ class EpisodeInfoCallback(BaseCallback):
 
     def _on_training_start(self) -> None:
         env = self.training_env
-        self.metrics = env.get_attr("episode_metrics", [0])[0]
-        self.keys = sorted({k for m in self.metrics for k in m.inputs})
-        self.buffers = [dict() for _ in range(env.num_envs)]
+        self.episodes = _Episodes(env.get_attr("episode_metrics", [0])[0], env.num_envs)
 
     def _on_step(self) -> bool:
         for i, (info, done) in enumerate(zip(self.locals["infos"], self.locals["dones"])):
-            buf = self.buffers[i]
-            for k, v in info.items():
-                if k.startswith("reward/") or k in self.keys:
-                    buf.setdefault(k, []).append(float(v))
-            if done:
-                for k, values in buf.items():
-                    if k.startswith("reward/"):
-                        self.logger.record_mean(f"episode/{k}", float(np.sum(values)))
-                for m in self.metrics:
-                    if all(k in buf for k in m.inputs):
-                        self.logger.record_mean(f"episode/{m.name}_{m.unit.replace(' ', '')}", m(buf if callable(m.reduce) else buf[m.key]))
-                self.logger.record_mean("episode/sim_unstable", float(info.get("sim_unstable", False)))
-                self.buffers[i] = {}
+            for k, v in (self.episodes.add(i, info, done) or {}).items():
+                self.logger.record_mean(f"episode/{k}", v)
         return True
+
+
+class MetricEvalCallback(EvalCallback):
+    """EvalCallback that evaluates on the same episodes every time and also logs their metrics as
+    ``eval/<name>`` (the deterministic policy's primary metric during training).
+
+    The eval env is reseeded with ``eval_seed`` before each evaluation: with randomized episodes
+    (``randomize``) or start noise, successive evaluations would otherwise score different draws,
+    and the best model would be the luckiest draw rather than the best policy."""
+
+    def __init__(self, eval_env, eval_seed: int | None = None, **kwargs):
+        super().__init__(eval_env, **kwargs)
+        self.eval_seed = eval_seed
+
+    def _on_step(self) -> bool:
+        if self.eval_seed is not None and self.eval_freq > 0 and self.n_calls % self.eval_freq == 0:
+            self.eval_env.seed(self.eval_seed)
+        return super()._on_step()
+
+    def _init_callback(self) -> None:
+        super()._init_callback()
+        self.episodes = _Episodes(self.eval_env.get_attr("episode_metrics", [0])[0], self.eval_env.num_envs)
+
+    def _log_success_callback(self, locals_, globals_) -> None:
+        super()._log_success_callback(locals_, globals_)
+        for k, v in (self.episodes.add(locals_["i"], locals_["info"], locals_["done"]) or {}).items():
+            if not k.startswith("reward/"):
+                self.logger.record_mean(f"eval/{k}", v)
 
 
 def save_checkpoint(model, folder: Path, prefix: str = "model") -> Path:

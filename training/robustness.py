@@ -19,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.training.evaluate import Summary, evaluate, markdown_table, metric_units, summarize
+from gaitgym.training.evaluate import Summary, _fmt, evaluate, markdown_table, metric_units, summarize
 
-__all__ = ["parse_randomize_args", "parse_vary_args", "primary_table", "randomized", "run_suite", "vary"]
+__all__ = ["parse_randomize_args", "parse_vary_args", "primary_table", "randomized", "run_suite", "suite_means", "vary"]
 
 
 def _merge(env_kwargs: dict | None, randomize: dict) -> dict:
@@ -45,8 +45,6 @@ def randomized(env_id, policies, spec: dict, seeds, episodes=1, env_kwargs=None,
 
 
 def _cell(r: Summary | None) -> str:
-    from gaitgym.training.evaluate import _fmt
-
     return "" if r is None else f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]"
 
 
@@ -120,6 +118,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
         nominal = summarize(evaluate(env_id, policies, seeds, episodes, env_kwargs, record=False, progress=progress, trust=trust), units)
     sections = [f"# {env_id}: robustness", f"Policies scored where the simulated device is not the nominal model the controllers "
                 f"read; {len(seeds)} seeds x {episodes} episode(s) per condition."]  # fmt: skip
+    conditions: list[tuple[str, list[Summary]]] = []  # (label, summaries) of every mismatched condition
     for field, values in vary_spec.items():
         per_value = [
             (v, summarize(res, units)) for v, res in vary(env_id, policies, field, values, seeds, episodes, env_kwargs, trust, progress)
@@ -129,6 +128,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
                 folder / "robustness", f"{field}={value:g}", rows, f"# {env_id}: {field} = {value:g} (controllers read the nominal model)"
             )
         columns = [("nominal", nominal)] + [(f"{field} = {v:g}", rows) for v, rows in per_value]
+        conditions += columns[1:]
         sections.append(f"## Varying `{field}`\n\n" + primary_table(columns, metric))
         plot_vary(field, per_value, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png")
     if randomize_spec:
@@ -136,10 +136,33 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
         _write(folder / "robustness", "randomized", rows, f"# {env_id}: randomized episodes, randomize = {randomize_spec}")
         spec = ", ".join(f"`{k}` {v}" for k, v in randomize_spec.items())
         sections.append(f"## Randomized episodes ({spec})\n\n" + primary_table([("nominal", nominal), ("randomized", rows)], metric))
-    text = "\n\n".join(sections) + "\n"
+        conditions.append(("randomized", rows))
     folder.mkdir(parents=True, exist_ok=True)
+    means = suite_means(conditions, metric)
+    if means:
+        lines = ["| policy | suite mean | nominal |", "|---|---|---|"]
+        at_nominal = {r.policy: r.mean for r in nominal if r.metric == metric}
+        lines += [f"| {p} | {_fmt(m)} | {_fmt(at_nominal.get(p, float('nan')))} |" for p, m in means.items()]
+        sections.append(f"## Suite mean\n\n{metric} ({units.get(metric, '')}) averaged over the {len(conditions)} conditions above "
+                        "(each varied value and the randomized episodes; nominal excluded):\n\n" + "\n".join(lines))  # fmt: skip
+    with (folder / "robustness.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["policy", "condition", "metric", "mean", "ci_low", "ci_high", "n"])
+        for label, rows in [("nominal", nominal), *conditions]:
+            w.writerows([r.policy, label, r.metric, r.mean, r.ci_low, r.ci_high, r.n] for r in rows if r.metric == metric)
+    text = "\n\n".join(sections) + "\n"
     (folder / "robustness.md").write_text(text)
     return text
+
+
+def suite_means(conditions: list[tuple[str, list[Summary]]], metric: str) -> dict[str, float]:
+    """{policy: mean of ``metric``'s per-condition means} over the mismatched conditions."""
+    per_policy: dict[str, list[float]] = {}
+    for _, rows in conditions:
+        for r in rows:
+            if r.metric == metric:
+                per_policy.setdefault(r.policy, []).append(r.mean)
+    return {p: float(np.mean(v)) for p, v in per_policy.items()}
 
 
 def parse_vary_args(items) -> dict:

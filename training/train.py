@@ -33,7 +33,7 @@ from pathlib import Path
 
 import yaml
 
-from gaitgym.training.callbacks import EpisodeInfoCallback, RollingCheckpointCallback, SaveBestCallback, save_checkpoint
+from gaitgym.training.callbacks import EpisodeInfoCallback, MetricEvalCallback, RollingCheckpointCallback, SaveBestCallback, save_checkpoint
 from gaitgym.training.provenance import versions
 from gaitgym.training.run_config import RunConfig
 from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, read_record, save_model, valid_checkpoint
@@ -200,7 +200,7 @@ def _previous_best(run_dir: Path) -> float:
 def _eval_env(cfg: RunConfig):
     from stable_baselines3.common.vec_env import VecNormalize
 
-    env = make_venv(cfg, 1, cfg.seed + 10_000)
+    env = make_venv(cfg, 1, cfg.seed + 10_000)  # reseeded so before each evaluation (MetricEvalCallback)
     if cfg.normalize is not None:
         keep = {k: v for k, v in cfg.normalize.items() if k in ("norm_obs", "clip_obs", "epsilon")}
         env = VecNormalize(env, training=False, norm_reward=False, **keep)
@@ -233,7 +233,6 @@ class _Signals:
 
 
 def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet: bool, progress: bool) -> TrainResult:
-    from stable_baselines3.common.callbacks import EvalCallback
     from stable_baselines3.common.logger import configure
 
     segment = f"from_{model.num_timesteps}"  # every (re)start writes its own logs: nothing is overwritten
@@ -241,8 +240,9 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
     model.set_logger(configure(str(run_dir / "logs" / segment), formats))
     eval_env = _eval_env(cfg)
     n = cfg.n_envs
-    evaluation = EvalCallback(
+    evaluation = MetricEvalCallback(
         eval_env,
+        eval_seed=cfg.seed + 10_000,
         best_model_save_path=None,  # SaveBestCallback writes it, with its statistics and score, atomically
         log_path=str(run_dir / "eval" / segment),
         eval_freq=max(cfg.eval_freq // n, 1),

@@ -16,7 +16,7 @@ default:
   policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
 
 gaitgym/BionicAnkle-v0:
-  n_timesteps: 2000000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: {norm_obs: true, norm_reward: true}
@@ -28,11 +28,17 @@ gaitgym/BionicAnkle-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
-  env_kwargs: {random_start_phase: true}
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  # a residual policy on the sliding-mode controller, trained over the robustness suite's draws
+  residual: smc
+  residual_scale: 0.2
+  env_kwargs:
+    random_start_phase: true
+    randomize: {robot_mass: [40, 100], walking_speed: [0.8, 1.6], slider_drive_mass: [50, 150],
+                observation_noise.theta: [0, 0.002], action_latency: [0, 2]}
 
 gaitgym/ProsthesisRig-v0:
-  n_timesteps: 2000000
+  n_timesteps: 500000
   policy: MlpPolicy
   n_envs: 8
   normalize: {norm_obs: true, norm_reward: true}
@@ -44,8 +50,16 @@ gaitgym/ProsthesisRig-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
-  env_kwargs: {random_start_phase: true}
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  # a residual policy on the servo playback, trained over the robustness suite's draws: it starts
+  # as the playback and learns what the nominal model misses (on SMC, whose stiff-belt failures a
+  # 0.2 correction cannot undo, the same recipe only matched SMC)
+  residual: ik_playback
+  residual_scale: 0.2
+  env_kwargs:
+    random_start_phase: true
+    randomize: {belt_stiffness: [15000, 30000], knee_flexion_damping: [342, 513], knee_extension_damping: [2221, 3332],
+                walking_speed: [1.0, 1.4], actuator_strength: [0.9, 1.1]}
 
 gaitgym/Biped-v0:
   n_timesteps: 1500000
@@ -78,19 +92,11 @@ gaitgym/CompassGait-v0:
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
-
-gaitgym/PelvisSwingAssist-v0:
-  # 45-step episodes whose main reward (the heel-strike state) comes at the last step: gamma 1
-  n_timesteps: 600000
-  policy: MlpPolicy
-  n_envs: 16
-  normalize: {norm_obs: true, norm_reward: true}
-  n_steps: 135
-  batch_size: 540
-  n_epochs: 10
-  gamma: 1.0
-  gae_lambda: 0.95
-  learning_rate: 3.0e-4
-  clip_range: 0.2
-  ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  # a residual policy on Hipswing/Hipfree, its correction at most 0.2 of the torque range; the
+  # effort weight raised tenfold so that the return ranks gaits by cost of transport, not by speed
+  # alone (with the default weights PPO walked faster at 4x Hipswing's cost), over the suite's draws
+  residual: hipswing
+  residual_scale: 0.2
+  env_kwargs:
+    reward_weights: {effort: -1.0}
+    randomize: {leg_mass: [0.4, 0.6], gamma: [-0.01, 0.01]}
