@@ -3,9 +3,11 @@
 For each env id: time ``env.step`` (through ``gymnasium.make``'s wrappers and unwrapped) over
 whole episodes with random actions, then replay the same states through bare
 ``mujoco.mj_step(model, data, nstep=frame_skip)`` with the same controls and applied forces.
-The ratio is what the Python env layer costs on top of the physics.
+The ratio is what the Python env layer costs on top of the physics.  Gymnasium's own Walker2d-v5
+is measured the same way in the same run (the reference row), and each env's ratio is also given
+relative to its ratio.
 
-    python benchmarks/env_step.py [--env ID ...] [--steps N]
+    python benchmarks/env_step.py [--env ID ...] [--steps N] [--reference ID]
 """
 
 from __future__ import annotations
@@ -63,13 +65,18 @@ def main(argv=None):
     mujoco_ids = [i for i in ALL_ENV_IDS if hasattr(gym.make(i).unwrapped, "model")]
     parser.add_argument("--env", nargs="+", default=mujoco_ids, help="MuJoCo env ids (default: all)")
     parser.add_argument("--steps", type=int, default=3000)
+    parser.add_argument("--reference", default="Walker2d-v5", help="a Gymnasium MuJoCo env measured alongside ('' for none)")
     args = parser.parse_args(argv)
-    print("| env | frame_skip | physics (us/step) | env.step (us) | ratio | gym.make env (us) | ratio |")
-    print("|---|---|---|---|---|---|---|")
-    for env_id in args.env:
+    print("| env | frame_skip | physics (us/step) | env.step (us) | ratio | vs reference | gym.make env (us) | ratio |")
+    print("|---|---|---|---|---|---|---|---|")
+    reference = None
+    for env_id in ([args.reference] if args.reference else []) + list(args.env):
         r = measure(env_id, args.steps)
+        ratio = r["env_us"] / r["raw_us"]
+        reference = ratio if reference is None and env_id == args.reference else reference
         fs = gym.make(env_id).unwrapped.frame_skip
-        print(f"| {env_id} | {fs} | {r['raw_us']:.1f} | {r['env_us']:.1f} | {r['env_us'] / r['raw_us']:.2f} "
+        vs = f"{ratio / reference:.2f}" if reference else "–"
+        print(f"| {env_id} | {fs} | {r['raw_us']:.1f} | {r['env_us']:.1f} | {ratio:.2f} | {vs} "
               f"| {r['wrapped_us']:.1f} | {r['wrapped_us'] / r['raw_us']:.2f} |")  # fmt: skip
 
 

@@ -166,5 +166,5 @@ def test_envs_without_a_batch_task_fall_back_to_dummy_vec_env(capsys):
     from gaitgym.training.train import make_venv
 
     venv = make_venv(resolve("gaitgym/CompassGait-v0", "ppo", vec_env="batch"), 2, seed=0)
-    assert isinstance(venv, DummyVecEnv)
+    assert isinstance(venv.unwrapped, DummyVecEnv)  # (under the YAML's residual wrapper)
     assert "no batch-ready task" in capsys.readouterr().err

@@ -379,3 +379,18 @@ def test_scuffing_is_penalized_and_reported():
         assert info["reward/scuff"] == pytest.approx(weights.scuff * info["scuff_force"] / leg_weight)
         terms.append(info["reward/scuff"])
     assert min(terms) < 0 and terms[-1] == 0.0  # scuffs cost; the heel-strike step is not one
+
+
+def test_the_scalar_passive_moments_are_bit_identical_to_the_array_ones():
+    """The single env's fast path (scalar arithmetic) against the batched envs' arrays, over the
+    range and past both bounds (inside the blend and beyond it)."""
+    rng = np.random.default_rng(0)
+    low, high = passive.RANGES[:, 0], passive.RANGES[:, 1]
+    q = rng.uniform(low - 0.15, high + 0.15, (2000, 5))
+    stiff, damping = passive.limit_moment(q)
+    want = passive.elastic_moment(q) + stiff
+    for row, moment, damp in zip(q, want, damping):
+        got_moment, got_damping = passive.passive_scalar(row.tolist())
+        np.testing.assert_array_equal(got_moment, moment)
+        np.testing.assert_array_equal(got_damping, damp)
+    assert (damping > 0).any() and (damping == passive.LIMIT_DAMPING).any()  # both parts of the blend were exercised

@@ -42,6 +42,7 @@ import numpy as np
 
 __all__ = [
     "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_moment", "limit_moment", "passive_moment",
+    "passive_scalar",
 ]  # fmt: skip
 
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
@@ -80,7 +81,7 @@ def elastic_moment(q):
 def blend(d):
     """The source's C^2 blend beta(d) of the excursion ``d`` >= 0 past a bound (0 for d <= 0)."""
     d = np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), BLEND_WIDTH)  # (np.clip is slower on small arrays)
-    return np.where(d >= BLEND_WIDTH, 1.0, d**3 * (1e4 + d * (-1.5e5 + d * 6e5)))
+    return np.where(d >= BLEND_WIDTH, 1.0, d * d * d * (1e4 + d * (-1.5e5 + d * 6e5)))
 
 
 def limit_moment(q):
@@ -95,6 +96,27 @@ def limit_moment(q):
     beta = blend(np.maximum(over, low - q))  # the excursion past the nearer bound (low < high)
     bound = np.where(over > 0, high, low)
     return -beta * LIMIT_STIFFNESS * (q - bound), beta * LIMIT_DAMPING
+
+
+_HORNER = tuple(tuple(float(c) for c in row[::-1]) for row in _COEFFS)  # highest power first
+_BOUNDS = tuple((float(lo), float(hi)) for lo, hi in RANGES)
+
+
+def passive_scalar(q) -> tuple[list[float], list[float]]:
+    """:func:`elastic_moment` + :func:`limit_moment` for one leg (five floats), in scalar
+    arithmetic: the same operations in the same order, so bit-identical to the array functions
+    (tested), at a fraction of their cost on five-element arrays.  Returns (moment, damping)."""
+    moment, damping = [], []
+    for x, coeffs, (low, high) in zip(q, _HORNER, _BOUNDS):
+        m = 0.0
+        for c in coeffs:
+            m = m * x + c
+        over = x - high
+        d = min(max(over, low - x, 0.0), BLEND_WIDTH)
+        beta = 1.0 if d >= BLEND_WIDTH else d * d * d * (1e4 + d * (-1.5e5 + d * 6e5))
+        moment.append(m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)))
+        damping.append(beta * LIMIT_DAMPING)
+    return moment, damping
 
 
 def passive_moment(q, q_rate):

@@ -43,7 +43,7 @@ from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_e
 from gaitgym.envs.core.task import Task
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
-from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment
+from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment, passive_scalar
 
 __all__ = ["ANGLES", "SwingTask"]
 
@@ -58,6 +58,14 @@ CLEARANCE_WINDOW = (0.1, 0.9)
 SCUFF_START = 0.1  # swing progress from which touching the belt (before heel strike) is a scuff
 TOUCH_FORCE = 1.0  # N: a belt contact of at least this normal force counts as touching
 _START_TRIES = 100  # draws of the start noise before falling back to the noise-free start
+
+
+def _as_slice(index: np.ndarray):
+    """A contiguous index array as a slice (cheaper to read and write through); else itself."""
+    index = np.asarray(index)
+    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
+        return slice(int(index[0]), int(index[0]) + len(index))
+    return index
 
 
 class SwingTask(Task):
@@ -81,6 +89,7 @@ class SwingTask(Task):
         self.slide_v = np.array([model.joint(j).dofadr[0] for j in SLIDES])
         self.leg_v = self.angle_v[2:]
         self.servo_ctrl = np.array([model.actuator(f"{j}_servo").id for j in SLIDES])
+        self._servo_slice, self._leg_q_slice, self._leg_v_slice = (_as_slice(i) for i in (self.servo_ctrl, self.angle_q[2:], self.leg_v))
         kp = model.actuator_gainprm[self.servo_ctrl, 0]
         kv = -model.actuator_biasprm[self.servo_ctrl, 2]
         self.servo_lead = kv / kp  # ctrl = q_ref + (kv / kp) v_ref: the servo tracks position and rate
@@ -162,6 +171,13 @@ class SwingTask(Task):
 
     def substep(self, state, time):
         # the stance hip servos follow the prescribed translation continuously (not per control step)
+        if isinstance(time, float):  # one simulation (np.float64 too): scalar arithmetic, bit-identical to the array path (tested)
+            k = min(round(time / self.timestep), len(self._servo_targets) - 1)
+            state["ctrl"][self._servo_slice] = self._servo_targets[k]
+            moment, damping = passive_scalar(state["qpos"][self._leg_q_slice].tolist())
+            state["qfrc_applied"][self._leg_v_slice] = moment
+            state["dof_damping"][self._leg_v_slice] = self.base_damping + damping
+            return
         k = np.minimum(np.rint(np.asarray(time) / self.timestep).astype(np.int64), len(self._servo_targets) - 1)
         state["ctrl"][..., self.servo_ctrl] = self._servo_targets[k]
         q = state["qpos"][..., self.angle_q[2:]]
