@@ -154,3 +154,11 @@ def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path
     assert main([*argv, "--vary", "nope=1,2"]) == 2
     assert "'nope' is not a parameter; randomizable: [" in capsys.readouterr().err
     assert not (tmp_path / "nope").exists()
+
+
+def test_two_policies_under_one_label_are_refused_not_pooled():
+    from gaitgym.training.evaluate import evaluate, policy_label
+
+    assert policy_label("runs/R/best_model.zip") == "R" and policy_label("runs/R/final_model.zip") == "R/final"
+    with pytest.raises(ValueError, match="would both be reported as 'R'"):
+        evaluate(ID, ["runs/R/model.zip", "runs/R/best_model.zip"])

@@ -194,3 +194,22 @@ def test_hipswing_segments_switch_at_the_reference():
     q3 = step.x[:, 0] - step.x[:, 1]
     assert np.all(step.torque[q3 > 0.4 + 1e-9] == 0)  # Hipfree once the swing leg is ahead by q3ref
     assert np.any(step.torque != 0)
+
+
+def test_the_work_term_sums_to_the_cost_of_transport():
+    """``work`` is the hip power over the weight: summed over an episode times the tick and divided
+    by the distance it is the episode's cost of transport (the primary metric)."""
+    import gymnasium as gym
+
+    from gaitgym.policies import make_policy
+
+    env = gym.make("gaitgym/CompassGait-v0", n_steps=6, reward_weights={"work": -1.0})
+    policy = make_policy("hipswing", env)
+    obs, _ = env.reset(seed=0)
+    total, done = 0.0, False
+    while not done:
+        obs, _, terminated, truncated, info = env.step(policy.predict(obs)[0])
+        total += info["reward/work"]
+        done = terminated or truncated
+    assert info["heel_strikes"] == 6 and info["cost_of_transport"] > 0.01
+    assert -total * env.unwrapped.dt / info["distance"] == pytest.approx(info["cost_of_transport"], rel=1e-9)

@@ -98,7 +98,9 @@ def policy_label(spec) -> str:
         return part.replace("*", "").replace("?", "").strip("_-") or str(spec)
     path = Path(str(spec))
     if path.suffix == ".zip":
-        return path.parent.name if path.stem in ("best_model", "final_model", "model") else path.stem
+        if path.stem == "final_model":
+            return f"{path.parent.name}/final"
+        return path.parent.name if path.stem in ("best_model", "model") else path.stem
     return path.name if path.is_dir() else str(spec)
 
 
@@ -133,6 +135,11 @@ def evaluate(
         raise ValueError(f"seeds must be one or more non-negative integers, got {seeds!r}")
     if isinstance(episodes, bool) or not isinstance(episodes, (int, np.integer)) or episodes < 1:
         raise ValueError(f"episodes must be a positive integer (episodes per seed), got {episodes!r}")
+    labels: dict[str, str] = {}
+    for spec in policies:  # one label per policy: two specs under one name would be pooled silently
+        other = labels.setdefault(policy_label(spec), str(spec))
+        if other != str(spec):
+            raise ValueError(f"policies {other!r} and {str(spec)!r} would both be reported as {policy_label(spec)!r}: pass one of them")
     results = []
     for spec in policies:
         name = policy_label(spec)

@@ -15,8 +15,9 @@ zero torque.  Episodes start on the preset's period-1 limit cycle just after a h
 
 Reward terms: ``speed`` (hip velocity along the slope), ``periodicity`` (at each heel strike,
 exp(-|z_k - z_{k-1}|^2 / 0.01^2) of successive post-impact states), ``effort`` (squared normalized
-torque), ``alive``.  This env has no batch-ready task (its event-driven integration is per-step
-Python): ``--vec-env batch`` falls back to DummyVecEnv.
+torque), ``alive``, ``work`` (absolute hip power over the weight).  This env has no batch-ready
+task (its event-driven integration is per-step Python): ``--vec-env batch`` falls back to
+DummyVecEnv.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ class CompassRewardWeights(RewardWeights):
     periodicity: float = param(1.0, low=0.0, doc="similarity of successive post-impact states (at heel strikes)")
     effort: float = param(-0.1, high=0.0, doc="squared normalized hip torque")
     alive: float = param(0.1, low=0.0, doc="per control tick")
+    work: float = param(0.0, high=0.0, doc="hip work (absolute) in the tick over the weight and the tick: a power")
 
 
 @dataclass(frozen=True)
@@ -104,7 +106,9 @@ class CompassGaitEnv(gym.Env):
 
     ``speed`` (hip velocity along the slope, weight 1), ``periodicity`` (at each heel strike,
     exp(-|z_k - z_{k-1}|^2 / 0.01^2) of successive post-impact states, 1), ``effort`` (squared
-    normalized torque, -0.1), ``alive`` (0.1).  Metrics in ``info``: ``speed``, ``step_length``,
+    normalized torque, -0.1), ``alive`` (0.1), ``work`` (absolute hip work in the tick over the
+    weight (M + 2m) g l and the tick: a power in the units of ``speed``, so ``speed + w work`` trades
+    distance against the cost of transport; 0 by default).  Metrics in ``info``: ``speed``, ``step_length``,
     ``step_period``, ``distance``, ``heel_strikes``, ``cost_of_transport``, ``hip_torque``.
 
     ## Starting State
@@ -124,7 +128,7 @@ class CompassGaitEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
     config_class = CompassConfig
-    reward_terms = ("speed", "periodicity", "effort", "alive")
+    reward_terms = ("speed", "periodicity", "effort", "alive", "work")
     episode_metrics = (
         EpisodeMetric("mean_speed", "speed", "mean", "l sqrt(g/l)"),
         EpisodeMetric("step_length", "step_length", "final", "l"),
@@ -236,7 +240,7 @@ class CompassGaitEnv(gym.Env):
         a = check_action(action, self.action_space.shape, self.action_scale.names)
         torque = float(self.action_scale.to_physical(self._delay.push(a))[0]) * self._episode_config.actuator_strength
         law = lambda t, x: torque  # noqa: E731  held over the tick
-        x_before, t_end = self._distance(), self.time + self.dt
+        x_before, t_end, work_before = self._distance(), self.time + self.dt, self.work
         fell, periodic = False, 0.0
         try:
             while self.time < t_end - 1e-12:
@@ -263,7 +267,9 @@ class CompassGaitEnv(gym.Env):
         if not np.all(np.isfinite(self.state)):
             return self._unstable(a)
         speed = (self._distance() - x_before) / self.dt
-        terms = np.array([speed, periodic, float(normalized_effort(a, 1.0)), 1.0])
+        p = self.walker.p
+        power = (self.work - work_before) / ((p.M + 2 * p.m) * p.g * p.l * self.dt)  # per weight: a speed, as `speed` is
+        terms = np.array([speed, periodic, float(normalized_effort(a, 1.0)), 1.0, power])
         reward, info, _ = self._rewards.weigh(terms)
         info.update(self._metrics(torque, speed))
         info["sim_unstable"] = False

@@ -62,7 +62,7 @@ gaitgym/ProsthesisRig-v0:
                 walking_speed: [1.0, 1.4], actuator_strength: [0.9, 1.1]}
 
 gaitgym/Biped-v0:
-  n_timesteps: 1500000
+  n_timesteps: 500000
   policy: MlpPolicy
   n_envs: 16
   normalize: {norm_obs: true, norm_reward: true}
@@ -74,9 +74,15 @@ gaitgym/Biped-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.5}
-  # smooth servo commands: without a stronger action-rate penalty PPO learns a chattering shuffle
-  env_kwargs: {action_mode: residual, reward_weights: {action_rate: -0.5}}
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  # a residual policy on the inverse-kinematics playback, its correction at most 0.1 of the servo
+  # range, over the suite's draws; effort and action rate weighted up so that the return ranks
+  # gaits by cost (a free policy shuffled at 2.5x the playback's cost of transport)
+  residual: ik_playback
+  residual_scale: 0.1
+  env_kwargs:
+    reward_weights: {effort: -0.5, action_rate: -0.5}
+    randomize: {link_mass_scale: [0.9, 1.15], friction: [0.6, 1.2], observation_noise.joint_angles: [0, 0.005]}
 
 gaitgym/CompassGait-v0:
   n_timesteps: 300000
@@ -92,11 +98,36 @@ gaitgym/CompassGait-v0:
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
-  # a residual policy on Hipswing/Hipfree, its correction at most 0.2 of the torque range; the
-  # effort weight raised tenfold so that the return ranks gaits by cost of transport, not by speed
-  # alone (with the default weights PPO walked faster at 4x Hipswing's cost), over the suite's draws
+  # a residual policy on Hipswing/Hipfree, its correction at most 0.2 of the torque range, over
+  # the suite's draws.  An episode is a fixed number of heel strikes, so the speed term's sum is the
+  # distance covered: it pays for longer steps, whatever they cost (with the default weights PPO
+  # walked at 4x Hipswing's cost of transport; with a tenfold effort weight at 1.5x).  The work
+  # term (hip power over weight) prices that: speed - 9 work ranks Hipswing above both its faster,
+  # costlier variants and the unpowered walker (README, CompassGait-v0)
   residual: hipswing
   residual_scale: 0.2
   env_kwargs:
-    reward_weights: {effort: -1.0}
+    reward_weights: {work: -9.0}
     randomize: {leg_mass: [0.4, 0.6], gamma: [-0.01, 0.01]}
+
+gaitgym/PelvisSwingAssist-v0:
+  n_timesteps: 600000
+  policy: MlpPolicy
+  n_envs: 16
+  normalize: {norm_obs: true, norm_reward: true}
+  n_steps: 135  # three 0.45 s swings per env and update
+  batch_size: 540
+  n_epochs: 10
+  gamma: 1.0  # a swing is short and its goal is its end: no discount
+  gae_lambda: 0.95
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
+  # a residual policy on the effort-minimizing optimal control (open-loop moments solved on the
+  # nominal model), its correction at most 0.2 of the moment range: feedback where the swing is
+  # not the planned one, over the suite's treadmill speeds, swing durations and leg masses
+  residual: optimal
+  residual_scale: 0.2
+  env_kwargs:
+    randomize: {swing_duration: {choice: [0.45, 0.6]}, treadmill_speed: [0.75, 1.75], leg_mass_scale: [0.8, 1.25]}
