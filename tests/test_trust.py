@@ -186,9 +186,10 @@ def test_shipped_policies_load_without_any_pickle_and_act_as_sb3_loads_them(monk
             policy = make_policy("pretrained", env, env_id)
         model = _algorithms()[algorithm_of(folder / "model.zip")].load(folder / "model.zip", device="cpu")
         stats = zip_statistics(folder / "model.zip") or load_statistics(folder / "vecnormalize.json")
-        obs = np.random.default_rng(0).normal(size=(64,) + env.observation_space.shape) * 2
+        learned = getattr(policy, "learned", policy)  # a residual card: its learned part sees obs + base action
+        obs = np.random.default_rng(0).normal(size=(64,) + model.observation_space.shape) * 2
         expected, _ = model.predict(stats.normalize(obs.astype(np.float32)).astype(np.float32), deterministic=True)
-        np.testing.assert_array_equal(policy.predict(obs)[0], expected, err_msg=folder.name)
+        np.testing.assert_array_equal(learned.predict(obs)[0], expected, err_msg=folder.name)
 
 
 def test_statistics_round_trip_exactly_and_bad_files_are_named(tmp_path):
