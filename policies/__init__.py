@@ -25,6 +25,7 @@ __all__ = [
     "ZeroPolicy",
     "baseline_names",
     "canonical_id",
+    "competing_baselines",
     "interface_kwargs",
     "interface_mismatch",
     "make_policy",
@@ -75,6 +76,13 @@ def canonical_id(env_id: str) -> str:
 
 def baseline_names(env_id: str) -> list[str]:
     return list(BASELINES.get(canonical_id(env_id), {}))
+
+
+def competing_baselines(env_id: str) -> list[str]:
+    """The baselines that solve the env's task as posed: not the ablations (a class with
+    ``ablation = True`` drops one of its constraints, e.g. the pelvis swivel bound), which are
+    shown beside them but do not set the bar a learned policy is measured against."""
+    return [n for n, cls in BASELINES.get(canonical_id(env_id), {}).items() if not getattr(cls, "ablation", False)]
 
 
 def pretrained_path(env_id: str) -> Path | None:

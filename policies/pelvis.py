@@ -184,6 +184,7 @@ class OptimalSwingUnbounded(OptimalSwing):
     """:class:`OptimalSwing` without the swivel bound (the source's comparison case)."""
 
     name = "optimal_unbounded"
+    ablation = True  # drops a constraint of the task: not a competitor for its primary metric
 
     def __init__(self, env, wn: float = 6.0, **options):
         super().__init__(env, wn=wn, **{"swivel_bounded": False, **options})
@@ -193,6 +194,7 @@ class OptimalSwingNoGround(OptimalSwing):
     """:class:`OptimalSwing` with the ground neglected (no clearance constraint)."""
 
     name = "optimal_no_ground"
+    ablation = True
 
     def __init__(self, env, wn: float = 6.0, **options):
         super().__init__(env, wn=wn, **{"ground": False, **options})

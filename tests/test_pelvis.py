@@ -394,3 +394,14 @@ def test_the_scalar_passive_moments_are_bit_identical_to_the_array_ones():
         np.testing.assert_array_equal(got_moment, moment)
         np.testing.assert_array_equal(got_damping, damp)
     assert (damping > 0).any() and (damping == passive.LIMIT_DAMPING).any()  # both parts of the blend were exercised
+
+
+def test_the_ablations_do_not_set_the_bar_for_learned_policies():
+    """The source's comparison cases drop a constraint of the task (the swivel bound, the ground):
+    they are reported beside the baselines but are not what a shipped policy is measured against."""
+    from gaitgym.policies import baseline_names, competing_baselines
+
+    env_id = "gaitgym/PelvisSwingAssist-v0"
+    assert {"optimal_unbounded", "optimal_no_ground"} <= set(baseline_names(env_id))
+    assert competing_baselines(env_id) == ["zero", "ik_playback", "pd", "smc", "optimal"]
+    assert competing_baselines("gaitgym/BionicAnkle-v0") == baseline_names("gaitgym/BionicAnkle-v0")

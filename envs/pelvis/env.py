@@ -194,7 +194,8 @@ class PelvisSwingAssistEnv(GaitEnv):
     primary_metric = "final_position_error"
     # the source's treadmill speeds and swing durations, a lighter or heavier leg
     robustness_suite = {
-        "vary": {"treadmill_speed": [0.75, 1.25, 1.75]},
+        # (the belt speed barely matters in the air once the swing duration is fixed: the leg's mass does)
+        "vary": {"leg_mass_scale": [0.8, 1.25]},
         "randomize": {"swing_duration": {"choice": [0.45, 0.6]}, "treadmill_speed": [0.75, 1.75], "leg_mass_scale": [0.8, 1.25]},
     }
     tracked_signals = (

@@ -81,7 +81,7 @@ def elastic_moment(q):
 def blend(d):
     """The source's C^2 blend beta(d) of the excursion ``d`` >= 0 past a bound (0 for d <= 0)."""
     d = np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), BLEND_WIDTH)  # (np.clip is slower on small arrays)
-    return np.where(d >= BLEND_WIDTH, 1.0, d * d * d * (1e4 + d * (-1.5e5 + d * 6e5)))
+    return np.where(d >= BLEND_WIDTH, 1.0, d**3 * (1e4 + d * (-1.5e5 + d * 6e5)))
 
 
 def limit_moment(q):
@@ -113,7 +113,7 @@ def passive_scalar(q) -> tuple[list[float], list[float]]:
             m = m * x + c
         over = x - high
         d = min(max(over, low - x, 0.0), BLEND_WIDTH)
-        beta = 1.0 if d >= BLEND_WIDTH else d * d * d * (1e4 + d * (-1.5e5 + d * 6e5))
+        beta = 1.0 if d >= BLEND_WIDTH else d**3 * (1e4 + d * (-1.5e5 + d * 6e5))  # (pow, as numpy: d * d * d differs in the last bit)
         moment.append(m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)))
         damping.append(beta * LIMIT_DAMPING)
     return moment, damping
