@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from gaitgym.policies import PRETRAINED_DIR, baseline_names
+from gaitgym.policies import PRETRAINED_DIR, baseline_names, competing_baselines
 from gaitgym.policies.normalization import zip_statistics
 from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
 from gaitgym.training.run_config import RunConfig
@@ -160,10 +160,11 @@ def main(argv=None):
     rows = summarize(evaluate(cfg.env_id, [*baselines, "pretrained"], args.seeds, args.episodes, record=False), units)
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
     nominal = {r.policy: r.mean for r in rows if r.metric == metric}
-    best = _best_baseline(cfg.env_id, rows, baselines, metric)
+    speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
+    best = _best_baseline(cfg.env_id, rows, competing_baselines(cfg.env_id), metric)
     suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
-    best_robust = min((p for p in baselines if p in suite_mean), key=suite_mean.get)
+    best_robust = min((p for p in competing_baselines(cfg.env_id) if p in suite_mean), key=suite_mean.get)
 
     curve = checkpoint_curve(args.run, cfg.env_id, metric, args.seeds)
     reached = next((s for s, m in curve if m <= nominal[best]), None)
@@ -207,6 +208,8 @@ def main(argv=None):
             "first_reached_best_baseline_at_timesteps": reached,
             "first_reached_best_baseline_after_s": None if reached is None else seconds_at(args.run, reached),
             "per_training_seed": spread,
+            # the walkers: a cost of transport compares gaits only at similar speeds (>= 0.9x)
+            "speed_ratio_to_best_baseline": speed["pretrained"] / speed[best] if speed else None,
         },
         "robustness": {
             "per_condition": robustness,
@@ -223,8 +226,9 @@ def main(argv=None):
 
 
 def _best_baseline(env_id: str, rows, baselines, metric: str) -> str:
-    """The baseline with the lowest primary metric; for the walkers, among those at >= 0.9x the
-    fastest baseline's speed (a cost of transport is only comparable at a similar speed)."""
+    """The baseline with the lowest primary metric (among the competing ones, not ablations); for
+    the walkers, among those at >= 0.9x the fastest baseline's speed (a cost of transport is only
+    comparable at a similar speed)."""
     value = {r.policy: r.mean for r in rows if r.metric == metric}
     speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
     candidates = [p for p in baselines if p in value and np.isfinite(value[p])]
@@ -260,7 +264,7 @@ def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
         f"## Primary metric\n\n`{p['name']}` ({p['unit']}): {p['pretrained']:.4g} against the best baseline's "
         f"{p['best_baseline_value']:.4g} "
         f"({p['best_baseline']}), ratio {p['ratio_to_best_baseline']:.3g}.  Along training (every checkpoint at nominal settings, "
-        f"`learning_curve.png`): {reached}.  Per training seed: {seeds}.\n\n"
+        f"`learning_curve.png`): {reached}.  Per training seed: {seeds}.{_speed_line(p)}\n\n"
         f"On the robustness suite its mean is {r['suite_mean']['pretrained']:.4g} against the best baseline's "
         f"{r['suite_mean'][r['best_baseline']]:.4g} ({r['best_baseline']}), ratio {r['ratio_to_best_baseline']:.3g}.\n\n"
         f"![learning curve](learning_curve.png)\n\n"
@@ -270,6 +274,14 @@ def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
         + f"Reproduce the tables with `gaitgym compare --env {cfg.env_id} --seeds {' '.join(map(str, args.seeds))}` "
         "(add `--suite` for the robustness suite).\n"
     )
+
+
+def _speed_line(p: dict) -> str:
+    ratio = p.get("speed_ratio_to_best_baseline")
+    if ratio is None:
+        return ""
+    verdict = "comparable" if ratio >= 0.9 else "not comparable: the learned gait is slower than 0.9x"
+    return f"  It walks at {ratio:.2f}x the best baseline's speed ({verdict})."
 
 
 def _history_line(history: dict) -> str:

@@ -53,9 +53,11 @@ def learned_vs_classical() -> str:
             continue
         policy = card["algo"].upper() + (f" + residual on {card['residual_base']}" if card.get("residual_base") else "")
         best_suite = r["suite_mean"][r["best_baseline"]]
+        slow = (p.get("speed_ratio_to_best_baseline") or 1.0) < 0.9
+        ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {p['speed_ratio_to_best_baseline']:.2f}x its speed)" if slow else "")
         lines.append(
             f"| {card['env_id']} | {policy}, {card['timesteps'] / 1e3:.0f} k steps | {p['name']} ({p['unit']}) | "
-            f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {p['ratio_to_best_baseline']:.2f} | "
+            f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | "
             f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
         )
     return "\n".join(lines)
