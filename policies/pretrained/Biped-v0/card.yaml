@@ -1,15 +1,28 @@
 env_id: gaitgym/Biped-v0
 algo: ppo
-command: gaitgym train --env gaitgym/Biped-v0 --algo ppo --seed 0 --timesteps 1500000
-  --eval-freq 100000 --n-envs 16 --vec-env batch
-model: best_model.zip of Biped-v0__ppo__0__20261216T133622Z
-timesteps: 1503232
-wall_clock_s: 701.0
+residual_base: ik_playback
+residual_scale: 0.1
+trained_with_randomize:
+  link_mass_scale:
+  - 0.9
+  - 1.15
+  friction:
+  - 0.6
+  - 1.2
+  observation_noise.joint_angles:
+  - 0
+  - 0.005
+command: gaitgym train --env gaitgym/Biped-v0 --algo ppo --seed 0 --timesteps 500000
+  --eval-freq 10000 --n-envs 16 --vec-env batch --residual ik_playback --residual-scale
+  0.1
+model: best_model.zip of Biped-v0__ppo__0__20261216T223321Z
+timesteps: 503808
+wall_clock_s: 597.0
 eval_during_training:
-  best_return: 2151.01
-  best_at_timesteps: 1500000
-  last_return: 2151.01
-  last_at_timesteps: 1500000
+  best_return: 2248.74
+  best_at_timesteps: 300000
+  last_return: 2203.92
+  last_at_timesteps: 500000
 machine:
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
   machine: x86_64
@@ -18,12 +31,13 @@ machine:
   torch: 2.13.0+cpu
   stable-baselines3: 2.9.2
   mujoco: 4.1.0
-git_commit: 21d5d7212f665e9fa5d13000ad5439f4cfb62cc1
+git_commit: 15ae1e270bac773bfac7807073be39282cdf54df
+git_dirty: true
 hyperparameters:
   env_id: gaitgym/Biped-v0
   algo: ppo
   seed: 0
-  n_timesteps: 1500000
+  n_timesteps: 500000
   policy: MlpPolicy
   n_envs: 16
   normalize:
@@ -33,11 +47,21 @@ hyperparameters:
     net_arch:
     - 256
     - 256
-    log_std_init: -1.5
+    log_std_init: -1.0
   env_kwargs:
-    action_mode: residual
     reward_weights:
+      effort: -0.5
       action_rate: -0.5
+    randomize:
+      link_mass_scale:
+      - 0.9
+      - 1.15
+      friction:
+      - 0.6
+      - 1.2
+      observation_noise.joint_angles:
+      - 0
+      - 0.005
   algo_kwargs:
     n_steps: 256
     batch_size: 1024
@@ -49,64 +73,102 @@ hyperparameters:
     ent_coef: 0.0
   vec_env: batch
   device: cpu
-  eval_freq: 100000
+  eval_freq: 10000
   n_eval_episodes: 3
   checkpoint_freq: 50000
-note: 'Walks the whole episode without falling, but with a different gait from the
-  walking pattern: about one step every 2 s (0.13 m long) instead of 0.6 s (0.04 m),
-  joint tracking 2.1 deg vs 1.0 deg, cost of transport 2.5 vs 1.0 and 3 % slower than
-  ik_playback/pd. It earns a higher return (2154 vs 1694-1768) mostly from the alive
-  and velocity terms. Trained with action_rate weight -0.5; with -0.05 PPO learned
-  a chattering shuffle (cost of transport 4.8, feet never airborne).'
+  env_config:
+    randomize:
+      friction:
+      - 0.6
+      - 1.2
+      link_mass_scale:
+      - 0.9
+      - 1.15
+      observation_noise.joint_angles:
+      - 0.0
+      - 0.005
+    observation_noise: {}
+    sensor_bias: {}
+    action_latency: 0
+    actuator_strength: 1.0
+    control_dt: 0.02
+    action_mode: position
+    residual_scale: 0.3
+    step_length: 0.04
+    step_height: 0.015
+    step_period: 0.6
+    double_support: 0.25
+    hip_height: 0.26
+    n_steps: 34
+    reset_noise_scale: 0.01
+    preview_times:
+    - 0.1
+    - 0.2
+    tracking_scale: 0.1
+    velocity_scale: 0.05
+    fall_height: 0.18
+    link_mass_scale: 1.0
+    friction: null
+    reward_weights:
+      velocity: 1.0
+      tracking: 0.5
+      effort: -0.5
+      action_rate: -0.5
+      alive: 0.5
+  residual: ik_playback
+  residual_scale: 0.1
+note: 'A residual policy: the inverse-kinematics playback''s servo targets plus a
+  learned correction of at most 0.1 of the servo range, trained over randomized link
+  masses, friction and joint-angle noise, with effort and action-rate weights of -0.5.
+  It walks the pattern''s footholds slightly longer and faster than the playback,
+  at a lower cost of transport.'
 evaluation:
   seeds:
   - 0
   - 1
   - 2
-  - 3
-  - 4
   episodes_per_seed: 1
   deterministic: true
   metrics:
     mean_speed:
-      mean: 0.05521232122956421
-      ci_low: 0.054712492093397694
-      ci_high: 0.05568716087496568
+      mean: 0.06301497330537861
+      ci_low: 0.06297142608576994
+      ci_high: 0.06304723973661822
       unit: m/s
     distance:
-      mean: 1.310467174835599
-      ci_low: 1.2991772553399197
-      ci_high: 1.3211096125036437
+      mean: 1.4901186491953677
+      ci_low: 1.489032049757703
+      ci_high: 1.4909723303309363
       unit: m
     min_torso_height:
-      mean: 0.254524892728602
-      ci_low: 0.2544430806925959
-      ci_high: 0.2546096495379238
+      mean: 0.2572786489693297
+      ci_low: 0.2572786479318229
+      ci_high: 0.2572786498240654
       unit: m
     rms_tracking_error:
-      mean: 2.116396601649511
-      ci_low: 2.1100124542214638
-      ci_high: 2.12292871514275
+      mean: 1.1682344309519779
+      ci_low: 1.1674776968398228
+      ci_high: 1.168835374237627
       unit: deg
     step_length:
-      mean: 0.12839097011944123
-      ci_low: 0.10722815624116686
-      ci_high: 0.15688443263425314
+      mean: 0.04328376082282632
+      ci_low: 0.043269669373069225
+      ci_high: 0.04329171408723719
       unit: m
     step_period:
-      mean: 1.9652727272727273
-      ci_low: 1.6599999999999997
-      ci_high: 2.3894545454545457
+      mean: 0.6004040404040404
+      ci_low: 0.6
+      ci_high: 0.6006060606060606
       unit: s
     cost_of_transport:
-      mean: 2.4761207926580737
-      ci_low: 2.4437354449420132
-      ci_high: 2.5135347160040076
+      mean: 0.9095639807882451
+      ci_low: 0.9092203001152339
+      ci_high: 0.9098099092058658
       unit: '1'
     return:
-      mean: 2153.699337729515
-      ci_low: 2150.2147895282606
-      ci_high: 2157.1838859307695
+      mean: 2259.1929095871706
+      ci_low: 2257.235831995091
+      ci_high: 2261.0243063599155
       unit: '1'
     steps:
       mean: 1170.0
@@ -118,3 +180,58 @@ evaluation:
       ci_low: 0.0
       ci_high: 0.0
       unit: '1'
+primary_metric:
+  name: cost_of_transport
+  unit: '1'
+  best_baseline: ik_playback
+  best_baseline_value: 0.9997607433839422
+  pretrained: 0.9095639807882451
+  ratio_to_best_baseline: 0.9097816520676703
+  checkpoints:
+  - - 50000
+    - 0.9421044822363839
+  - - 100000
+    - 0.8458374741034668
+  - - 150000
+    - 0.8904671450220358
+  - - 200000
+    - 0.9051205136963837
+  - - 250000
+    - 0.8820826786278361
+  - - 300000
+    - 0.9095639807882451
+  - - 350000
+    - 0.8982573356868867
+  - - 400000
+    - 0.8504473009595296
+  - - 450000
+    - 0.9454876876967685
+  - - 500000
+    - 0.9227932107945597
+  first_reached_best_baseline_at_timesteps: 50000
+  first_reached_best_baseline_after_s: 55.0
+  per_training_seed:
+    0: 0.9095639807882451
+robustness:
+  per_condition:
+    ik_playback:
+      nominal: 0.9997607433839422
+      link_mass_scale = 0.9: 0.9325517000901802
+      link_mass_scale = 1.15: 1.7556707259750999
+      randomized: 1.0193502542153663
+    pd:
+      nominal: 1.0371414551693163
+      link_mass_scale = 0.9: 0.9585032674977093
+      link_mass_scale = 1.15: 1.1264119797468461
+      randomized: 1.03969176364139
+    pretrained:
+      nominal: 0.9095639807882451
+      link_mass_scale = 0.9: 0.8729961758318946
+      link_mass_scale = 1.15: 0.9673011168430762
+      randomized: 0.9226933671126308
+  suite_mean:
+    ik_playback: 1.2358575600935489
+    pd: 1.0415356702953151
+    pretrained: 0.9209968865958672
+  best_baseline: pd
+  ratio_to_best_baseline: 0.8842682136222271
