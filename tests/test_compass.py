@@ -213,3 +213,23 @@ def test_the_work_term_sums_to_the_cost_of_transport():
         done = terminated or truncated
     assert info["heel_strikes"] == 6 and info["cost_of_transport"] > 0.01
     assert -total * env.unwrapped.dt / info["distance"] == pytest.approx(info["cost_of_transport"], rel=1e-9)
+
+
+def test_a_step_longer_than_max_step_period_truncates_the_episode_as_stalled():
+    """A walker balanced in place never strikes: the episode is truncated (flagged ``stalled``) once
+    a step outlasts ``max_step_period``.  The passive walker's first step takes ~2.6 sqrt(l/g), so
+    a bound of 1 ends the episode at the first tick past it, before any heel strike."""
+    import gymnasium as gym
+
+    env = gym.make("gaitgym/CompassGait-v0", max_step_period=1.0)
+    env.reset(seed=0)
+    ticks, done = 0, False
+    while not done:
+        _, _, terminated, truncated, info = env.step(np.zeros(1, dtype=np.float32))
+        ticks += 1
+        done = terminated or truncated
+    assert truncated and not terminated and info["stalled"] and info["heel_strikes"] == 0
+    step_time = env.unwrapped.time_in_step  # the first tick past 1.0 (up to the clock's rounding)
+    assert step_time > 1.0 and step_time - env.unwrapped.dt <= 1.0 + 1e-9 and ticks * env.unwrapped.dt == pytest.approx(step_time)
+    with pytest.raises(ValueError, match="max_step_period"):
+        gym.make("gaitgym/CompassGait-v0", max_step_period=0.5)

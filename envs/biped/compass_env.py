@@ -66,6 +66,9 @@ class CompassConfig(GaitConfig):
     control_dt: float = param(0.05, unit="sqrt(l/g)", low=1e-3, high=1.0, doc="control tick (nondimensional time)")
     max_torque: float = param(0.5, unit="M g l", low=1e-3, high=100.0, doc="hip torque at action +-1")
     n_steps: int = param(20, low=1, high=1000, doc="heel strikes per episode")
+    max_step_period: float = param(
+        20.0, unit="sqrt(l/g)", low=1.0, high=1e4, doc="truncate a step that lasts longer (a walker balanced in place never strikes)"
+    )
     reset_noise_scale: float = param(0.01, low=0.0, high=0.5, doc="relative noise on the start state")
     reward_weights: CompassRewardWeights = param(CompassRewardWeights(), doc="weights of the reward terms")
 
@@ -118,8 +121,9 @@ class CompassGaitEnv(gym.Env):
 
     ## Episode End
 
-    Termination on a fall; truncation after ``n_steps`` heel strikes.  A failed integration
-    truncates with ``info["sim_unstable"]``.
+    Termination on a fall; truncation after ``n_steps`` heel strikes, or with ``info["stalled"]``
+    when a step lasts longer than ``max_step_period`` (a walker held in place would otherwise never
+    end its episode).  A failed integration truncates with ``info["sim_unstable"]``.
 
     ## Version History
 
@@ -218,7 +222,7 @@ class CompassGaitEnv(gym.Env):
         z = self.start * (1.0 + (self.np_random.uniform(-noise, noise, 3) if noise > 0 else 0.0))
         self._reset_episode(z)
         self._delay.reset()
-        info = {"sim_unstable": False, **self._metrics(0.0, 0.0), **{f"randomized/{k}": v for k, v in self._draws.items()}}
+        info = {"sim_unstable": False, "stalled": False, **self._metrics(0.0, 0.0), **{f"randomized/{k}": v for k, v in self._draws.items()}}
         return self._sensing.observe(self._obs(), self.np_random), info
 
     def _metrics(self, torque, speed):
@@ -274,7 +278,9 @@ class CompassGaitEnv(gym.Env):
         info.update(self._metrics(torque, speed))
         info["sim_unstable"] = False
         terminated = fell or abs(self.state[0]) > math.pi / 2
-        truncated = (not terminated) and self.strikes >= self.config.n_steps
+        stalled = self.time_in_step > self.config.max_step_period
+        truncated = (not terminated) and (self.strikes >= self.config.n_steps or stalled)
+        info["stalled"] = bool(stalled)
         return self._sensing.observe(self._obs(), self.np_random), reward, bool(terminated), bool(truncated), info
 
     def _unstable(self, action):
@@ -283,7 +289,7 @@ class CompassGaitEnv(gym.Env):
         info = self._rewards.zeros()
         self.state = self._last_state.copy()
         info.update(self._metrics(0.0, 0.0))
-        info["sim_unstable"] = True
+        info["sim_unstable"], info["stalled"] = True, False
         return self._last_obs.copy(), 0.0, False, True, info
 
     # -- rendering ----------------------------------------------------------------------------------------
