@@ -1,6 +1,6 @@
 """Ship a trained run as the env's pretrained policy, with a model card.
 
-    python tools/ship_pretrained.py RUN_DIR [--model best|final] [--seeds 0 1 2] [--other-runs RUN ...]
+    python tools/ship_pretrained.py RUN_DIR [--model best|final|STEPS] [--seeds 0 1 2] [--other-runs RUN ...]
 
 Copies the run's model (its zip carries its normalization statistics and training record as plain
 data) to ``policies/pretrained/<EnvName>/model.zip`` and measures it against the env's baselines:
@@ -130,7 +130,9 @@ def suite(env_id: str, policies, seeds) -> tuple[str, dict]:
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", type=Path)
-    parser.add_argument("--model", choices=["best", "final"], default="best")
+    parser.add_argument(
+        "--model", default="best", type=_model_choice, help="best, final, or a checkpoint's step count (chosen on other seeds than --seeds)"
+    )
     parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     parser.add_argument("--episodes", type=int, default=1)
     parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
@@ -147,7 +149,7 @@ def main(argv=None):
     metric, units = env.unwrapped.primary_metric, metric_units(env)
     out = PRETRAINED_DIR / name
     out.mkdir(parents=True, exist_ok=True)
-    model = args.run / f"{args.model}_model.zip"
+    model = _model_path(args.run, args.model)
     if cfg.normalize is not None and zip_statistics(model) is None:
         raise SystemExit(f"{model} carries no normalization statistics (written by an older gaitgym?): retrain or re-save it")
     for old in ("vecnormalize.json", "vecnormalize.pkl", "learning_curve.png"):  # nothing of a previous policy stays beside the new one
@@ -161,10 +163,11 @@ def main(argv=None):
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
     nominal = {r.policy: r.mean for r in rows if r.metric == metric}
     speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
-    best = _best_baseline(cfg.env_id, rows, competing_baselines(cfg.env_id), metric)
+    contenders = _contenders(rows, competing_baselines(cfg.env_id), metric)
+    best = min(contenders, key=nominal.get)
     suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
-    best_robust = min((p for p in competing_baselines(cfg.env_id) if p in suite_mean), key=suite_mean.get)
+    best_robust = min((p for p in contenders if p in suite_mean), key=suite_mean.get)
 
     curve = checkpoint_curve(args.run, cfg.env_id, metric, args.seeds)
     reached = next((s for s, m in curve if m <= nominal[best]), None)
@@ -172,7 +175,7 @@ def main(argv=None):
     spread = {}
     for run in [args.run, *args.other_runs]:
         seed = RunConfig.load(run / "config.yaml").seed
-        results = evaluate(cfg.env_id, [str(run / f"{args.model}_model.zip")], args.seeds, args.episodes, record=False)
+        results = evaluate(cfg.env_id, [str(_model_path(run, args.model))], args.seeds, args.episodes, record=False)
         spread[seed] = float(np.mean([r.metrics[metric] for r in results]))
 
     command = (f"gaitgym train --env {cfg.env_id} --algo {cfg.algo} --seed {cfg.seed} --timesteps {cfg.n_timesteps} "
@@ -187,9 +190,9 @@ def main(argv=None):
         "residual_scale": cfg.residual_scale if cfg.residual else None,
         "trained_with_randomize": randomize,
         "command": command,
-        "model": f"{args.model}_model.zip of {args.run.name}",
-        "timesteps": int(status["timesteps"]),
-        "wall_clock_s": round(wall_clock(args.run), 1),
+        "model": f"{model.relative_to(args.run)} of {args.run.name}",
+        "timesteps": int(status["timesteps"]) if isinstance(args.model, str) else args.model,
+        "wall_clock_s": round(wall_clock(args.run) if isinstance(args.model, str) else seconds_at(args.run, args.model), 1),
         "eval_during_training": eval_history(args.run),
         "machine": {k: versions.get(k) for k in ("platform", "machine", "cpus", "python", "torch", "stable-baselines3", "mujoco")},
         "git_commit": versions.get("git_commit"),
@@ -225,17 +228,36 @@ def main(argv=None):
     print(f"shipped to {out}")
 
 
-def _best_baseline(env_id: str, rows, baselines, metric: str) -> str:
-    """The baseline with the lowest primary metric (among the competing ones, not ablations); for
-    the walkers, among those at >= 0.9x the fastest baseline's speed (a cost of transport is only
-    comparable at a similar speed)."""
+def _model_choice(text: str):
+    if text in ("best", "final"):
+        return text
+    if text.isdigit():
+        return int(text)
+    raise argparse.ArgumentTypeError(f"--model must be best, final or a checkpoint's step count, got {text!r}")
+
+
+def _model_path(run: Path, choice) -> Path:
+    if isinstance(choice, int):
+        path = run / "checkpoints" / f"model_{choice}_steps.zip"
+        if not path.is_file():
+            steps = sorted(int(p.stem.split("_")[1]) for p in (run / "checkpoints").glob("model_*_steps.zip"))
+            raise SystemExit(f"{run} has no checkpoint at {choice} steps; it has {steps}")
+        return path
+    return run / f"{choice}_model.zip"
+
+
+def _contenders(rows, baselines, metric: str) -> list[str]:
+    """The baselines a learned policy is measured against, at nominal settings and on the suite:
+    the competing ones (not ablations) with a finite primary metric; for the walkers, those at
+    >= 0.9x the fastest one's nominal speed (a cost of transport is only comparable at a similar
+    speed: the unpowered walker's is 0)."""
     value = {r.policy: r.mean for r in rows if r.metric == metric}
     speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
     candidates = [p for p in baselines if p in value and np.isfinite(value[p])]
     if speed:
         fastest = max(speed[p] for p in candidates)
         candidates = [p for p in candidates if speed[p] >= 0.9 * fastest] or candidates
-    return min(candidates, key=value.get)
+    return candidates
 
 
 def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
