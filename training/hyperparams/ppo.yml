@@ -107,7 +107,7 @@ gaitgym/CompassGait-v0:
   residual: hipswing
   residual_scale: 0.2
   env_kwargs:
-    reward_weights: {work: -9.0}
+    reward_weights: {work: -6.0, alive: 0.0}
     randomize: {leg_mass: [0.4, 0.6], gamma: [-0.01, 0.01]}
 
 gaitgym/PelvisSwingAssist-v0:
@@ -120,14 +120,17 @@ gaitgym/PelvisSwingAssist-v0:
   n_epochs: 10
   gamma: 1.0  # a swing is short and its goal is its end: no discount
   gae_lambda: 0.95
-  learning_rate: 3.0e-4
+  learning_rate: 1.0e-4
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
   # a residual policy on the effort-minimizing optimal control (open-loop moments solved on the
   # nominal model), its correction at most 0.2 of the moment range: feedback where the swing is
-  # not the planned one, over the suite's treadmill speeds, swing durations and leg masses
+  # not the planned one, over the suite's treadmill speeds, swing durations and leg masses.  The
+  # swivel bound is a constraint of the task (the optimum holds it): at the default weight (-10)
+  # PPO traded 10 deg past it for a shorter heel error, so it is priced 20x here
   residual: optimal
   residual_scale: 0.2
   env_kwargs:
+    reward_weights: {pelvis_bound: -200.0}
     randomize: {swing_duration: {choice: [0.45, 0.6]}, treadmill_speed: [0.75, 1.75], leg_mass_scale: [0.8, 1.25]}
