@@ -18,6 +18,7 @@ import time
 import gymnasium as gym
 import mujoco
 import numpy as np
+from report import Report  # benchmarks/report.py (run as a script from the checkout)
 
 from gaitgym.envs import ALL_ENV_IDS
 
@@ -67,8 +68,9 @@ def main(argv=None):
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--reference", default="Walker2d-v5", help="a Gymnasium MuJoCo env measured alongside ('' for none)")
     args = parser.parse_args(argv)
-    print("| env | frame_skip | physics (us/step) | env.step (us) | ratio | vs reference | gym.make env (us) | ratio |")
-    print("|---|---|---|---|---|---|---|---|")
+    report = Report("env_step")
+    report.line("| env | frame_skip | physics (us/step) | env.step (us) | ratio | vs reference | gym.make env (us) | ratio |")
+    report.line("|---|---|---|---|---|---|---|---|")
     reference = None
     for env_id in ([args.reference] if args.reference else []) + list(args.env):
         r = measure(env_id, args.steps)
@@ -76,8 +78,9 @@ def main(argv=None):
         reference = ratio if reference is None and env_id == args.reference else reference
         fs = gym.make(env_id).unwrapped.frame_skip
         vs = f"{ratio / reference:.2f}" if reference else "–"
-        print(f"| {env_id} | {fs} | {r['raw_us']:.1f} | {r['env_us']:.1f} | {ratio:.2f} | {vs} "
-              f"| {r['wrapped_us']:.1f} | {r['wrapped_us'] / r['raw_us']:.2f} |")  # fmt: skip
+        report.line(f"| {env_id} | {fs} | {r['raw_us']:.1f} | {r['env_us']:.1f} | {ratio:.2f} | {vs} "
+                    f"| {r['wrapped_us']:.1f} | {r['wrapped_us'] / r['raw_us']:.2f} |")  # fmt: skip
+    report.save()
 
 
 if __name__ == "__main__":

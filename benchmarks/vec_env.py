@@ -18,6 +18,7 @@ import time
 import gymnasium as gym
 import numpy as np
 from gymnasium.envs.registration import load_env_creator
+from report import Report  # benchmarks/report.py (run as a script from the checkout)
 
 import gaitgym  # noqa: F401
 
@@ -101,18 +102,22 @@ def main(argv=None):
     parser.add_argument("--max-subproc", type=int, default=16)
     parser.add_argument("--ppo-steps", type=int, default=16384)
     args = parser.parse_args(argv)
-    print(f"{args.env} on {os.cpu_count()} CPUs; env steps per second (all envs together)\n")
+    report = Report("vec_env")
+    report.line(f"{args.env} on {os.cpu_count()} CPUs; env steps per second (all envs together)\n")
     names = ["batch", "raw batch physics", "DummyVecEnv", "SubprocVecEnv", "SyncVectorEnv"]
-    print("| N | " + " | ".join(names) + " | batch / raw physics | batch / DummyVecEnv |")
-    print("|---|" + "---|" * (len(names) + 2))
+    report.line("| N | " + " | ".join(names) + " | batch / raw physics | batch / DummyVecEnv |")
+    report.line("|---|" + "---|" * (len(names) + 2))
     for n in args.sizes:
         r = vec_rates(args.env, n, args.seconds, args.max_subproc)
         cells = [f"{r[k]:,.0f}" if k in r else "–" for k in names]
-        print(f"| {n} | " + " | ".join(cells) + f" | {r['batch'] / r['raw batch physics']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |")
+        report.line(
+            f"| {n} | " + " | ".join(cells) + f" | {r['batch'] / r['raw batch physics']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |"
+        )
     if args.ppo_steps:
         batch, dummy = ppo_rate(args.env, "batch", args.ppo_steps), ppo_rate(args.env, "dummy", args.ppo_steps)
-        print(f"\nPPO ({args.ppo_steps} steps, YAML hyperparameters): batch {batch:,.0f} steps/s, dummy {dummy:,.0f} steps/s, "
-              f"ratio {batch / dummy:.2f}")  # fmt: skip
+        report.line(f"\nPPO ({args.ppo_steps} steps, YAML hyperparameters): batch {batch:,.0f} steps/s, dummy {dummy:,.0f} steps/s, "
+                    f"ratio {batch / dummy:.2f}")  # fmt: skip
+    report.save()
 
 
 if __name__ == "__main__":
