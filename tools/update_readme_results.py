@@ -1,6 +1,8 @@
 """Copy the comparison tables of ``results/<EnvName>/compare.md`` and ``robustness.md`` into the
 README's Results section, the shipped policies' model cards into its learned-vs-classical table,
-and the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section.
+the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section, and the last
+runs of ``benchmarks/env_step.py`` and ``benchmarks/vec_env.py`` (``results/benchmarks/``, where
+present) into its Benchmarks section.
 
 make demo && python tools/update_readme_results.py
 """
@@ -15,6 +17,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
+BENCHMARKS = {name: (f"<!-- {name}:start -->", f"<!-- {name}:end -->") for name in ("env_step", "vec_env")}
 
 
 def _replace(text: str, markers, content: str) -> str:
@@ -81,6 +84,12 @@ def main() -> int:
     text = _replace(readme.read_text(), (START, END), "\n\n".join(parts))
     text = _replace(text, ROBUSTNESS, "\n\n".join(robust))
     text = _replace(text, LEARNED, learned_vs_classical())
+    for name, markers in BENCHMARKS.items():
+        report = ROOT / "results" / "benchmarks" / f"{name}.md"
+        if report.is_file():
+            text = _replace(text, markers, report.read_text().strip())
+        else:
+            print(f"no {report.relative_to(ROOT)}: the README keeps its last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
     readme.write_text(_replace(text, CYCLES, limit_cycles()))
     print(f"updated {readme}")
     return 0

@@ -222,7 +222,8 @@ class CompassGaitEnv(gym.Env):
         z = self.start * (1.0 + (self.np_random.uniform(-noise, noise, 3) if noise > 0 else 0.0))
         self._reset_episode(z)
         self._delay.reset()
-        info = {"sim_unstable": False, "stalled": False, **self._metrics(0.0, 0.0), **{f"randomized/{k}": v for k, v in self._draws.items()}}
+        draws = {f"randomized/{k}": v for k, v in self._draws.items()}
+        info = {"sim_unstable": False, "stalled": False, **self._metrics(0.0, 0.0), **draws}
         return self._sensing.observe(self._obs(), self.np_random), info
 
     def _metrics(self, torque, speed):
