@@ -9,17 +9,23 @@ way to correct the baseline where the device is not its model.
 
 * :class:`ResidualVecEnv` -- the training side: a Stable-Baselines3 ``VecEnvWrapper`` around any
   of the env's vector envs (the base controller acts on all of them at once);
-* :class:`ResidualPolicy` -- the evaluation side, behind the one policy interface.
+* :class:`ResidualPolicy` -- the evaluation side, behind the one policy interface;
+* :class:`ResidualWrapper` -- the same composition as a Gymnasium wrapper of one env, for
+  rl-baselines3-zoo: the YAML says ``env_wrapper: [{gaitgym.policies.residual.ResidualWrapper:
+  {base: smc, scale: 0.2}}]``, which rl-zoo applies to each env and ``gaitgym train`` reads as
+  ``--residual smc --residual-scale 0.2`` (:func:`from_env_wrapper`).
 
-``gaitgym train --residual smc`` (or ``residual: smc`` in the YAML) trains one; its run records
-the base, so evaluation rebuilds the same composition.
+``gaitgym train --residual smc`` (or the YAML's ``env_wrapper``) trains one; its run records the
+base, so evaluation rebuilds the same composition, for rl-zoo's runs too.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["ResidualPolicy", "ResidualVecEnv", "augmented_space", "make_base"]
+__all__ = ["WRAPPER", "ResidualPolicy", "ResidualVecEnv", "ResidualWrapper", "augmented_space", "from_env_wrapper", "make_base"]
+
+WRAPPER = "gaitgym.policies.residual.ResidualWrapper"  # its name in rl-zoo's env_wrapper
 
 
 def make_base(name: str, env, env_id: str):
@@ -64,6 +70,64 @@ class ResidualPolicy:
         return compose(base, correction, self.scale), state
 
 
+def check_scale(scale) -> float:
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0.0 < scale <= 2.0:
+        raise ValueError(f"residual scale must be in (0, 2] (the share of the action range a correction spans), got {scale!r}")
+    return float(scale)
+
+
+def from_env_wrapper(spec) -> tuple[str, float] | None:
+    """``(base, scale)`` of an rl-zoo ``env_wrapper`` value that is this module's
+    :class:`ResidualWrapper`; ``None`` for no wrapper.  Any other wrapper is refused: gaitgym
+    could neither train nor evaluate with it faithfully."""
+    if spec is None or spec == []:
+        return None
+    entries = spec if isinstance(spec, list) else [spec]
+    names = [next(iter(e)) if isinstance(e, dict) and len(e) == 1 else e for e in entries]
+    if len(entries) != 1 or names[0] != WRAPPER:
+        raise ValueError(f"env_wrapper {spec!r} is not supported: gaitgym knows only [{{{WRAPPER}: {{base: ..., scale: ...}}}}]")
+    kwargs = entries[0][WRAPPER] if isinstance(entries[0], dict) else {}
+    kwargs = kwargs or {}
+    unknown = sorted(set(kwargs) - {"base", "scale"})
+    if "base" not in kwargs or unknown:
+        raise ValueError(f"{WRAPPER} takes base (a baseline name) and scale, got {sorted(kwargs)}")
+    return str(kwargs["base"]), check_scale(kwargs.get("scale", 0.2))
+
+
+def _gym_wrapper():
+    import gymnasium as gym
+
+    return gym.Wrapper
+
+
+class ResidualWrapper(_gym_wrapper()):
+    """One env whose actions are corrections to the baseline ``base``'s (module docstring); its
+    observation is the env's with the base action appended."""
+
+    def __init__(self, env, base: str, scale: float = 0.2):
+        super().__init__(env)
+        spec = env.spec
+        if spec is None:
+            raise ValueError("ResidualWrapper needs an env made by gymnasium.make (its id names the baseline's env)")
+        self.scale = check_scale(scale)
+        self.base = make_base(base, env, spec.id)
+        self.observation_space = augmented_space(env.observation_space, env.action_space)
+        self._base_action = None
+
+    def _augment(self, obs):
+        self._base_action, _ = self.base.predict(obs)
+        return np.concatenate([obs, self._base_action], -1).astype(self.observation_space.dtype)
+
+    def reset(self, *, seed=None, options=None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        self.base.reset(seed)
+        return self._augment(obs), info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(compose(self._base_action, action, self.scale))
+        return self._augment(obs), reward, terminated, truncated, info
+
+
 def _vec_env_wrapper():
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
@@ -76,10 +140,8 @@ class ResidualVecEnv(_vec_env_wrapper()):
     def __init__(self, venv, base, scale: float):
         import copy
 
-        if not 0.0 < scale <= 2.0:
-            raise ValueError(f"residual scale must be in (0, 2] (the share of the action range a correction spans), got {scale!r}")
         super().__init__(venv, observation_space=augmented_space(venv.observation_space, venv.action_space))
-        self.base, self.scale = base, float(scale)
+        self.base, self.scale = base, check_scale(scale)
         self._terminal_base = copy.deepcopy(base)  # for episodes' last states: keeps a stateful base's rows intact
         self._base_action = None
 

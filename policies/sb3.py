@@ -149,12 +149,18 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
         config = _PlainLoader.load((folder / "config.yml").read_text()) or {}
     except yaml.YAMLError as exc:
         raise ValueError(f"cannot read the rl-baselines3-zoo run files in {folder} as plain data: {exc}") from None
+    from gaitgym.policies.residual import from_env_wrapper
+
     kwargs = config.get("policy_kwargs")
     env_kwargs = {**(args.get("env_kwargs") or {}), **(config.get("env_kwargs") or {})}  # rl-zoo's precedence
+    try:  # a residual policy trained through rl-zoo's env_wrapper; any other wrapper cannot be rebuilt
+        base, scale = from_env_wrapper(config.get("env_wrapper")) or (None, 0.2)
+    except ValueError as exc:
+        raise ValueError(f"{folder / 'config.yml'}: {exc}") from None
     return TrainingRecord(
         "rl-zoo", folder, args.get("algo"), args.get("env"), config.get("policy", "MlpPolicy"),
         kwargs if isinstance(kwargs, dict) or kwargs is None else None, bool(config.get("use_sde", False)),
-        env_kwargs, None, bool(config.get("normalize", False)), folder,
+        env_kwargs, None, bool(config.get("normalize", False)), folder, base, scale,
     )  # fmt: skip
 
 

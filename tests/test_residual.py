@@ -83,3 +83,47 @@ def test_bad_residual_settings_are_named():
         resolve(RIG, "ppo", residual="nope")
     with pytest.raises(ValueError, match=r"residual_scale must be a number in \(0, 2\]"):
         resolve(RIG, "ppo", residual="smc", residual_scale=3.0)
+
+
+def test_the_gymnasium_wrapper_composes_as_the_policy_does():
+    """rl-zoo's form, ResidualWrapper on one env: the observation carries the base action, and a
+    constant correction gives the same episode as ResidualPolicy with the same learned part."""
+    from gaitgym.policies.residual import ResidualWrapper
+
+    env = gym.make(RIG, **KW)
+    wrapped = ResidualWrapper(gym.make(RIG, **KW), "smc", 0.25)
+    assert wrapped.observation_space == augmented_space(env.observation_space, env.action_space)
+    policy = ResidualPolicy(make_policy("smc", env), Constant(0.5, 2), 0.25)
+    obs, _ = env.reset(seed=3)
+    policy.reset(3)
+    aug, _ = wrapped.reset(seed=3)
+    np.testing.assert_array_equal(aug[: obs.size], obs.astype(aug.dtype))
+    for _ in range(200):
+        obs, r, terminated, truncated, _ = env.step(policy.predict(obs)[0])
+        aug, r_wrapped, *_ = wrapped.step(np.full(2, 0.5, np.float32))
+        assert r_wrapped == r
+        if terminated or truncated:
+            break
+    policy.predict(obs)  # what the learned part sees after the same steps: observation, base action
+    np.testing.assert_array_equal(aug, policy.learned.seen[-1].astype(aug.dtype))
+
+
+def test_the_yaml_says_residual_in_rl_zoos_env_wrapper_form():
+    """The shipped YAML names the wrapper the way rl-zoo applies it; gaitgym train reads the same
+    entry as --residual/--residual-scale, and any other wrapper is refused by name."""
+    from gaitgym.policies.residual import WRAPPER, from_env_wrapper
+    from gaitgym.training.run_config import load_hyperparams, resolve
+
+    entry = load_hyperparams("ppo", RIG)
+    assert "residual" not in entry and list(entry["env_wrapper"][0]) == [WRAPPER]
+    cfg = resolve(RIG, "ppo")
+    assert (cfg.residual, cfg.residual_scale) == (entry["env_wrapper"][0][WRAPPER]["base"], entry["env_wrapper"][0][WRAPPER]["scale"])
+    assert "env_wrapper" not in cfg.algo_kwargs
+    assert resolve(RIG, "ppo", residual="pd", residual_scale=0.1).residual == "pd"  # the command line wins
+    assert from_env_wrapper(None) is None and from_env_wrapper({WRAPPER: {"base": "pd"}}) == ("pd", 0.2)
+    with pytest.raises(ValueError, match="env_wrapper .*TimeFeatureWrapper.* is not supported"):
+        from_env_wrapper("rl_zoo3.wrappers.TimeFeatureWrapper")
+    with pytest.raises(ValueError, match="takes base"):
+        from_env_wrapper([{WRAPPER: {"scale": 0.1}}])
+    with pytest.raises(ValueError, match=r"residual scale must be in \(0, 2\]"):
+        from_env_wrapper([{WRAPPER: {"base": "pd", "scale": 5}}])

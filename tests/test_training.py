@@ -463,6 +463,17 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     (run,) = (tmp_path / "logs" / "ppo").glob("gaitgym-BionicAnkle-v0_*")
     assert (run / "gaitgym-BionicAnkle-v0.zip").is_file()
     assert "gaitgym" in (run / "gaitgym-BionicAnkle-v0" / "args.yml").read_text()  # the package rl-zoo3 imported
+    # the YAML's residual (rl-zoo's env_wrapper) travels with the run: gaitgym evaluates it as base + correction
+    import gymnasium as gym
+
+    from gaitgym.policies import make_policy
+    from gaitgym.policies.residual import ResidualPolicy
+
+    env = gym.make(ID, n_cycles=1, preview_times=[0.1])
+    policy = make_policy(str(run / "gaitgym-BionicAnkle-v0.zip"), env, trust=True)  # (rl-zoo's statistics are a pickle)
+    assert isinstance(policy, ResidualPolicy) and policy.base.name == "smc" and policy.scale == 0.2
+    obs, _ = env.reset(seed=0)
+    assert np.all(np.abs(policy.predict(obs)[0] - make_policy("smc", env).predict(obs)[0]) <= 0.2 + 1e-6)
     # its statistics are a pickle: refused without --trust; with it, evaluated in an env made with the
     # interface arguments it was trained with (one preview horizon: 20 observations, not 22)
     base = ["eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--no-plots", "--out", str(tmp_path / "results")]

@@ -2,8 +2,10 @@
 
 ``training/hyperparams/<algo>.yml`` holds one entry per env id and a ``default`` entry, so any
 registered id trains.  Reserved keys: ``n_timesteps``, ``policy``, ``n_envs``, ``normalize``
-(bool or VecNormalize kwargs), ``policy_kwargs``, ``env_kwargs``; every other key is passed to
-the algorithm's constructor.  The resolved :class:`RunConfig` is written to each run directory
+(bool or VecNormalize kwargs), ``policy_kwargs``, ``env_kwargs``, and for a residual policy
+``env_wrapper`` (rl-zoo's key, naming :class:`gaitgym.policies.residual.ResidualWrapper` with its
+base and scale; ``residual``/``residual_scale`` say the same but rl-zoo does not know them);
+every other key is passed to the algorithm's constructor.  The resolved :class:`RunConfig` is written to each run directory
 and is all that ``--resume`` needs.
 """
 
@@ -20,7 +22,7 @@ __all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "lo
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc")
-RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "residual", "residual_scale")
+RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "env_wrapper", "residual", "residual_scale")
 VEC_ENVS = ("dummy", "subproc", "batch")
 
 
@@ -136,6 +138,10 @@ def resolve(
     normalize = hp.pop("normalize", False)
     normalize = {} if normalize is True else (dict(normalize) if normalize else None)
     n_timesteps, n = hp.pop("n_timesteps", 100_000), hp.pop("n_envs", 1)
+    from gaitgym.policies.residual import from_env_wrapper
+
+    # a residual policy, in rl-zoo's form (env_wrapper: the ResidualWrapper) or as gaitgym's own keys
+    yaml_base, yaml_scale = from_env_wrapper(hp.get("env_wrapper")) or (hp.get("residual"), hp.get("residual_scale", 0.2))
     cfg = RunConfig(
         env_id=env_id,
         algo=algo,
@@ -150,8 +156,8 @@ def resolve(
         vec_env=vec_env or "dummy",
         device=device or "cpu",
         env_config=env_config,
-        residual=residual if residual is not None else hp.get("residual"),
-        residual_scale=float(residual_scale if residual_scale is not None else hp.get("residual_scale", 0.2)),
+        residual=residual if residual is not None else yaml_base,
+        residual_scale=float(residual_scale if residual_scale is not None else yaml_scale),
         **settings,
     )
     return cfg

@@ -30,8 +30,8 @@ gaitgym/BionicAnkle-v0:
   ent_coef: 0.0
   policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
   # a residual policy on the sliding-mode controller, trained over the robustness suite's draws
-  residual: smc
-  residual_scale: 0.2
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual smc --residual-scale 0.2
+    - gaitgym.policies.residual.ResidualWrapper: {base: smc, scale: 0.2}
   env_kwargs:
     random_start_phase: true
     randomize: {robot_mass: [40, 100], walking_speed: [0.8, 1.6], slider_drive_mass: [50, 150],
@@ -54,8 +54,8 @@ gaitgym/ProsthesisRig-v0:
   # a residual policy on the servo playback, trained over the robustness suite's draws: it starts
   # as the playback and learns what the nominal model misses (on SMC, whose stiff-belt failures a
   # 0.2 correction cannot undo, the same recipe only matched SMC)
-  residual: ik_playback
-  residual_scale: 0.2
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual ik_playback --residual-scale 0.2
+    - gaitgym.policies.residual.ResidualWrapper: {base: ik_playback, scale: 0.2}
   env_kwargs:
     random_start_phase: true
     randomize: {belt_stiffness: [15000, 30000], knee_flexion_damping: [342, 513], knee_extension_damping: [2221, 3332],
@@ -78,8 +78,8 @@ gaitgym/Biped-v0:
   # a residual policy on the inverse-kinematics playback, its correction at most 0.1 of the servo
   # range, over the suite's draws; effort and action rate weighted up so that the return ranks
   # gaits by cost (a free policy shuffled at 2.5x the playback's cost of transport)
-  residual: ik_playback
-  residual_scale: 0.1
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual ik_playback --residual-scale 0.1
+    - gaitgym.policies.residual.ResidualWrapper: {base: ik_playback, scale: 0.1}
   env_kwargs:
     reward_weights: {effort: -0.5, action_rate: -0.5}
     randomize: {link_mass_scale: [0.9, 1.15], friction: [0.6, 1.2], observation_noise.joint_angles: [0, 0.005]}
@@ -104,8 +104,8 @@ gaitgym/CompassGait-v0:
   # walked at 4x Hipswing's cost of transport; with a tenfold effort weight at 1.5x).  The work
   # term (hip power over weight) prices that: speed - 9 work ranks Hipswing above both its faster,
   # costlier variants and the unpowered walker (README, CompassGait-v0)
-  residual: hipswing
-  residual_scale: 0.2
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual hipswing --residual-scale 0.2
+    - gaitgym.policies.residual.ResidualWrapper: {base: hipswing, scale: 0.2}
   env_kwargs:
     reward_weights: {work: -6.0, alive: 0.0}
     randomize: {leg_mass: [0.4, 0.6], gamma: [-0.01, 0.01]}
@@ -129,8 +129,8 @@ gaitgym/PelvisSwingAssist-v0:
   # not the planned one, over the suite's treadmill speeds, swing durations and leg masses.  The
   # swivel bound is a constraint of the task (the optimum holds it): at the default weight (-10)
   # PPO traded 10 deg past it for a shorter heel error, so it is priced 20x here
-  residual: optimal
-  residual_scale: 0.2
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual optimal --residual-scale 0.2
+    - gaitgym.policies.residual.ResidualWrapper: {base: optimal, scale: 0.2}
   env_kwargs:
     reward_weights: {pelvis_bound: -200.0}
     randomize: {swing_duration: {choice: [0.45, 0.6]}, treadmill_speed: [0.75, 1.75], leg_mass_scale: [0.8, 1.25]}
