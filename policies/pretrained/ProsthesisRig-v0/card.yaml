@@ -252,6 +252,8 @@ primary_metric:
   first_reached_best_baseline_after_s: null
   per_training_seed:
     0: 0.253837167800945
+    1: 0.22174687242475752
+  speed_ratio_to_best_baseline: null
 robustness:
   per_condition:
     zero:
