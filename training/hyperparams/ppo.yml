@@ -92,7 +92,10 @@ gaitgym/CompassGait-v0:
   n_steps: 512
   batch_size: 256
   n_epochs: 10
-  gamma: 0.99
+  # an episode is ~1000 ticks (20 steps of ~2.4 sqrt(l/g) at 0.05): at gamma 0.99 (a horizon of
+  # ~2 steps) a fall forfeits little, and one seed's policy drifted into a higher reward per tick
+  # that fell in half the randomized episodes
+  gamma: 0.998
   gae_lambda: 0.95
   learning_rate: 3.0e-4
   clip_range: 0.2
@@ -100,10 +103,10 @@ gaitgym/CompassGait-v0:
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
   # a residual policy on Hipswing/Hipfree, its correction at most 0.2 of the torque range, over
   # the suite's draws.  An episode is a fixed number of heel strikes, so the speed term's sum is the
-  # distance covered: it pays for longer steps, whatever they cost (with the default weights PPO
-  # walked at 4x Hipswing's cost of transport; with a tenfold effort weight at 1.5x).  The work
-  # term (hip power over weight) prices that: speed - 9 work ranks Hipswing above both its faster,
-  # costlier variants and the unpowered walker (README, CompassGait-v0)
+  # distance covered and the alive term's the duration: both pay for longer steps, whatever they
+  # cost (with the default weights PPO walked at 4x Hipswing's cost of transport).  The work term
+  # (hip power over weight; its sum over the distance is the cost of transport) prices them, and
+  # alive is dropped
   env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual hipswing --residual-scale 0.2
     - gaitgym.policies.residual.ResidualWrapper: {base: hipswing, scale: 0.2}
   env_kwargs:
