@@ -212,6 +212,8 @@ primary_metric:
   first_reached_best_baseline_after_s: 55.0
   per_training_seed:
     0: 0.9095639807882451
+    1: 0.790073820080282
+  speed_ratio_to_best_baseline: 1.1074757658097645
 robustness:
   per_condition:
     ik_playback:
