@@ -327,13 +327,13 @@ def test_a_killed_workers_trial_is_failed_and_retried(tmp_path):
         worker = subprocess.Popen([sys.executable, "-m", "gaitgym.training.cli", *sweep_args(tmp_path, 1_000_000, "--heartbeat", "1"),
                                    "--trials", "1"], stdout=sink, stderr=subprocess.STDOUT)  # fmt: skip
 
-    def running():
+    def running():  # a trial running with its parameters drawn (on a loaded machine a kill can come in between)
         try:
-            return any(t.state == optuna.trial.TrialState.RUNNING for t in study_trials(storage))
+            return any(t.state == optuna.trial.TrialState.RUNNING and t.params for t in study_trials(storage))
         except (KeyError, Exception):  # noqa: BLE001  (no database or study yet)
             return False
 
-    wait_for(worker, log, running, "running trial", timeout=120)
+    wait_for(worker, log, running, "running trial with its parameters", timeout=120)
     time.sleep(2.0)  # a few heartbeats
     worker.kill()
     worker.wait()

@@ -46,21 +46,23 @@ def learned_vs_classical() -> str:
 
     from gaitgym.policies import PRETRAINED_DIR
 
-    lines = ["| env | shipped policy | primary metric | best baseline | learned | ratio | suite: best baseline | learned | ratio |",
-             "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    head = ("| env | shipped policy | primary metric | best baseline | learned | ratio | per training seed "
+            "| suite: best baseline | learned | ratio |")  # fmt: skip
+    lines = [head, "|---|---|---|---|---|---|---|---|---|---|"]
     for card_path in sorted(PRETRAINED_DIR.glob("*/card.yaml")):
         card = yaml.safe_load(card_path.read_text())
         p, r = card.get("primary_metric"), card.get("robustness")
         if p is None or r is None:
-            lines.append(f"| {card['env_id']} | {card['algo'].upper()} | (card written before primary metrics were measured) ||||||| ")
+            lines.append(f"| {card['env_id']} | {card['algo'].upper()} | (card written before primary metrics were measured) |||||||| ")
             continue
         policy = card["algo"].upper() + (f" + residual on {card['residual_base']}" if card.get("residual_base") else "")
         best_suite = r["suite_mean"][r["best_baseline"]]
+        seeds = ", ".join(f"{seed}: {value:.3g}" for seed, value in (p.get("per_training_seed") or {}).items())
         slow = (p.get("speed_ratio_to_best_baseline") or 1.0) < 0.9
         ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {p['speed_ratio_to_best_baseline']:.2f}x its speed)" if slow else "")
         lines.append(
             f"| {card['env_id']} | {policy}, {card['timesteps'] / 1e3:.0f} k steps | {p['name']} ({p['unit']}) | "
-            f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | "
+            f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | {seeds} | "
             f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
         )
     return "\n".join(lines)
