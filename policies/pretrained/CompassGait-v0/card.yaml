@@ -109,8 +109,8 @@ note: 'A residual policy: the source''s Hipswing/Hipfree state machine plus a le
   cost of transport) and drops alive. A second drift came from the discount: at gamma
   0.99 the horizon is about two steps of a 20-step episode, so a fall forfeits little,
   and one training seed''s policy came to a higher reward per tick that fell in half
-  of the randomized episodes. At gamma 0.998 neither training seed drifts; the final
-  model is shipped.'
+  of the randomized episodes. At gamma 0.998 neither training seed drifts away (their
+  evaluation returns dip and recover); the final model is shipped.'
 evaluation:
   seeds:
   - 0
