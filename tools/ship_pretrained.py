@@ -114,12 +114,13 @@ def plot_learning_curve(run: Path, curve, metric: str, unit: str, baseline: tupl
     plt.close(fig)
 
 
-def suite(env_id: str, policies, seeds) -> tuple[str, dict]:
-    """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}})."""
+def suite(env_id: str, policies, seeds, nominal) -> tuple[str, dict]:
+    """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}});
+    ``nominal`` is the nominal comparison already scored (not run again)."""
     from gaitgym.training.robustness import run_suite
 
     with tempfile.TemporaryDirectory() as tmp:
-        text = run_suite(env_id, policies, seeds, out=Path(tmp))
+        text = run_suite(env_id, policies, seeds, out=Path(tmp), nominal=nominal)
         rows = list(csv.DictReader((Path(tmp) / env_id.split("/")[-1] / "robustness.csv").open()))
     table: dict[str, dict[str, float]] = {}
     for r in rows:
@@ -165,7 +166,7 @@ def main(argv=None):
     speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
     contenders = _contenders(rows, competing_baselines(cfg.env_id), metric)
     best = min(contenders, key=nominal.get)
-    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds)
+    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds, rows)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
     best_robust = min((p for p in contenders if p in suite_mean), key=suite_mean.get)
 

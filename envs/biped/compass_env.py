@@ -226,10 +226,14 @@ class CompassGaitEnv(gym.Env):
         info = {"sim_unstable": False, "stalled": False, **self._metrics(0.0, 0.0), **draws}
         return self._sensing.observe(self._obs(), self.np_random), info
 
+    @property
+    def _weight(self) -> float:
+        """(M + 2m) g l of the episode's walker: work over it is a distance."""
+        p = self.walker.p
+        return (p.M + 2 * p.m) * p.g * p.l
+
     def _metrics(self, torque, speed):
-        distance = self._distance()
-        p = self.walker.p  # the episode's walker
-        weight = (p.M + 2 * p.m) * p.g * p.l
+        distance, weight = self._distance(), self._weight
         return {
             "speed": speed,
             "hip_torque": torque,
@@ -272,8 +276,7 @@ class CompassGaitEnv(gym.Env):
         if not np.all(np.isfinite(self.state)):
             return self._unstable(a)
         speed = (self._distance() - x_before) / self.dt
-        p = self.walker.p
-        power = (self.work - work_before) / ((p.M + 2 * p.m) * p.g * p.l * self.dt)  # per weight: a speed, as `speed` is
+        power = (self.work - work_before) / (self._weight * self.dt)  # per weight: a speed, as `speed` is
         terms = np.array([speed, periodic, float(normalized_effort(a, 1.0)), 1.0, power])
         reward, info, _ = self._rewards.weigh(terms)
         info.update(self._metrics(torque, speed))

@@ -282,10 +282,11 @@ class GaitEnv(MujocoEnv):
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
         self._step_index = k + 1
-        obs = task.observe(self._state, self._signals(k + 1), a)  # the true state: rewards and metrics
+        signals = self._signals(k + 1)
+        obs = task.observe(self._state, signals, a)  # the true state: rewards and metrics
         if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        reward, info, _ = self._rewards.weigh(task.reward(obs, a, self._prev_action, self._signals(k + 1), self._state))
+        reward, info, _ = self._rewards.weigh(task.reward(obs, a, self._prev_action, signals, self._state))
         self._last_metrics = {name: float(v) for name, v in task.metrics(obs, self._state).items()}
         info.update(self._last_metrics)
         info["sim_unstable"] = False
