@@ -80,6 +80,10 @@ class BatchedSimulation:
         self.draws: list[dict] = [{} for _ in range(n)]
         self.sensing = [env._sensing] * n
         self.schedules: list[np.ndarray | None] = [None] * n  # per-simulation signal tables (randomized)
+        self._all = np.arange(n)
+        self._episode_steps = env._episode_steps
+        n_signals = np.shape(self.task.signals(0.0))[-1]
+        self._table = np.zeros((n, self._episode_steps + 2, n_signals))  # the shared task's tables (N, steps, signals)
         self.delays = [ActionDelay(env.config.action_latency, self.nu) for _ in range(n)]
         self.end_time = np.full(n, env.episode_duration - 0.5 * self.dt)
         self._flags()
@@ -99,18 +103,29 @@ class BatchedSimulation:
         return {name: value[i] for name, value in state.items()}
 
     def _signals(self, ids=None):
-        ids = np.arange(self.num_envs) if ids is None else ids
+        """The time-only signals of ``ids`` (default all) at their current steps, looked up in the
+        per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
         if self.shared:
-            return self.task.signals(self.task.phase(self.phase0[ids], self.steps[ids]))
+            ids = self._all if ids is None else ids
+            k = self.steps[ids]
+            if k.max() >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
+                self._table = np.stack([self._episode_table(i, int(k.max()) + self._episode_steps + 1) for i in self._all])
+            return self._table[ids, k]
+        ids = self._all if ids is None else ids
         return [self._schedule(i, self.steps[i]) for i in ids]
+
+    def _episode_table(self, i: int, length: int) -> np.ndarray:
+        """Simulation ``i``'s time-only signals for steps ``0 .. length - 1`` of its episode."""
+        task = self.tasks[i]
+        return task.signals(task.phase(self.phase0[i], np.arange(length)))
 
     def _schedule(self, i: int, k: int) -> np.ndarray:
         """Simulation ``i``'s time-only signals at step ``k``, from a per-episode table computed as
         the single env computes it (bit for bit)."""
         table = self.schedules[i]
         if k >= len(table):  # past the episode's end: extend, as the single env does
-            task, steps = self.tasks[i], int(math.ceil((self.end_time[i] + 0.5 * self.dt) / self.dt - 0.5))
-            self.schedules[i] = table = task.signals(task.phase(self.phase0[i], np.arange(k + steps + 1)))
+            steps = int(math.ceil((self.end_time[i] + 0.5 * self.dt) / self.dt - 0.5))
+            self.schedules[i] = table = self._episode_table(i, k + steps + 1)
         return table[k]
 
     def _use_configs(self, ids) -> None:
@@ -150,10 +165,12 @@ class BatchedSimulation:
         for j, i in enumerate(ids):
             task = self.tasks[i]
             self.phase0[i] = task.start_phase(self.rngs[i])
-            if not self.shared:
+            if self.shared:  # one table for all: at least one step longer than the episode (next-step autoreset)
+                self._table[i] = self._episode_table(i, self._table.shape[1])
+            else:
                 duration = task.episode_duration
                 steps = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000
-                self.schedules[i] = task.signals(task.phase(self.phase0[i], np.arange(steps + 1)))
+                self.schedules[i] = self._episode_table(i, steps + 1)
             qpos[j], qvel[j] = task.initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
             self.delays[i].reset()
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
