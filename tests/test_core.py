@@ -136,3 +136,15 @@ def test_bad_render_and_geometry_arguments_name_the_field(env_id, kwargs, messag
 
     with pytest.raises(ValueError, match=message):
         gym.make(env_id, **kwargs)
+
+
+def test_column_is_a_scalar_for_one_env_and_a_view_for_a_batch():
+    from gaitgym.envs.core.task import as_slice, column
+
+    one, batch = np.array([0.5, -1.25, 3.0]), np.arange(12.0).reshape(4, 3)
+    assert type(column(one, 1)) is np.float64 and column(one, 1) == -1.25
+    np.testing.assert_array_equal(column(batch, 2), batch[:, 2])
+    assert np.shares_memory(column(batch, 2), batch)
+    np.testing.assert_array_equal(column(np.zeros((2, 4, 3)) + np.arange(3), 1), np.ones((2, 4)))  # higher ranks: x[..., i]
+    assert as_slice([3, 4, 5]) == slice(3, 6)
+    np.testing.assert_array_equal(as_slice([0, 2]), [0, 2])

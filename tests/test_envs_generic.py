@@ -177,3 +177,28 @@ def test_config_is_frozen_and_pickles(env_id):
     assert cfg == u.config
     with pytest.raises(AttributeError):
         u.config.control_dt = 1.0
+
+
+@MUJOCO
+def test_evaluate_is_reward_and_metrics(env_id):
+    """A task's one-pass ``evaluate`` (what the envs call) gives exactly its ``reward`` and ``metrics``,
+    for one env (NumPy scalars) and for a batch of two (arrays)."""
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=4)
+    rng = np.random.default_rng(0)
+    for _ in range(15):
+        env.step(rng.uniform(-1, 1, env.action_space.shape))
+    task, state = env._task, env._state
+    a, b = rng.uniform(-1, 1, (2,) + env.action_space.shape)
+    signals = env._signals(env._step_index)
+    obs = task.observe(state, signals, a)
+    terms, metrics = task.evaluate(obs, a, b, signals, state)
+    np.testing.assert_array_equal(terms, task.reward(obs, a, b, signals, state))
+    assert metrics.keys() == task.metrics(obs, state).keys()
+    for key, value in task.metrics(obs, state).items():
+        assert np.shape(metrics[key]) == () and float(metrics[key]) == float(value), key
+    two = {name: np.stack([np.asarray(v)] * 2) for name, v in state.items()}
+    batch_terms, batch_metrics = task.evaluate(np.stack([obs] * 2), np.stack([a] * 2), np.stack([b] * 2), np.stack([signals] * 2), two)
+    np.testing.assert_array_equal(batch_terms, np.stack([terms] * 2))
+    for key, value in metrics.items():
+        np.testing.assert_array_equal(batch_metrics[key], [value, value], err_msg=key)

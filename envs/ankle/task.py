@@ -16,7 +16,7 @@ from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_referenc
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.task import Task, column
 
 __all__ = ["AnkleTask"]
 
@@ -56,7 +56,7 @@ class AnkleTask(Task):
         self._theta, self._ref, self._load = s["theta"], s["reference"], s["foot_load"]
         self._n_obs_signals = 8 + 2 * n  # phase .. foot_load
         self._force = self._n_obs_signals - 2  # signal column of the vertical force
-        self._arm = self._n_obs_signals  # the 3 lever-arm columns follow the observed signals
+        self._arm = slice(self._n_obs_signals, self._n_obs_signals + 3)  # the lever-arm columns follow the observed signals
         self._gain = action_scale.half_range
         self._centre = action_scale.centre
         self.tracking_scale = config.tracking_scale
@@ -87,10 +87,10 @@ class AnkleTask(Task):
     # -- actuation: motor commands and the foot load ---------------------------------------------
     def actuate(self, state, action, signals):
         qpos = state["qpos"]
-        force = signals[..., self._force]
-        ax, ay, az = (signals[..., self._arm + i] for i in range(3))
-        cx, sx = np.cos(qpos[..., 0]), np.sin(qpos[..., 0])
-        cy, sy = np.cos(qpos[..., 1]), np.sin(qpos[..., 1])
+        force = column(signals, self._force)
+        ax, ay, az = column(signals, self._arm)
+        rx, ry = column(qpos, 0), column(qpos, 1)
+        cx, sx, cy, sy = np.cos(rx), np.sin(rx), np.cos(ry), np.sin(ry)
         x, z = cy * ax + sy * az, -sy * ax + cy * az  # lever arm in the world: Rot(x) Rot(y) arm
         wrench = state["xfrc_applied"][..., self.plate, :]
         wrench[..., 2] = force
@@ -112,8 +112,11 @@ class AnkleTask(Task):
         return obs[..., self._theta] - obs[..., self._ref]
 
     def reward(self, obs, action, previous_action, signals, state):
+        return self._reward(self.tracking_error(obs), action, previous_action)
+
+    def _reward(self, err, action, previous_action):
         return stack_terms(
-            exp_tracking(self.tracking_error(obs), self.tracking_scale),
+            exp_tracking(err, self.tracking_scale),
             normalized_effort(action, 1.0),
             action_rate(action, previous_action),
         )
@@ -125,16 +128,22 @@ class AnkleTask(Task):
         return np.sqrt(np.vecdot(d, d))
 
     def metrics(self, obs, state):
-        err = self.tracking_error(obs)
+        return self._metrics(self.tracking_error(obs), obs, state)
+
+    def _metrics(self, err, obs, state):
         force = state["actuator_force"]
         return {
-            "tracking_error_x": err[..., 0],
-            "tracking_error_y": err[..., 1],
-            "arc_torque": force[..., 0],
-            "slider_force": force[..., 1],
+            "tracking_error_x": column(err, 0),
+            "tracking_error_y": column(err, 1),
+            "arc_torque": column(force, 0),
+            "slider_force": column(force, 1),
             "loop_residual": self.loop_residual(state),
-            "foot_load": obs[..., self._load][..., 0],
+            "foot_load": column(obs, self._load.start),
         }
+
+    def evaluate(self, obs, action, previous_action, signals, state):
+        err = self.tracking_error(obs)
+        return self._reward(err, action, previous_action), self._metrics(err, obs, state)
 
     # -- reset -------------------------------------------------------------------------------------
     def closed_state(self, theta, rate):

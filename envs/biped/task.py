@@ -16,7 +16,7 @@ from gaitgym.envs.biped.gait import WalkingParameters, WalkingPattern
 from gaitgym.envs.biped.kinematics import JOINTS, BipedKinematics
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.task import Task, as_slice, column
 
 __all__ = ["BipedTask"]
 
@@ -41,8 +41,8 @@ class BipedTask(Task):
             ) from None
         self.stride_frequency = 1.0 / (2.0 * self.params.step_period)  # gait cycles (two steps) per second
         self.episode_duration = self.pattern.duration
-        self.qpos_index = np.array([model.joint(j).qposadr[0] for j in JOINTS])
-        self.dof_index = np.array([model.joint(j).dofadr[0] for j in JOINTS])
+        self.qpos_index = as_slice([model.joint(j).qposadr[0] for j in JOINTS])
+        self.dof_index = as_slice([model.joint(j).dofadr[0] for j in JOINTS])
         self.qpos0 = model.keyframe("home").qpos.copy()
         self.nv = model.nv
         adr = {
@@ -69,9 +69,10 @@ class BipedTask(Task):
             ("phase", 2, "sin, cos"), ("reference", 10, "rad"), ("reference_preview", 10 * n, "rad"), ("previous_action", 11, "1"),
         ))  # fmt: skip
         s = self.observation_layout.slices
-        self._q, self._ref, self._lin = s["joint_angles"], s["reference"], s["linear_velocity"]
+        self._q, self._ref, self._lin, self._gravity = s["joint_angles"], s["reference"], s["linear_velocity"], s["gravity"]
         self._n_signals = 2 + 10 + 10 * n
         self.tracking_scale, self.velocity_scale = config.tracking_scale, config.velocity_scale
+        self._joint_scale = self.tracking_scale * np.sqrt(11)
 
     # -- time-only signals -----------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -103,8 +104,7 @@ class BipedTask(Task):
     # -- observation, reward, metrics --------------------------------------------------------------
     def observe(self, state, signals, previous_action):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        quat = s[..., self._quat]
-        w, x, y, z = quat[..., 0], quat[..., 1], quat[..., 2], quat[..., 3]
+        w, x, y, z = column(s, self._quat)
         gravity = np.stack([-2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y))], -1)  # world -z in the torso frame
         contact = (s[..., self._touch] > 0.5).astype(float)
         return np.concatenate([q[..., self.qpos_index], v[..., self.dof_index], gravity, s[..., self._gyro], s[..., self._vel], contact,
@@ -113,38 +113,47 @@ class BipedTask(Task):
     def joint_error(self, obs):
         """Joint angles minus the reference (the waist's reference is 0), (..., 11)."""
         q = obs[..., self._q]
-        return q - np.concatenate([np.zeros(q.shape[:-1] + (1,)), obs[..., self._ref]], -1)
+        return np.concatenate([q[..., :1], q[..., 1:] - obs[..., self._ref]], -1)  # (q - 0 is q: the same values)
 
     def reward(self, obs, action, previous_action, signals, state):
-        err = self.joint_error(obs)
+        return self._reward(self.joint_error(obs), obs, action, previous_action, signals, state)
+
+    def _reward(self, err, obs, action, previous_action, signals, state):
         speed_err = state["qvel"][..., 0:1] - signals[..., -1:]
         return stack_terms(
             exp_tracking(speed_err, self.velocity_scale),
-            exp_tracking(err, self.tracking_scale * np.sqrt(11)),
+            exp_tracking(err, self._joint_scale),
             normalized_effort(state["actuator_force"], self.force_limit),
             action_rate(action, previous_action),
             np.ones(obs.shape[:-1]),
         )
 
     def terminated(self, obs, state):
-        upright = -obs[..., self.observation_layout.slices["gravity"]][..., 2]
-        return (state["qpos"][..., 2] < self.fall_height) | (upright < np.cos(np.pi / 4))
+        upright = -column(obs, self._gravity.start + 2)
+        return (column(state["qpos"], 2) < self.fall_height) | (upright < np.cos(np.pi / 4))
 
     def metrics(self, obs, state):
+        return self._metrics(self.joint_error(obs), state)
+
+    def _metrics(self, err, state):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        err = self.joint_error(obs)
-        power = np.sum(np.abs(state["actuator_force"] * v[..., self.dof_index]), -1)
+        power = np.add.reduce(np.abs(state["actuator_force"] * v[..., self.dof_index]), -1)  # np.sum, without its call overhead
+        left, right = column(s, self._touch) > 0.5
         return {
-            "speed": v[..., 0],
-            "torso_x": q[..., 0],
-            "torso_height": q[..., 2],
-            "tracking_error": np.sqrt(np.mean(err * err, -1)),
+            "speed": column(v, 0),
+            "torso_x": column(q, 0),
+            "torso_height": column(q, 2),
+            "tracking_error": np.sqrt(np.add.reduce(err * err, -1) / err.shape[-1]),  # (np.mean's arithmetic)
             "power": power,
-            "left_contact": (s[..., self._touch[0]] > 0.5).astype(float),
-            "right_contact": (s[..., self._touch[1]] > 0.5).astype(float),
-            "left_foot_x": s[..., self._sole_x[0]],
-            "right_foot_x": s[..., self._sole_x[1]],
+            "left_contact": left.astype(float),
+            "right_contact": right.astype(float),
+            "left_foot_x": column(s, self._sole_x[0]),
+            "right_foot_x": column(s, self._sole_x[1]),
         }
+
+    def evaluate(self, obs, action, previous_action, signals, state):
+        err = self.joint_error(obs)
+        return self._reward(err, obs, action, previous_action, signals, state), self._metrics(err, state)
 
     # -- reset ---------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):

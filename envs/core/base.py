@@ -284,10 +284,11 @@ class GaitEnv(MujocoEnv):
         self._step_index = k + 1
         signals = self._signals(k + 1)
         obs = task.observe(self._state, signals, a)  # the true state: rewards and metrics
-        if not math.isfinite(obs.sum()):  # the last substep's integration is not checked by MuJoCo
+        if not math.isfinite(np.add.reduce(obs)):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        reward, info, _ = self._rewards.weigh(task.reward(obs, a, self._prev_action, signals, self._state))
-        self._last_metrics = {name: float(v) for name, v in task.metrics(obs, self._state).items()}
+        terms, metrics = task.evaluate(obs, a, self._prev_action, signals, self._state)
+        reward, info, _ = self._rewards.weigh(terms)
+        self._last_metrics = {name: float(v) for name, v in metrics.items()}
         info.update(self._last_metrics)
         info["sim_unstable"] = False
         self._prev_action = a

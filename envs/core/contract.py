@@ -23,9 +23,9 @@ def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
         raise ValueError(f"action must be an array of {shape[0]} numbers, got {action!r}") from None
     if a.shape != shape:
         raise ValueError(f"action must have shape {shape} ({', '.join(names)}, normalized to [-1, 1]), got shape {a.shape}")
-    if not math.isfinite(a.sum()):
+    if not math.isfinite(np.add.reduce(a)):
         raise ValueError(f"action must be finite, got {a.tolist()} for {list(names)}")
-    return a.clip(-1.0, 1.0)
+    return np.minimum(np.maximum(a, -1.0), 1.0)  # clip (finite: the same values), without np.clip's call overhead
 
 
 class RewardComposer:
@@ -41,7 +41,7 @@ class RewardComposer:
 
     def weigh(self, unweighted) -> tuple[float, dict[str, float], np.ndarray]:
         weighted = self.weights * np.asarray(unweighted, dtype=float)
-        return float(weighted.sum()), dict(zip(self.keys, weighted.tolist())), weighted
+        return float(np.add.reduce(weighted)), dict(zip(self.keys, weighted.tolist())), weighted  # (add.reduce: sum's arithmetic)
 
     def zeros(self) -> dict[str, float]:
         return {key: 0.0 for key in self.keys}

@@ -63,4 +63,4 @@ def alive(shape=()):
 def stack_terms(*terms):
     """Stack per-term arrays of equal batch shape into (..., n_terms) (cheap for scalars)."""
     out = np.array(terms, dtype=float)
-    return out if out.ndim == 1 else np.moveaxis(out, 0, -1)
+    return out if out.ndim == 1 else out.T if out.ndim == 2 else np.moveaxis(out, 0, -1)

@@ -11,6 +11,8 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
 * ``observe(state, signals, previous_action)`` -> ``(..., n_obs)``;
 * ``reward(obs, action, previous_action, signals, state)`` -> unweighted terms ``(..., n_terms)``;
 * ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
+* ``evaluate(obs, action, previous_action, signals, state)`` -> ``(reward terms, metrics)`` of a
+  step, what the envs call: both in one pass (a task overrides it where the two share work);
 * ``terminated(obs, state)`` -> ``(...)`` bool;
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
 * ``substep(state, time)`` (only where ``has_substep``): inputs that must follow the state or
@@ -30,7 +32,25 @@ import numpy as np
 
 from gaitgym.envs.core.layout import ActionScale, Layout
 
-__all__ = ["Task"]
+__all__ = ["Task", "as_slice", "column"]
+
+
+def as_slice(index) -> slice | np.ndarray:
+    """A contiguous index array as a slice (reads and writes through it cost a fraction of fancy
+    indexing's, and the values are the same); any other index array as itself."""
+    index = np.asarray(index)
+    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
+        return slice(int(index[0]), int(index[0]) + len(index))
+    return index
+
+
+def column(x: np.ndarray, i: int):
+    """``x[..., i]``, as a NumPy scalar for one env's ``(k,)`` array (a view for a batch's ``(N, k)``).
+
+    ``x[..., i]`` of a 1-D array is a 0-d array, and arithmetic on 0-d arrays costs ~10x that on
+    scalars (each operation is a ufunc call); the values are the same bit for bit.
+    """
+    return x.T[i] if x.ndim <= 2 else x[..., i]
 
 
 class Task:
@@ -46,7 +66,7 @@ class Task:
         self.config = config
         self.dt = float(dt)
         self.action_scale = action_scale
-        self.ctrl_index = np.array([model.actuator(name).id for name in action_scale.names])
+        self.ctrl_index = as_slice([model.actuator(name).id for name in action_scale.names])
 
     def phase(self, phase0, step):
         """Gait phase after ``step`` control steps from ``phase0`` (arrays broadcast)."""
@@ -72,6 +92,10 @@ class Task:
 
     def metrics(self, obs: np.ndarray, state: dict) -> dict[str, np.ndarray]:
         return {}
+
+    def evaluate(self, obs, action, previous_action, signals, state) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """(:meth:`reward`, :meth:`metrics`) of a step; overridden where they share intermediate results."""
+        return self.reward(obs, action, previous_action, signals, state), self.metrics(obs, state)
 
     def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
         return np.zeros(obs.shape[:-1], dtype=bool)

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gaitgym.envs.core.task import column
+
 __all__ = ["Treadmill"]
 
 
@@ -65,18 +67,18 @@ class Treadmill:
 
     def velocity(self, qvel):
         """The belt surface's forward velocity (m/s; -speed when running)."""
-        return qvel[..., self.belt_v]
+        return column(qvel, self.belt_v)
 
     def normal_force(self, sensordata):
         """Sum of the contact normal forces on the belt (N)."""
-        return sensordata[..., self.force]
+        return column(sensordata, self.force)
 
     def deck_support_force(self, qpos, qvel):
         """The force on the deck's support (N, as a force plate under the deck reads it): the belt's
         contact load plus the deck's own dynamics; 0 without a deck."""
         if self.deck_q is None:
             return np.zeros(np.shape(qpos)[:-1])
-        return -self.deck_stiffness * (qpos[..., self.deck_q] - self.deck_rest) - self.deck_damping * qvel[..., self.deck_v]
+        return -self.deck_stiffness * (column(qpos, self.deck_q) - self.deck_rest) - self.deck_damping * column(qvel, self.deck_v)
 
     def start(self, qvel, speed: float) -> None:
         """An episode's start: the belt already running at ``speed``."""

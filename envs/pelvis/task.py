@@ -40,7 +40,7 @@ import numpy as np
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.task import Task, as_slice
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
 from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment, passive_scalar
@@ -58,14 +58,6 @@ CLEARANCE_WINDOW = (0.1, 0.9)
 SCUFF_START = 0.1  # swing progress from which touching the belt (before heel strike) is a scuff
 TOUCH_FORCE = 1.0  # N: a belt contact of at least this normal force counts as touching
 _START_TRIES = 100  # draws of the start noise before falling back to the noise-free start
-
-
-def _as_slice(index: np.ndarray):
-    """A contiguous index array as a slice (cheaper to read and write through); else itself."""
-    index = np.asarray(index)
-    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
-        return slice(int(index[0]), int(index[0]) + len(index))
-    return index
 
 
 class SwingTask(Task):
@@ -89,7 +81,7 @@ class SwingTask(Task):
         self.slide_v = np.array([model.joint(j).dofadr[0] for j in SLIDES])
         self.leg_v = self.angle_v[2:]
         self.servo_ctrl = np.array([model.actuator(f"{j}_servo").id for j in SLIDES])
-        self._servo_slice, self._leg_q_slice, self._leg_v_slice = (_as_slice(i) for i in (self.servo_ctrl, self.angle_q[2:], self.leg_v))
+        self._servo_slice, self._leg_q_slice, self._leg_v_slice = (as_slice(i) for i in (self.servo_ctrl, self.angle_q[2:], self.leg_v))
         kp = model.actuator_gainprm[self.servo_ctrl, 0]
         kv = -model.actuator_biasprm[self.servo_ctrl, 2]
         self.servo_lead = kv / kp  # ctrl = q_ref + (kv / kp) v_ref: the servo tracks position and rate

@@ -41,7 +41,7 @@ from scipy.optimize import brentq
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.task import Task, column
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.prosthesis.model import JOINTS, RigModel
 
@@ -101,7 +101,9 @@ class ProsthesisTask(Task):
         self._q, self._ref = s["q"], s["reference"]
         self._n_obs_signals = 6 + 2 * n  # phase .. preview
         self._gain, self._centre = action_scale.half_range, action_scale.centre
+        self._rail = self._gain * (1.0 - 1e-6)  # an amplifier command this close to its limit is at the rail
         self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
+        self._kernel_scales = np.array(self.scales)[:, None]  # (hip, thigh, knee, grf) for exp_tracking over (..., 4, 1)
         self.grf_target = config.target_peak_force if config.contact else 0.0
 
     # -- no-slip stance (belt speed and landing) --------------------------------------------------
@@ -218,7 +220,7 @@ class ProsthesisTask(Task):
     def actuate(self, state, action, signals):
         ctrl = state["ctrl"]
         ctrl[..., self.ctrl_index] = self._centre + self._gain * action
-        flexing = state["qvel"][..., 2] < 0.0
+        flexing = column(state["qvel"], 2) < 0.0
         ctrl[..., self.damper_ctrl] = np.where(flexing, self.flexion_gain, self.extension_gain)
         self.treadmill.run(ctrl, self.belt_speed)
 
@@ -231,23 +233,10 @@ class ProsthesisTask(Task):
         )
 
     def _targets(self, signals):
-        return signals[..., self._n_obs_signals], signals[..., self._n_obs_signals + 1]
+        return column(signals, self._n_obs_signals), column(signals, self._n_obs_signals + 1)
 
     def reward(self, obs, action, previous_action, signals, state):
-        err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
-        hip_s, thigh_s, knee_s, grf_s = self.scales
-        knee_ref, grf_ref = self._targets(signals)
-        knee_err = -obs[..., 2] - knee_ref
-        grf_err = self.belt_force(state) - grf_ref
-        return stack_terms(
-            exp_tracking(err[..., 0:1], hip_s),
-            exp_tracking(err[..., 1:2], thigh_s),
-            normalized_effort(action, 1.0),
-            action_rate(action, previous_action),
-            self.foot_slip(state) ** 2,
-            exp_tracking(knee_err[..., None], knee_s),
-            exp_tracking(grf_err[..., None], grf_s),
-        )
+        return self.evaluate(obs, action, previous_action, signals, state)[0]
 
     def belt_force(self, state):
         """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
@@ -260,20 +249,36 @@ class ProsthesisTask(Task):
         return np.where(touching, s[..., self._foot_vx] - belt.velocity(state["qvel"]), 0.0)
 
     def metrics(self, obs, state):
-        err = obs[..., self._q][..., 0:2] - obs[..., self._ref]
-        grf = self.belt_force(state)
+        return self._metrics(obs, state, *self._shared(obs, state))
+
+    def _shared(self, obs, state):
+        """What reward and metrics both use: (hip, thigh) tracking errors, belt force, foot slip."""
+        return obs[..., self._q][..., 0:2] - obs[..., self._ref], self.belt_force(state), self.foot_slip(state)
+
+    def evaluate(self, obs, action, previous_action, signals, state):
+        err, grf, slip = shared = self._shared(obs, state)
+        knee_ref, grf_ref = self._targets(signals)
+        # the four tracking kernels exp(-(error / scale)^2) at once (exp_tracking of each, elementwise)
+        errors = np.concatenate([err, (-column(obs, 2) - knee_ref)[..., None], (grf - grf_ref)[..., None]], -1)
+        tracking = exp_tracking(errors[..., None], self._kernel_scales)
+        terms = stack_terms(
+            tracking[..., 0], tracking[..., 1], normalized_effort(action, 1.0), action_rate(action, previous_action), slip**2,
+            tracking[..., 2], tracking[..., 3],
+        )  # fmt: skip
+        return terms, self._metrics(obs, state, *shared)
+
+    def _metrics(self, obs, state, err, grf, slip):
         volts = state["ctrl"][..., self.ctrl_index]
-        slip = self.foot_slip(state)
-        at_rail = np.abs(volts - self._centre) >= self._gain * (1.0 - 1e-6)
+        at_rail = np.abs(volts - self._centre) >= self._rail
         return {
-            "hip_error": err[..., 0],
-            "thigh_error": err[..., 1],
-            "knee_flexion": -obs[..., 2],
+            "hip_error": column(err, 0),
+            "thigh_error": column(err, 1),
+            "knee_flexion": -column(obs, 2),
             "vertical_grf": grf,
-            "hip_voltage": volts[..., 0],
-            "thigh_voltage": volts[..., 1],
+            "hip_voltage": column(volts, 0),
+            "thigh_voltage": column(volts, 1),
             "foot_slip": slip,
-            "saturated": np.any(at_rail, axis=-1).astype(float),
+            "saturated": np.logical_or.reduce(at_rail, axis=-1).astype(float),  # np.any, without its call overhead
         }
 
     # -- reset -------------------------------------------------------------------------------------
