@@ -80,13 +80,129 @@ def test_simulation_applies_the_passive_moments(env):
     np.testing.assert_allclose(u.model.dof_damping[u.task.leg_v], damping)
     mujoco.mj_forward(u.model, u.data)
     np.testing.assert_allclose(u.data.qfrc_damper[u.task.leg_v], -damping * u.data.qvel[u.task.leg_v], atol=1e-9)
-    # stepping applies them at every physics step: after a step the applied moments are those of
-    # the last physics step's angles, within the angle change of one 1 ms step (< 1 N m here)
+    # a control step away from the bounds: MuJoCo's joint spring (linearized about the step's
+    # start) plus the applied moment give the polynomials at the angles the step ends with
     env.reset(seed=0)
     env.step(np.zeros(2))
+    mujoco.mj_forward(u.model, u.data)
     q = u.data.qpos[leg_q]
-    assert np.all(u.data.qfrc_applied[u.task.leg_v] != 0)
-    np.testing.assert_allclose(u.data.qfrc_applied[u.task.leg_v], passive.elastic_moment(q) + passive.limit_moment(q)[0], atol=1.0)
+    applied = u.data.qfrc_applied[u.task.leg_v] + u.data.qfrc_spring[u.task.leg_v]
+    assert np.all(u.model.jnt_stiffness[u.task._leg_joints] > 0)
+    np.testing.assert_allclose(applied, passive.elastic_moment(q), atol=0.05)
+
+
+def test_the_linearization_is_the_polynomials_value_and_slope():
+    rng = np.random.default_rng(1)
+    q = rng.uniform(passive.RANGES[:, 0] - 0.1, passive.RANGES[:, 1] + 0.1, (500, 5))
+    moment, stiffness = passive.elastic_linearization(q)
+    np.testing.assert_array_equal(moment, passive.elastic_moment(q))
+    h = 1e-6
+    slope = (passive.elastic_moment(q + h) - passive.elastic_moment(q - h)) / (2 * h)  # central difference, O(h^2) + rounding ~1e-8
+    np.testing.assert_allclose(stiffness, -slope, atol=1e-6)
+    for row, m, k in zip(q, moment, stiffness):  # the single env's scalar path, bit for bit
+        got_m, got_k = passive.linearization_scalar(row.tolist())
+        np.testing.assert_array_equal(got_m, m)
+        np.testing.assert_array_equal(got_k, k)
+
+
+def _pd_swing(seed, **config):
+    from gaitgym.policies import make_policy
+
+    env = gym.make(ID, **config)
+    policy = make_policy("pd", env)
+    policy.reset(seed)
+    obs, _ = env.reset(seed=seed)
+    return env, policy, obs
+
+
+def test_the_linearized_spring_applies_the_polynomials_at_every_physics_step():
+    """Along a PD swing, each control step replayed one physics step at a time: the moment MuJoCo
+    applies (joint spring about the step's start + applied moment) against the source's
+    polynomials at that physics step's angles.  The linearization's error is half the curvature
+    times the squared angle change over a 10 ms step; 0.05 N m bounds it (measured 0.03 N m), under
+    0.5 % of the knee's passive moment range."""
+    env, policy, obs = _pd_swing(0)
+    u, t = env.unwrapped, env.unwrapped.task
+    full = mujoco.mjtState.mjSTATE_INTEGRATION
+    saved = np.empty(mujoco.mj_stateSize(u.model, full))
+    worst, steps = 0.0, 0
+    while True:
+        action, _ = policy.predict(obs)
+        mujoco.mj_getState(u.model, u.data, saved, full)
+        exact = bool(t.needs_substeps(u._state))
+        t.actuate(u._state, action, u._signals(u._step_index))
+        for _ in range(u.frame_skip):
+            q = u.data.qpos[t._leg_q_slice].copy()
+            if exact:
+                t.substep(u._state, u.data.time)
+            mujoco.mj_step(u.model, u.data)  # its passive forces are those of the state it started from
+            applied = u.data.qfrc_applied[t.leg_v] + u.data.qfrc_spring[t.leg_v]
+            worst = max(worst, float(np.abs(applied - passive.passive_scalar(q.tolist())[0]).max()))
+        mujoco.mj_setState(u.model, u.data, saved, full)
+        obs, _, terminated, truncated, _ = env.step(action)
+        steps += not exact
+        if terminated or truncated:
+            break
+    assert steps > 30  # most of the swing is linearized
+    assert worst < 0.05
+
+
+def test_the_linearized_swing_follows_the_exact_one_off_the_belt():
+    """A PD swing that never touches the belt (seed 0), with the polynomials linearized per control
+    step and with them evaluated at every physics step (``passive_substeps``): the same swing within
+    0.15 deg and 0.1 mm (measured 0.08 deg, 0.02 mm).  (A swing that grazes the belt is sensitive to
+    its contact and is not compared.)"""
+    runs = []
+    for exact in (False, True):
+        env, policy, obs = _pd_swing(0, passive_substeps=exact)
+        angles, forces = [], []
+        while True:
+            obs, _, terminated, truncated, info = env.step(policy.predict(obs)[0])
+            angles.append(env.unwrapped.data.qpos[env.unwrapped.task.angle_q].copy())
+            forces.append(info["belt_force"])
+            if terminated or truncated:
+                break
+        runs.append((np.array(angles), info["position_error"], max(forces)))
+    (linear, linear_error, force), (exact, exact_error, exact_force) = runs
+    assert force == exact_force == 0.0
+    assert np.degrees(np.abs(linear - exact)).max() < 0.15
+    assert abs(linear_error - exact_error) < 1e-4
+
+
+def test_joints_near_a_bound_are_simulated_exactly(env):
+    """Within reach of a hard limit's blend the control step evaluates the exact moments at every
+    physics step (no linearized spring); mid-range it does not, unless ``passive_substeps``."""
+    u = env.unwrapped
+    env.reset(seed=0)
+    t, state = u.task, u._state
+    u.data.qvel[:] = 0.0
+    u.data.qpos[t.angle_q[2:]] = passive.RANGES.mean(axis=1)
+    assert not t.needs_substeps(state)
+    for j, bound in ((3, 0.0), (4, passive.RANGES[4, 1])):  # the knee near full extension, the ankle near full dorsiflexion
+        q = passive.RANGES.mean(axis=1)
+        q[j] = bound + (0.01 if j == 3 else -0.01)
+        u.data.qpos[t.angle_q[2:]] = q
+        assert t.needs_substeps(state)
+        t.actuate(state, np.zeros(2), u._signals(0))
+        assert np.all(u.model.jnt_stiffness[t._leg_joints] == 0.0)
+    exact = gym.make(ID, passive_substeps=True).unwrapped
+    exact.reset(seed=0)
+    assert exact.task.needs_substeps(exact._state)
+
+
+def test_the_stance_hip_follows_the_prescribed_translation():
+    """The servos' targets move continuously (their activations integrate the targets' rates over
+    each control step): the stance hip stays within 1 mm of the gait model's translation (a stiff
+    servo's lag; measured 0.36 mm)."""
+    env, policy, obs = _pd_swing(0)
+    u = env.unwrapped
+    worst = 0.0
+    while True:
+        obs, _, terminated, truncated, info = env.step(policy.predict(obs)[0])
+        worst = max(worst, np.abs(u.data.qpos[u.task.slide_q] - u.task.stance_hip(info["swing_progress"])).max())
+        if terminated or truncated:
+            break
+    assert worst < 1e-3
 
 
 # -- model --------------------------------------------------------------------------------------
@@ -307,11 +423,13 @@ def _hold_pelvis(u, hip_drop: float, belt_speed: float, seconds: float):
     hip lowered by ``hip_drop`` (m) over 0.5 s, belt at ``belt_speed``; returns per-step records
     (sole clearances, belt force, the foot's forward velocity, the belt's)."""
     m, d, t = u.model, u.data, u.task
+    m.jnt_stiffness[t._leg_joints] = 0.0  # the exact moments below, not a step's linearization
     hold = d.qpos[t.slide_q].copy()
     out = []
     for k in range(int(round(seconds / m.opt.timestep))):
         t.substep(u._state, d.time)
-        d.ctrl[t.servo_ctrl] = hold - np.array([0.0, 0.0, hip_drop]) * min(1.0, k * m.opt.timestep / 0.5)
+        d.act[t.servo_act] = hold - np.array([0.0, 0.0, hip_drop]) * min(1.0, k * m.opt.timestep / 0.5)  # the servo targets
+        d.ctrl[t.servo_ctrl] = 0.0  # (their rates)
         t.treadmill.run(d.ctrl, belt_speed)
         d.qfrc_applied[t.angle_v[:2]] = -5e3 * d.qpos[t.angle_q[:2]] - 5e2 * d.qvel[t.angle_v[:2]]
         mujoco.mj_step(m, d)

@@ -45,7 +45,10 @@
     <joint limited="false" armature="0.0"/>
     <site size="0.012" rgba="0.9 0.2 0.2 1"/>
     <default class="servo">
-      <position kp="2e6" kv="2e4" forcerange="-5000 5000"/>
+      <!-- a position servo whose target is its activation, integrated from the ctrl (the target's
+           rate): the task sets the target at each control step and its rate over the step, so the
+           target moves continuously between control steps (envs/pelvis/task.py) -->
+      <general dyntype="integrator" gainprm="2e6" biastype="affine" biasprm="0 -2e6 -2e4" forcerange="-5000 5000" ctrllimited="false"/>
     </default>
     <default class="leg_contact">
       <geom contype="2" conaffinity="0" condim="3" friction="0.8" solref="0.01 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.22 1"/>
@@ -111,9 +114,9 @@
   <actuator>
     <motor name="tilt_motor" joint="pelvis_tilt" ctrlrange="-300 300"/>
     <motor name="swivel_motor" joint="pelvis_swivel" ctrlrange="-300 300"/>
-    <position name="stance_hip_x_servo" class="servo" joint="stance_hip_x" ctrlrange="-0.5 0.5"/>
-    <position name="stance_hip_y_servo" class="servo" joint="stance_hip_y" ctrlrange="-0.5 0.5"/>
-    <position name="stance_hip_z_servo" class="servo" joint="stance_hip_z" ctrlrange="-0.5 0.5"/>
+    <general name="stance_hip_x_servo" class="servo" joint="stance_hip_x"/>
+    <general name="stance_hip_y_servo" class="servo" joint="stance_hip_y"/>
+    <general name="stance_hip_z_servo" class="servo" joint="stance_hip_z"/>
     <velocity name="belt_drive" joint="belt" kv="20000" ctrlrange="-3 3"/>
   </actuator>
 

@@ -301,7 +301,7 @@ class GaitEnv(MujocoEnv):
 
     def _physics_steps(self) -> None:
         task = self._task
-        if not task.has_substep:
+        if not (task.has_substep and task.needs_substeps(self._state)):
             mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
             return
         for _ in range(self.frame_skip):

@@ -224,12 +224,17 @@ class BatchedSimulation:
         else:
             for i, sig in zip(ids, self._signals()):
                 self.tasks[i].actuate(self._row(self.state, i), applied[i], sig)
-        if self.task.has_substep:
+        if self.task.has_substep:  # simulations that need per-physics-step inputs get them; the others step as they are
+            if self.shared:
+                need = np.asarray(self.task.needs_substeps(self.state), dtype=bool)
+            else:
+                need = np.array([bool(self.tasks[i].needs_substeps(self._row(self.state, i))) for i in ids])
+        if self.task.has_substep and need.any():
             for _ in range(self.frame_skip):
                 if self.shared:
-                    self.task.substep(self.state, self._time)
+                    self.task.substep(self.state, self._time, need)
                 else:
-                    for i in ids:
+                    for i in np.flatnonzero(need):
                         self.tasks[i].substep(self._row(self.state, i), self._time[i])
                 self.batch.step(nstep=1)
         else:

@@ -2,7 +2,9 @@
 
 Each env returns a dict of *unweighted* terms computed with these functions; the base env
 multiplies them by the config's weights (cost terms carry negative weights), sums them, and
-reports every weighted term as ``info["reward/<term>"]``.
+reports every weighted term as ``info["reward/<term>"]``.  Reductions call the ufuncs' own
+``reduce`` (``np.add.reduce`` for ``np.sum``: the same arithmetic without the wrapper's cost, which
+dominates on the few elements of one env).
 """
 
 from __future__ import annotations
@@ -39,7 +41,7 @@ def normalized_effort(effort, limit):
 
 def mechanical_power(force, velocity):
     """Total absolute mechanical power ``sum |f v|`` over the last axis (W)."""
-    return np.sum(np.abs(np.asarray(force, dtype=float) * np.asarray(velocity, dtype=float)), axis=-1)
+    return np.add.reduce(np.abs(np.asarray(force, dtype=float) * np.asarray(velocity, dtype=float)), -1)
 
 
 def action_rate(action, previous_action):
@@ -52,7 +54,7 @@ def bound_violation(value, low, high):
     """Sum of squared excursions outside [low, high] over the last axis (0 inside)."""
     value = np.asarray(value, dtype=float)
     excess = np.maximum(value - high, 0.0) + np.maximum(low - value, 0.0)
-    return np.sum(excess * excess, axis=-1)
+    return np.add.reduce(excess * excess, -1)
 
 
 def alive(shape=()):

@@ -15,9 +15,11 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   step, what the envs call: both in one pass (a task overrides it where the two share work);
 * ``terminated(obs, state)`` -> ``(...)`` bool;
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
-* ``substep(state, time)`` (only where ``has_substep``): inputs that must follow the state or
-  the time at every physics step (e.g. stiff passive joint moments), written before each
-  ``mj_step``; ``time`` is the simulation time (s), a scalar or ``(N,)``.
+* ``substep(state, time, rows=None)`` (only where ``has_substep``, and only in the control steps
+  for which ``needs_substeps(state)`` is true): inputs that must follow the state or the time at
+  every physics step (e.g. stiff passive joint moments), written before each ``mj_step``; ``time``
+  is the simulation time (s), a scalar or ``(N,)``; ``rows`` masks the simulations of a batch
+  that need it (the others' inputs stay as they are).
 
 ``state`` maps the MjData field names in ``state_fields`` to arrays (views of ``MjData`` or of a
 ``mujoco.batch.Batch``'s bound fields).  Derived fields (``site_xpos``, ``actuator_force``) are
@@ -81,7 +83,11 @@ class Task:
     def actuate(self, state: dict, action: np.ndarray, signals: np.ndarray) -> None:
         state["ctrl"][..., self.ctrl_index] = self.action_scale.to_physical(action)
 
-    def substep(self, state: dict, time) -> None:
+    def needs_substeps(self, state: dict):
+        """Whether the coming control step calls :meth:`substep` before each physics step, (...) bool."""
+        return np.full(np.shape(state["qpos"])[:-1], self.has_substep)
+
+    def substep(self, state: dict, time, rows=None) -> None:
         """Per-physics-step forces (``has_substep = True``); called before every ``mj_step``."""
 
     def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:

@@ -72,6 +72,11 @@ class SwingConfig(GaitConfig):
     terminal_angle_scale: float = param(0.1, unit="rad", low=1e-3, doc="terminal angle error scale")
     terminal_position_scale: float = param(0.05, unit="m", low=1e-3, doc="terminal heel position error scale")
     reset_noise_scale: float = param(0.02, unit="rad, rad/s", low=0.0, high=0.2, doc="uniform start noise on the 7 angles and rates")
+    passive_substeps: bool = param(
+        False,
+        doc="passive leg moments evaluated in Python at every physics step (exact; ~2x slower) "
+        "instead of their elastic part linearized per control step inside MuJoCo",
+    )
     reward_weights: SwingRewardWeights = param(SwingRewardWeights(), doc="weights of the reward terms")
 
     def validate(self):
@@ -101,7 +106,7 @@ class PelvisSwingAssistEnv(GaitEnv):
 
     Body-weight-supported treadmill training: the robot holds the upper trunk at the stance hip,
     prescribes the stance hip's three translations (stiff servos following the gait model's
-    pelvis displacement) and applies the two stance-hip moments tau_4 (tilt, about the forward
+    pelvis displacement continuously) and applies the two stance-hip moments tau_4 (tilt, about the forward
     axis: abducting the stance hip) and tau_5 (swivel, about the vertical).  The paralyzed swing
     leg (3-hinge hip, knee, ankle; tau_6 ... tau_10 = 0) moves only through the pelvis motion,
     gravity and its passive joint moments (:mod:`gaitgym.envs.pelvis.passive`).  The robot should

@@ -31,6 +31,10 @@ not recorded in this repository; their signs follow the same rule (tested):
   the side of the nearer bound (extension: +; adduction: -); the ankle's are negative (the ankle
   is stiffer in dorsiflexion, Achilles tendon); hip rotation mirrors its constant term (+q^2).
 
+The simulation applies the polynomials through their linearization about each control step's
+angles (:func:`elastic_linearization`: value and stiffness, a MuJoCo joint spring) and the hard
+limits exactly, at every physics step, where a joint nears a bound (``envs/pelvis/task.py``).
+
 The two polynomials printed under "hip external/internal rotation" are assigned as the source's
 misplaced heading suggests: the first (0.6837, ...) to rotation, the second (0.0542, ...) to
 abduction/adduction.
@@ -41,8 +45,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
-    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_moment", "limit_moment", "passive_moment",
-    "passive_scalar",
+    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_linearization", "elastic_moment",
+    "limit_moment", "linearization_scalar", "passive_moment", "passive_scalar",
 ]  # fmt: skip
 
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
@@ -76,6 +80,17 @@ def elastic_moment(q):
     for c in _COEFFS.T[::-1]:  # Horner
         out = out * q + c
     return out
+
+
+def elastic_linearization(q):
+    """The elastic moments at ``q`` (..., 5) and their stiffness ``-d moment / d q`` (N m, N m/rad):
+    the spring MuJoCo integrates over a control step (``envs/pelvis/task.py``)."""
+    q = np.asarray(q, dtype=float)
+    moment, slope = np.zeros_like(q), np.zeros_like(q)
+    for c in _COEFFS.T[::-1]:  # Horner, with the derivative alongside
+        slope = slope * q + moment
+        moment = moment * q + c
+    return moment, -slope
 
 
 def blend(d):
@@ -117,6 +132,20 @@ def passive_scalar(q) -> tuple[list[float], list[float]]:
         moment.append(m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)))
         damping.append(beta * LIMIT_DAMPING)
     return moment, damping
+
+
+def linearization_scalar(q) -> tuple[list[float], list[float]]:
+    """:func:`elastic_linearization` for one leg (five floats) in scalar arithmetic, bit-identical
+    to the array function (tested).  Returns (moment, stiffness)."""
+    moment, stiffness = [], []
+    for x, coeffs in zip(q, _HORNER):
+        m = slope = 0.0
+        for c in coeffs:
+            slope = slope * x + m
+            m = m * x + c
+        moment.append(m)
+        stiffness.append(-slope)
+    return moment, stiffness
 
 
 def passive_moment(q, q_rate):

@@ -26,10 +26,21 @@ does not start inside the belt.  The gait model's curves do not depend on speed:
 speed sets the belt, and through it the heel's landing slip, and -- when ``swing_duration`` is
 None -- the normative swing duration ``(1 - s_TO) / stride_frequency(speed)``.
 
-Passive leg moments (envs/pelvis/passive.py) follow the state at every physics step: the
-polynomial springs and the hard limits' stiffness as applied joint forces, the hard limits'
-damping as joint damping (MuJoCo integrates it implicitly; explicitly, 5e2 N m s/rad on the
-foot would need a 50 us step).
+Passive leg moments (envs/pelvis/passive.py) inside MuJoCo.  Each control step linearizes the
+polynomial springs about the step's start angles ``q0``: the applied moment ``m(q0)`` plus a joint
+spring of stiffness ``-m'(q0)`` about ``q0`` (``jnt_stiffness``, ``qpos_spring``), which MuJoCo
+evaluates at every physics step, so one ``mj_step(nstep=frame_skip)`` runs the control step.  The
+error is ``m''(q) dq^2 / 2`` over a step's angle change dq: under 0.05 N m along a swing
+(tested against the polynomials at every physics step).  The C^2 hard limits begin at the bounds,
+where no linearization from inside sees them: a control step in which a joint could reach a
+bound's blend (within twice its travel at the current rate plus ``LIMIT_MARGIN``) evaluates the
+exact moments at every physics step instead (``substep``: polynomials and the hard limits'
+stiffness as applied joint forces, their damping as joint damping -- MuJoCo integrates it
+implicitly; explicitly, 5e2 N m s/rad on the foot would need a 50 us step).  ``passive_substeps``
+does so everywhere (the reference the linearization is tested against).  The stance hip servos
+integrate their ctrl into their target (their activation): each control step sets the target
+where the prescribed translation is and its rate to where it will be at the step's end, so the
+target moves continuously, not in 10 ms stairs.
 """
 
 from __future__ import annotations
@@ -40,10 +51,10 @@ import numpy as np
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, as_slice
+from gaitgym.envs.core.task import Task, as_slice, column
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
-from gaitgym.envs.pelvis.passive import elastic_moment, limit_moment, passive_scalar
+from gaitgym.envs.pelvis.passive import RANGES, elastic_linearization, elastic_moment, limit_moment, linearization_scalar, passive_scalar
 
 __all__ = ["ANGLES", "SwingTask"]
 
@@ -58,11 +69,14 @@ CLEARANCE_WINDOW = (0.1, 0.9)
 SCUFF_START = 0.1  # swing progress from which touching the belt (before heel strike) is a scuff
 TOUCH_FORCE = 1.0  # N: a belt contact of at least this normal force counts as touching
 _START_TRIES = 100  # draws of the start noise before falling back to the noise-free start
+# signal columns of the stance hip servos' targets at the step's start and their rates over the step
+_SERVO_TARGET, _SERVO_RATE = slice(18, 21), slice(21, 24)
+LIMIT_MARGIN = 0.02  # rad: a leg joint this close to a bound (plus twice its travel per step) is simulated exactly
 
 
 class SwingTask(Task):
-    state_fields = ("qpos", "qvel", "ctrl", "qfrc_applied", "sensordata", "actuator_force")
-    model_fields = ("dof_damping",)
+    state_fields = ("qpos", "qvel", "ctrl", "act", "qfrc_applied", "sensordata", "actuator_force")
+    model_fields = ("dof_damping", "jnt_stiffness", "qpos_spring")
     has_substep = True
     reward_terms = ("leg_tracking", "terminal_error", "effort", "pelvis_bound", "scuff", "action_rate")
 
@@ -81,14 +95,17 @@ class SwingTask(Task):
         self.slide_v = np.array([model.joint(j).dofadr[0] for j in SLIDES])
         self.leg_v = self.angle_v[2:]
         self.servo_ctrl = np.array([model.actuator(f"{j}_servo").id for j in SLIDES])
-        self._servo_slice, self._leg_q_slice, self._leg_v_slice = (as_slice(i) for i in (self.servo_ctrl, self.angle_q[2:], self.leg_v))
+        self.servo_act = model.actuator_actadr[self.servo_ctrl]
+        if np.any(model.actuator_dyntype[self.servo_ctrl] != mujoco.mjtDyn.mjDYN_INTEGRATOR):
+            raise ValueError("pelvis MJCF: the stance hip servos must integrate their ctrl into their target (dyntype integrator)")
+        leg_joints = [model.joint(j).id for j in LEG_JOINTS]
+        self._servo_slice, self._servo_act, self._leg_q_slice, self._leg_v_slice, self._leg_joints = (
+            as_slice(i) for i in (self.servo_ctrl, self.servo_act, self.angle_q[2:], self.leg_v, leg_joints)
+        )
         kp = model.actuator_gainprm[self.servo_ctrl, 0]
         kv = -model.actuator_biasprm[self.servo_ctrl, 2]
-        self.servo_lead = kv / kp  # ctrl = q_ref + (kv / kp) v_ref: the servo tracks position and rate
-        self.timestep = float(model.opt.timestep)
-        # servo targets at every physics step of the swing (a table: single and batched envs read the same rows)
-        p = np.minimum(np.arange(int(round(self.swing_duration / self.timestep)) + 2) * self.timestep / self.swing_duration, 1.0)
-        self._servo_targets = self.stance_hip(p) + self.servo_lead * self.stance_hip(p, 1)
+        self.servo_lead = kv / kp  # target = q_ref + (kv / kp) v_ref: the servo tracks position and rate
+        self._low, self._high = RANGES[:, 0], RANGES[:, 1]
         adr = lambda s: model.sensor(s).adr[0]
         self._heel, self._toe, self._heel_vel, self._toe_vel = (
             slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity", "toe_velocity")
@@ -98,10 +115,12 @@ class SwingTask(Task):
         self.sole_radius = np.array([float(model.geom(g).size[0]) for g in ("heel", "toe")])
         self.leg_weight = float(sum(model.body_mass[model.body(b).id] for b in ("thigh", "shank", "foot")) * -model.opt.gravity[2])
         self.effort_weights = np.asarray(config.effort_weights, dtype=float)
+        self._effort_root = np.sqrt(self.effort_weights)
         self.base_damping = model.dof_damping[self.leg_v].copy()
         self.qpos0 = model.qpos0.copy()
         self.nv = model.nv
         self.bounds = np.radians([config.tilt_bound, config.swivel_bound])
+        self._low_bounds = -self.bounds
         self.target = self.reference(1.0)  # (7,) angles at heel strike
         self.target_rate = self.reference(1.0, 1)
         self._model, self._data = model, mujoco.MjData(model)  # scratch data for reference kinematics
@@ -109,6 +128,13 @@ class SwingTask(Task):
         # the running surface, where the reference's heel sphere lands and its toe sphere leaves
         heel_low, toe_low = self.heel_target[2] - self.sole_radius[0], self.site_reference(0.0, "toe")[2] - self.sole_radius[1]
         self.belt_height = min(heel_low, toe_low)
+        # sensordata columns: the sole spheres' heights and horizontal velocities (heel, toe)
+        self._sole_z = np.array([self._heel.start + 2, self._toe.start + 2])
+        self._sole_vx, self._sole_vy = (
+            np.array([self._heel_vel.start, self._toe_vel.start]),
+            np.array([self._heel_vel.start + 1, self._toe_vel.start + 1]),
+        )
+        self._angle_q, self._angle_v, self._slide_q = (as_slice(i) for i in (self.angle_q, self.angle_v, self.slide_q))
         self.observation_layout = Layout((
             ("q", 7, "rad"), ("q_rate", 7, "rad/s"), ("stance_hip", 3, "m"), ("progress", 1, "1"),
             ("time_remaining", 1, "s"), ("reference", 7, "rad"), ("reference_rate", 7, "rad/s"),
@@ -150,60 +176,89 @@ class SwingTask(Task):
         scuff-window flags."""
         p = np.asarray(progress, dtype=float)
         final = p >= 1.0 - 0.5 * self.dt / self.swing_duration
+        target, end = self.servo_target(p), self.servo_target(np.minimum(p + self.dt * self.stride_frequency, 1.0))
         return np.concatenate([
             p[..., None], ((1.0 - p) * self.swing_duration)[..., None], self.reference(p), self.reference(p, 1),
-            final[..., None], ((p >= SCUFF_START) & ~final)[..., None],
+            final[..., None], ((p >= SCUFF_START) & ~final)[..., None], target, (end - target) / self.dt,
         ], -1)  # fmt: skip
+
+    def servo_target(self, progress):
+        """The stance hip servos' targets (m): the prescribed translation, led by its rate (``servo_lead``)."""
+        return self.stance_hip(progress) + self.servo_lead * self.stance_hip(progress, 1)
 
     # -- actuation and passive moments -----------------------------------------------------------
     def actuate(self, state, action, signals):
         ctrl = state["ctrl"]
         ctrl[..., self.ctrl_index] = self.action_scale.to_physical(action)
         self.treadmill.run(ctrl, self.belt_speed)
+        # the stance hip servos' targets (their activations) start the step on the prescribed
+        # translation and move at its rate (their ctrl) to where it is at the step's end
+        state["act"][..., self._servo_act] = signals[..., _SERVO_TARGET]
+        ctrl[..., self._servo_slice] = signals[..., _SERVO_RATE]
+        # the passive leg: the elastic moments linearized about the step's start, a joint spring
+        # MuJoCo applies at every physics step; near a hard limit, exact moments per physics step
+        q = state["qpos"][..., self._leg_q_slice]
+        moment, stiffness = linearization_scalar(q.tolist()) if q.ndim == 1 else elastic_linearization(q)
+        state["qfrc_applied"][..., self._leg_v_slice] = moment
+        state["jnt_stiffness"][..., self._leg_joints] = np.where(self.needs_substeps(state)[..., None], 0.0, stiffness)
+        state["qpos_spring"][..., self._leg_q_slice] = q
+        state["dof_damping"][..., self._leg_v_slice] = self.base_damping
 
-    def substep(self, state, time):
-        # the stance hip servos follow the prescribed translation continuously (not per control step)
-        if isinstance(time, float):  # one simulation (np.float64 too): scalar arithmetic, bit-identical to the array path (tested)
-            k = min(round(time / self.timestep), len(self._servo_targets) - 1)
-            state["ctrl"][self._servo_slice] = self._servo_targets[k]
+    def needs_substeps(self, state):
+        """Whether this control step evaluates the passive moments at every physics step: with
+        ``passive_substeps``, or where a leg joint could reach a hard limit's blend within the step
+        (within twice its travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
+        q, v = state["qpos"][..., self._leg_q_slice], state["qvel"][..., self._leg_v_slice]
+        reach = np.abs(v) * (2.0 * self.dt) + LIMIT_MARGIN
+        near = np.logical_or.reduce((q - self._low < reach) | (self._high - q < reach), -1)
+        return near | self.config.passive_substeps
+
+    def substep(self, state, time, rows=None):
+        """The exact passive moments (polynomials and hard limits) at this physics step, for the
+        simulations ``rows`` (a mask over a batch; default all)."""
+        if rows is None and state["qpos"].ndim == 1:  # one simulation: scalar arithmetic, bit-identical to the array path (tested)
             moment, damping = passive_scalar(state["qpos"][self._leg_q_slice].tolist())
             state["qfrc_applied"][self._leg_v_slice] = moment
             state["dof_damping"][self._leg_v_slice] = self.base_damping + damping
             return
-        k = np.minimum(np.rint(np.asarray(time) / self.timestep).astype(np.int64), len(self._servo_targets) - 1)
-        state["ctrl"][..., self.servo_ctrl] = self._servo_targets[k]
-        q = state["qpos"][..., self.angle_q[2:]]
+        q = state["qpos"][..., self._leg_q_slice]
         stiff, damping = limit_moment(q)
-        state["qfrc_applied"][..., self.leg_v] = elastic_moment(q) + stiff
-        state["dof_damping"][..., self.leg_v] = self.base_damping + damping
+        moment, damping = elastic_moment(q) + stiff, self.base_damping + damping
+        if rows is not None:
+            keep = ~np.asarray(rows)[..., None]
+            moment = np.where(keep, state["qfrc_applied"][..., self._leg_v_slice], moment)
+            damping = np.where(keep, state["dof_damping"][..., self._leg_v_slice], damping)
+        state["qfrc_applied"][..., self._leg_v_slice] = moment
+        state["dof_damping"][..., self._leg_v_slice] = damping
 
     # -- observation, reward, metrics ------------------------------------------------------------
     def sole_clearance(self, sensordata):
         """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (..., 2)."""
         s = sensordata
-        centres = np.stack([s[..., self._heel][..., 2], s[..., self._toe][..., 2]], -1)
-        return centres - self.sole_radius - self.belt_height
+        return s[..., self._sole_z] - self.sole_radius - self.belt_height
 
     def clearance(self, state):
         """The foot's clearance above the belt (m): the lower of heel and toe."""
-        return np.min(self.sole_clearance(state["sensordata"]), -1)
+        return np.minimum.reduce(self.sole_clearance(state["sensordata"]), -1)
 
     def foot_slip(self, state):
         """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
         s = state["sensordata"]
-        belt = self.treadmill.velocity(state["qvel"])[..., None]
-        v = np.stack([s[..., self._heel_vel], s[..., self._toe_vel]], -2)  # (..., 2, 3)
-        relative = np.hypot(v[..., 0] - belt, v[..., 1])
-        touching = (self.sole_clearance(s) <= 1e-3) & (self.treadmill.normal_force(s) >= TOUCH_FORCE)[..., None]
-        return np.max(np.where(touching, relative, 0.0), -1)
+        force = self.treadmill.normal_force(s)
+        if np.ndim(force) == 0 and force < TOUCH_FORCE:  # one simulation off the belt (the common case): 0, as below
+            return 0.0
+        belt = self.treadmill.velocity(state["qvel"])
+        relative = np.hypot(s[..., self._sole_vx] - np.asarray(belt)[..., None], s[..., self._sole_vy])  # heel, toe
+        touching = (self.sole_clearance(s) <= 1e-3) & (np.asarray(force) >= TOUCH_FORCE)[..., None]
+        return np.maximum.reduce(np.where(touching, relative, 0.0), -1)
 
     def observe(self, state, signals, previous_action):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        shape = q.shape[:-1]
+        target = self.target if q.ndim == 1 else np.broadcast_to(self.target, q.shape[:-1] + (7,))
         return np.concatenate([
-            q[..., self.angle_q], v[..., self.angle_v], q[..., self.slide_q], signals[..., :_OBSERVED_SIGNALS],
-            np.broadcast_to(self.target, shape + (7,)), s[..., self._heel] - self.heel_target,
-            self.clearance(state)[..., None], previous_action,
+            q[..., self._angle_q], v[..., self._angle_v], q[..., self._slide_q], signals[..., :_OBSERVED_SIGNALS],
+            target, s[..., self._heel] - self.heel_target, np.minimum.reduce(self.sole_clearance(s), -1)[..., None],
+            previous_action,
         ], -1)  # fmt: skip
 
     def terminal_error(self, obs):
@@ -211,48 +266,55 @@ class SwingTask(Task):
         squared heel position error over ``terminal_position_scale`` (dimensionless)."""
         s = self._s
         _, angle_scale, position_scale = self.scales
-        angles = np.mean(np.square((obs[..., s["q"]] - self.target) / angle_scale), -1)
-        return angles + np.sum(np.square(obs[..., s["heel_error"]] / position_scale), -1)
+        angles = np.add.reduce(np.square((obs[..., s["q"]] - self.target) / angle_scale), -1) / 7  # (np.mean's arithmetic)
+        return angles + np.add.reduce(np.square(obs[..., s["heel_error"]] / position_scale), -1)  # (np.sum's arithmetic)
 
     def reward(self, obs, action, previous_action, signals, state):
-        s = self._s
-        track = self.scales[0]
-        leg_error = obs[..., s["q"]][..., 2:] - obs[..., s["reference"]][..., 2:]
-        final = signals[..., _OBSERVED_SIGNALS]
-        terminal = final * self.terminal_error(obs)
-        return stack_terms(
-            np.exp(-np.mean(np.square(leg_error / track), -1)),
-            terminal,
-            normalized_effort(action * np.sqrt(self.effort_weights), 1.0),
-            bound_violation(obs[..., s["q"]][..., 0:2], -self.bounds, self.bounds),
-            self.scuff_force(state, signals) / self.leg_weight,
-            action_rate(action, previous_action),
-        )
+        return self.evaluate(obs, action, previous_action, signals, state)[0]
 
     def scuff_force(self, state, signals):
         """The belt's normal force (N) while contact is a scuff (from 10 % of the swing to the step before heel strike), else 0."""
-        return signals[..., _OBSERVED_SIGNALS + 1] * self.treadmill.normal_force(state["sensordata"])
+        return column(signals, _OBSERVED_SIGNALS + 1) * self.treadmill.normal_force(state["sensordata"])
 
     def metrics(self, obs, state):
+        return self._metrics(obs, state, obs[..., self._s["q"]], self.treadmill.normal_force(state["sensordata"]))
+
+    def evaluate(self, obs, action, previous_action, signals, state):
+        s = self._s
+        q = obs[..., s["q"]]
+        belt_force = self.treadmill.normal_force(state["sensordata"])
+        leg_error = q[..., 2:] - obs[..., s["reference"]][..., 2:]
+        terms = stack_terms(
+            np.exp(-np.add.reduce(np.square(leg_error / self.scales[0]), -1) / 5),  # exp(-mean(...))
+            column(signals, _OBSERVED_SIGNALS) * self.terminal_error(obs),
+            normalized_effort(action * self._effort_root, 1.0),
+            bound_violation(q[..., 0:2], self._low_bounds, self.bounds),
+            column(signals, _OBSERVED_SIGNALS + 1) * belt_force / self.leg_weight,
+            action_rate(action, previous_action),
+        )
+        return terms, self._metrics(obs, state, q, belt_force)
+
+    def _metrics(self, obs, state, q, belt_force):
         s = self._s
         tau = self.action_scale.to_physical(obs[..., s["previous_action"]])
-        q = obs[..., s["q"]]
         servo = state["actuator_force"][..., self.servo_ctrl]
-        heel_vx = state["sensordata"][..., self._heel_vel][..., 0]
-        belt_force = self.treadmill.normal_force(state["sensordata"])
-        in_window = (obs[..., s["progress"]][..., 0] >= SCUFF_START) & (obs[..., s["time_remaining"]][..., 0] > 0.5 * self.dt)
+        heel_vx = column(state["sensordata"], self._heel_vel.start)
+        progress, remaining = column(obs, s["progress"].start), column(obs, s["time_remaining"].start)
+        in_window = (progress >= SCUFF_START) & (remaining > 0.5 * self.dt)
+        heel_error = obs[..., s["heel_error"]]
+        joint_error = q - self.target
         return {
-            "swing_progress": obs[..., s["progress"]][..., 0],
-            "tilt_moment": tau[..., 0],
-            "swivel_moment": tau[..., 1],
-            "effort": np.sum(self.effort_weights * tau * tau, -1) * self.dt,  # N^2 m^2 s this step
-            "pelvis_tilt": q[..., 0],
-            "pelvis_swivel": q[..., 1],
-            "position_error": np.linalg.norm(obs[..., s["heel_error"]], axis=-1),
-            "joint_error": np.sqrt(np.mean(np.square(q - self.target), -1)),
-            "foot_clearance": obs[..., s["foot_clearance"]][..., 0],
+            "swing_progress": progress,
+            "tilt_moment": column(tau, 0),
+            "swivel_moment": column(tau, 1),
+            "effort": np.add.reduce(self.effort_weights * tau * tau, -1) * self.dt,  # N^2 m^2 s this step
+            "pelvis_tilt": column(q, 0),
+            "pelvis_swivel": column(q, 1),
+            "position_error": np.sqrt(np.add.reduce(heel_error * heel_error, -1)),  # (np.linalg.norm's arithmetic)
+            "joint_error": np.sqrt(np.add.reduce(np.square(joint_error), -1) / 7),
+            "foot_clearance": column(obs, s["foot_clearance"].start),
             "heel_slip": heel_vx - self.treadmill.velocity(state["qvel"]),
-            "stance_hip_force": np.linalg.norm(servo, axis=-1),
+            "stance_hip_force": np.sqrt(np.add.reduce(servo * servo, -1)),
             "belt_force": belt_force,
             "scuff_force": np.where(in_window, belt_force, 0.0),
             "scuff_time": (in_window & (belt_force >= TOUCH_FORCE)) * self.dt,  # s of scuffing this step
