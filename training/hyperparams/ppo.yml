@@ -28,14 +28,23 @@ gaitgym/BionicAnkle-v0:
   learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
-  policy_kwargs: {net_arch: [256, 256], log_std_init: -1.0}
-  # a residual policy on the sliding-mode controller, trained over the robustness suite's draws
-  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual smc --residual-scale 0.2
-    - gaitgym.policies.residual.ResidualWrapper: {base: smc, scale: 0.2}
+  policy_kwargs: {net_arch: [256, 256], log_std_init: -2.0}
+  # a small residual on computed torque (it tracks to 0.017 deg at nominal: a correction bigger than
+  # 2 % of the action range, or one learned on an SMC base, adds more error than it removes), trained
+  # over the model mismatch the suite varies.  Not over action latency: computed torque diverges
+  # under it, a 2 % correction cannot save it, and a policy that cannot tell the latency from one
+  # observation spreads latency corrections into every episode (the earlier residual on SMC,
+  # trained with latency, won the suite at 0.97x SMC but tracked to 0.069 deg at nominal; at a
+  # 5 % correction, 0.031 deg).  The tracking kernel is 0.01 rad
+  # wide and the effort and smoothness terms ~0, so that the reward resolves hundredths of a degree.
+  env_wrapper:  # rl-zoo's key: gaitgym train reads it as --residual computed_torque --residual-scale 0.02
+    - gaitgym.policies.residual.ResidualWrapper: {base: computed_torque, scale: 0.02}
   env_kwargs:
     random_start_phase: true
+    tracking_scale: 0.01
+    reward_weights: {effort: -0.001, action_rate: -0.001}
     randomize: {robot_mass: [40, 100], walking_speed: [0.8, 1.6], slider_drive_mass: [50, 150],
-                observation_noise.theta: [0, 0.002], action_latency: [0, 2]}
+                observation_noise.theta: [0, 0.002]}
 
 gaitgym/ProsthesisRig-v0:
   n_timesteps: 500000

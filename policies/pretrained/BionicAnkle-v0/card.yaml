@@ -1,7 +1,7 @@
 env_id: gaitgym/BionicAnkle-v0
 algo: ppo
-residual_base: smc
-residual_scale: 0.2
+residual_base: computed_torque
+residual_scale: 0.02
 trained_with_randomize:
   robot_mass:
   - 40
@@ -15,19 +15,16 @@ trained_with_randomize:
   observation_noise.theta:
   - 0
   - 0.002
-  action_latency:
-  - 0
-  - 2
 command: gaitgym train --env gaitgym/BionicAnkle-v0 --algo ppo --seed 0 --timesteps
-  600000 --eval-freq 10000 --n-envs 8 --vec-env batch --residual smc --residual-scale
-  0.2
-model: final_model.zip of BionicAnkle-v0__ppo__0__20261216T220611Z
+  600000 --eval-freq 50000 --n-envs 8 --vec-env batch --residual computed_torque --residual-scale
+  0.02
+model: final_model.zip of BionicAnkle-v0__ppo__0__20261217T024937Z
 timesteps: 602112
-wall_clock_s: 1136.0
+wall_clock_s: 524.0
 eval_during_training:
-  best_return: 682.71
-  best_at_timesteps: 110000
-  last_return: 671.75
+  best_return: 641.32
+  best_at_timesteps: 600000
+  last_return: 641.32
   last_at_timesteps: 600000
 machine:
   platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
@@ -37,7 +34,7 @@ machine:
   torch: 2.13.0+cpu
   stable-baselines3: 2.9.2
   mujoco: 4.1.0
-git_commit: 155e23b52f7eb2ec64409d5fae33639b2112088a
+git_commit: 067b796d269df2f9c377c976f23af2193bbaa66a
 git_dirty: true
 hyperparameters:
   env_id: gaitgym/BionicAnkle-v0
@@ -53,9 +50,13 @@ hyperparameters:
     net_arch:
     - 256
     - 256
-    log_std_init: -1.0
+    log_std_init: -2.0
   env_kwargs:
     random_start_phase: true
+    tracking_scale: 0.01
+    reward_weights:
+      effort: -0.001
+      action_rate: -0.001
     randomize:
       robot_mass:
       - 40
@@ -69,9 +70,6 @@ hyperparameters:
       observation_noise.theta:
       - 0
       - 0.002
-      action_latency:
-      - 0
-      - 2
   algo_kwargs:
     n_steps: 512
     batch_size: 512
@@ -83,14 +81,11 @@ hyperparameters:
     ent_coef: 0.0
   vec_env: batch
   device: cpu
-  eval_freq: 10000
+  eval_freq: 50000
   n_eval_episodes: 3
   checkpoint_freq: 50000
   env_config:
     randomize:
-      action_latency:
-      - 0.0
-      - 2.0
       observation_noise.theta:
       - 0.0
       - 0.002
@@ -116,7 +111,7 @@ hyperparameters:
     preview_times:
     - 0.05
     - 0.1
-    tracking_scale: 0.05
+    tracking_scale: 0.01
     cop_lateral: 0.0
     platform_radius: null
     rod_length: null
@@ -124,15 +119,21 @@ hyperparameters:
     slider_drive_mass: null
     reward_weights:
       tracking: 1.0
-      effort: -0.1
-      action_rate: -0.05
-  residual: smc
-  residual_scale: 0.2
-note: 'A residual policy: SMC''s actions plus a learned correction of at most 0.2
-  of the action range, trained over randomized wearer mass, walking speed, ballscrew
-  inertia, angle-sensor noise and 0-2 periods of action latency. The final model is
-  shipped: the run predates reseeded evaluations, so its best model was picked on
-  differing randomized episodes.'
+      effort: -0.001
+      action_rate: -0.001
+  residual: computed_torque
+  residual_scale: 0.02
+note: 'A residual policy: computed torque''s actions plus a learned correction of
+  at most 0.02 of the action range, trained over the robustness suite''s model mismatch
+  (robot mass, walking speed, slider drive mass, angle noise) but not its action latency.
+  Computed torque tracks to 0.017 deg at nominal, so the correction must be small:
+  at 0.05 of the range it tracks to 0.021 deg, at 0.1 (trained with latency) to 0.033
+  deg, and a residual on SMC does not get below SMC''s own 0.026 deg. The suite is
+  where it does not hold its own: under 1-2 control periods of latency computed torque
+  diverges and a 2 % correction cannot save it, while SMC keeps tracking; the earlier
+  residual on SMC trained with latency won the suite (0.97x SMC) at 4x the nominal
+  error. The tracking kernel is 0.01 rad wide and the effort and smoothness weights
+  0.001, so the reward resolves hundredths of a degree.'
 evaluation:
   seeds:
   - 0
@@ -142,49 +143,49 @@ evaluation:
   deterministic: true
   metrics:
     rmse_theta_x:
-      mean: 0.05732928155380307
-      ci_low: 0.05629834010296256
-      ci_high: 0.0581471214504339
+      mean: 0.008204180676178393
+      ci_low: 0.004251563869060314
+      ci_high: 0.012294429970645898
       unit: deg
     rmse_theta_y:
-      mean: 0.06921357194315292
-      ci_low: 0.06419539158064384
-      ci_high: 0.0789242854866742
+      mean: 0.018052516052809994
+      ci_low: 0.014698663113248937
+      ci_high: 0.023613803748665927
       unit: deg
     peak_arc_torque:
-      mean: 7.588829000790914
-      ci_low: 7.588828802108765
-      ci_high: 7.588829398155212
+      mean: 7.567904591560364
+      ci_low: 7.567904591560364
+      ci_high: 7.567904591560364
       unit: N m
     rms_arc_torque:
-      mean: 2.996786926636368
-      ci_low: 2.99644222121305
-      ci_high: 2.997260636316188
+      mean: 2.9939687655767018
+      ci_low: 2.991108221923023
+      ci_high: 2.9972741153560687
       unit: N m
     peak_slider_force:
-      mean: 887.0081851879755
-      ci_low: 887.0081603527069
-      ci_high: 887.0082348585129
+      mean: 891.0388002792994
+      ci_low: 891.0387754440308
+      ci_high: 891.0388499498367
       unit: N
     rms_slider_force:
-      mean: 400.9198483173515
-      ci_low: 400.87337697228764
-      ci_high: 400.99999836773605
+      mean: 402.33613676204135
+      ci_low: 402.0251400777295
+      ci_high: 402.9303181020039
       unit: N
     max_loop_residual:
-      mean: 0.08920780172942473
-      ci_low: 0.08920780166604665
-      ci_high: 0.08920780184691539
+      mean: 0.08923499648002475
+      ci_low: 0.08923499647959769
+      ci_high: 0.08923499648048777
       unit: mm
     rmse_worst_axis:
-      mean: 0.06921357194315292
-      ci_low: 0.06419539158064384
-      ci_high: 0.0789242854866742
+      mean: 0.018052516052809994
+      ci_low: 0.014698663113248937
+      ci_high: 0.023613803748665927
       unit: deg
     return:
-      mean: 709.181958342246
-      ci_low: 709.0728874977472
-      ci_high: 709.23790168845
+      mean: 709.8407460442917
+      ci_low: 709.8237316540353
+      ci_high: 709.8518864866168
       unit: '1'
     steps:
       mean: 711.0
@@ -201,37 +202,39 @@ primary_metric:
   unit: deg
   best_baseline: computed_torque
   best_baseline_value: 0.016666643337913987
-  pretrained: 0.06921357194315292
-  ratio_to_best_baseline: 4.152820129395998
+  pretrained: 0.018052516052809994
+  ratio_to_best_baseline: 1.0831524792843779
   checkpoints:
   - - 50000
-    - 0.06099096184939795
+    - 0.017165273143385607
   - - 100000
-    - 0.07407703303890745
+    - 0.017172155006052566
   - - 150000
-    - 0.07522702301062152
+    - 0.017310373612941913
   - - 200000
-    - 0.08179721465074684
+    - 0.017754373875284172
   - - 250000
-    - 0.0791583577563094
+    - 0.018155824966306185
   - - 300000
-    - 0.09815540191975397
+    - 0.01839286397686374
   - - 350000
-    - 0.07112064237244863
+    - 0.018296227380390658
   - - 400000
-    - 0.07467504804163742
+    - 0.018146440173182957
   - - 450000
-    - 0.08604516405533624
+    - 0.01807817948554324
   - - 500000
-    - 0.07813231572898244
+    - 0.017836709634202873
   - - 550000
-    - 0.0845939928517576
+    - 0.018184776511155635
   - - 600000
-    - 0.06593679723080724
+    - 0.01801870719199361
   first_reached_best_baseline_at_timesteps: null
   first_reached_best_baseline_after_s: null
   per_training_seed:
-    0: 0.06921357194315292
+    0: 0.018052516052809994
+    1: 0.0171768041368445
+  speed_ratio_to_best_baseline: null
 robustness:
   per_condition:
     zero:
@@ -265,17 +268,17 @@ robustness:
       robot_mass = 100: 0.017597142409184117
       randomized: 6.094823578261827
     pretrained:
-      nominal: 0.06921357194315292
-      robot_mass = 40: 0.08095126681210406
-      robot_mass = 80: 0.07400423513266141
-      robot_mass = 100: 0.10030663992450707
-      randomized: 0.20715779574322826
+      nominal: 0.018052516052809994
+      robot_mass = 40: 0.017775217187542016
+      robot_mass = 80: 0.01825482718192423
+      robot_mass = 100: 0.018455618290358973
+      randomized: 6.116385095992608
   suite_mean:
     zero: 29.984098190247092
     ik_playback: 1.893578130062445
     pd: 1.7949618473717837
     smc: 0.11943100662206649
     computed_torque: 1.5364218330553394
-    pretrained: 0.1156049844031252
+    pretrained: 1.5427176896631083
   best_baseline: smc
-  ratio_to_best_baseline: 0.9679645820029923
+  ratio_to_best_baseline: 12.917229229633492
