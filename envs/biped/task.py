@@ -52,7 +52,7 @@ class BipedTask(Task):
         self._quat = slice(adr["torso_orientation"], adr["torso_orientation"] + 4)
         self._gyro = slice(adr["torso_gyro"], adr["torso_gyro"] + 3)
         self._vel = slice(adr["torso_velocity"], adr["torso_velocity"] + 3)
-        self._touch = [adr["left_foot_touch"], adr["right_foot_touch"]]
+        self._touch = np.array([adr["left_foot_touch"], adr["right_foot_touch"]])
         self._sole_x = [model.sensor("left_sole_position").adr[0], model.sensor("right_sole_position").adr[0]]
         self.force_limit = float(model.actuator_forcerange[0, 1])
         self.ctrl_low, self.ctrl_high = model.actuator_ctrlrange[self.ctrl_index].T.copy()
@@ -70,6 +70,7 @@ class BipedTask(Task):
         ))  # fmt: skip
         s = self.observation_layout.slices
         self._q, self._ref, self._lin, self._gravity = s["joint_angles"], s["reference"], s["linear_velocity"], s["gravity"]
+        self._contact = s["foot_contact"].start
         self._n_signals = 2 + 10 + 10 * n
         self.tracking_scale, self.velocity_scale = config.tracking_scale, config.velocity_scale
         self._joint_scale = self.tracking_scale * np.sqrt(11)
@@ -105,7 +106,7 @@ class BipedTask(Task):
     def observe(self, state, signals, previous_action):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
         w, x, y, z = column(s, self._quat)
-        gravity = np.stack([-2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y))], -1)  # world -z in the torso frame
+        gravity = stack_terms(-2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y)))  # world -z in the torso frame
         contact = (s[..., self._touch] > 0.5).astype(float)
         return np.concatenate([q[..., self.qpos_index], v[..., self.dof_index], gravity, s[..., self._gyro], s[..., self._vel], contact,
                                signals[..., : self._n_signals], previous_action], -1)  # fmt: skip
@@ -125,7 +126,7 @@ class BipedTask(Task):
             exp_tracking(err, self._joint_scale),
             normalized_effort(state["actuator_force"], self.force_limit),
             action_rate(action, previous_action),
-            np.ones(obs.shape[:-1]),
+            np.ones(obs.shape[:-1]) if obs.ndim > 1 else 1.0,
         )
 
     def terminated(self, obs, state):
@@ -133,27 +134,26 @@ class BipedTask(Task):
         return (column(state["qpos"], 2) < self.fall_height) | (upright < np.cos(np.pi / 4))
 
     def metrics(self, obs, state):
-        return self._metrics(self.joint_error(obs), state)
+        return self._metrics(self.joint_error(obs), obs, state)
 
-    def _metrics(self, err, state):
+    def _metrics(self, err, obs, state):
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
         power = np.add.reduce(np.abs(state["actuator_force"] * v[..., self.dof_index]), -1)  # np.sum, without its call overhead
-        left, right = column(s, self._touch) > 0.5
         return {
             "speed": column(v, 0),
             "torso_x": column(q, 0),
             "torso_height": column(q, 2),
             "tracking_error": np.sqrt(np.add.reduce(err * err, -1) / err.shape[-1]),  # (np.mean's arithmetic)
             "power": power,
-            "left_contact": left.astype(float),
-            "right_contact": right.astype(float),
+            "left_contact": column(obs, self._contact),  # (the observation's contact flags)
+            "right_contact": column(obs, self._contact + 1),
             "left_foot_x": column(s, self._sole_x[0]),
             "right_foot_x": column(s, self._sole_x[1]),
         }
 
     def evaluate(self, obs, action, previous_action, signals, state):
         err = self.joint_error(obs)
-        return self._reward(err, obs, action, previous_action, signals, state), self._metrics(err, state)
+        return self._reward(err, obs, action, previous_action, signals, state), self._metrics(err, obs, state)
 
     # -- reset ---------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):

@@ -51,7 +51,7 @@ import numpy as np
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, as_slice, column
+from gaitgym.envs.core.task import Task, as_slice, column, where
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
 from gaitgym.envs.pelvis.passive import RANGES, elastic_linearization, elastic_moment, limit_moment, linearization_scalar, passive_scalar
@@ -316,7 +316,7 @@ class SwingTask(Task):
             "heel_slip": heel_vx - self.treadmill.velocity(state["qvel"]),
             "stance_hip_force": np.sqrt(np.add.reduce(servo * servo, -1)),
             "belt_force": belt_force,
-            "scuff_force": np.where(in_window, belt_force, 0.0),
+            "scuff_force": where(in_window, belt_force, 0.0),
             "scuff_time": (in_window & (belt_force >= TOUCH_FORCE)) * self.dt,  # s of scuffing this step
             "foot_slip": self.foot_slip(state),
         }

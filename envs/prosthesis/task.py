@@ -41,7 +41,7 @@ from scipy.optimize import brentq
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, column
+from gaitgym.envs.core.task import Task, column, where
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.prosthesis.model import JOINTS, RigModel
 
@@ -221,7 +221,7 @@ class ProsthesisTask(Task):
         ctrl = state["ctrl"]
         ctrl[..., self.ctrl_index] = self._centre + self._gain * action
         flexing = column(state["qvel"], 2) < 0.0
-        ctrl[..., self.damper_ctrl] = np.where(flexing, self.flexion_gain, self.extension_gain)
+        ctrl[..., self.damper_ctrl] = where(flexing, self.flexion_gain, self.extension_gain)
         self.treadmill.run(ctrl, self.belt_speed)
 
     # -- observation, reward, metrics ------------------------------------------------------------
@@ -246,7 +246,7 @@ class ProsthesisTask(Task):
         """Foot minus belt speed while the foot touches the belt (m/s), else 0."""
         s, belt = state["sensordata"], self.treadmill
         touching = belt.normal_force(s) > 1.0
-        return np.where(touching, s[..., self._foot_vx] - belt.velocity(state["qvel"]), 0.0)
+        return where(touching, column(s, self._foot_vx) - belt.velocity(state["qvel"]), 0.0)
 
     def metrics(self, obs, state):
         return self._metrics(obs, state, *self._shared(obs, state))
