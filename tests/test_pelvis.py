@@ -170,8 +170,8 @@ def test_the_linearized_swing_follows_the_exact_one_off_the_belt():
 
 
 def test_joints_near_a_bound_are_simulated_exactly(env):
-    """Within reach of a hard limit's blend the control step evaluates the exact moments at every
-    physics step (no linearized spring); mid-range it does not, unless ``passive_substeps``."""
+    """A joint within reach of a hard limit's blend gets no linearized spring: its exact moments at
+    every physics step; the others keep theirs.  Mid-range no joint does, unless ``passive_substeps``."""
     u = env.unwrapped
     env.reset(seed=0)
     t, state = u.task, u._state
@@ -182,12 +182,17 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
         q = passive.RANGES.mean(axis=1)
         q[j] = bound + (0.01 if j == 3 else -0.01)
         u.data.qpos[t.angle_q[2:]] = q
-        assert t.needs_substeps(state)
+        assert t.needs_substeps(state) and t.near_bounds(state) == [k == j for k in range(5)]
         t.actuate(state, np.zeros(2), u._signals(0))
-        assert np.all(u.model.jnt_stiffness[t._leg_joints] == 0.0)
+        stiffness = u.model.jnt_stiffness[t._leg_joints]
+        assert stiffness[j] == 0.0 and np.all(np.delete(stiffness, j) > 0)
+        t.substep(state, u.data.time)  # the exact moment for that joint, the others' applied moments as linearized
+        moment, damping = passive.passive_scalar(q.tolist())
+        assert u.data.qfrc_applied[t.leg_v[j]] == moment[j]
+        np.testing.assert_array_equal(np.delete(u.data.qfrc_applied[t.leg_v], j), np.delete(passive.elastic_moment(q), j))
     exact = gym.make(ID, passive_substeps=True).unwrapped
     exact.reset(seed=0)
-    assert exact.task.needs_substeps(exact._state)
+    assert exact.task.needs_substeps(exact._state) and all(exact.task.near_bounds(exact._state))
 
 
 def test_the_stance_hip_follows_the_prescribed_translation():

@@ -117,12 +117,15 @@ _HORNER = tuple(tuple(float(c) for c in row[::-1]) for row in _COEFFS)  # highes
 _BOUNDS = tuple((float(lo), float(hi)) for lo, hi in RANGES)
 
 
-def passive_scalar(q) -> tuple[list[float], list[float]]:
-    """:func:`elastic_moment` + :func:`limit_moment` for one leg (five floats), in scalar
-    arithmetic: the same operations in the same order, so bit-identical to the array functions
-    (tested), at a fraction of their cost on five-element arrays.  Returns (moment, damping)."""
+def passive_scalar(q, joints=None) -> tuple[list[float], list[float]]:
+    """:func:`elastic_moment` + :func:`limit_moment` for one leg (five floats, or the angles of the
+    joint indices ``joints``), in scalar arithmetic: the same operations in the same order, so
+    bit-identical to the array functions (tested), at a fraction of their cost on five-element
+    arrays.  Returns (moment, damping)."""
+    joints = range(len(_HORNER)) if joints is None else joints
     moment, damping = [], []
-    for x, coeffs, (low, high) in zip(q, _HORNER, _BOUNDS):
+    for x, j in zip(q, joints):
+        coeffs, (low, high) = _HORNER[j], _BOUNDS[j]
         m = 0.0
         for c in coeffs:
             m = m * x + c

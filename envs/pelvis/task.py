@@ -32,12 +32,12 @@ spring of stiffness ``-m'(q0)`` about ``q0`` (``jnt_stiffness``, ``qpos_spring``
 evaluates at every physics step, so one ``mj_step(nstep=frame_skip)`` runs the control step.  The
 error is ``m''(q) dq^2 / 2`` over a step's angle change dq: under 0.05 N m along a swing
 (tested against the polynomials at every physics step).  The C^2 hard limits begin at the bounds,
-where no linearization from inside sees them: a control step in which a joint could reach a
-bound's blend (within twice its travel at the current rate plus ``LIMIT_MARGIN``) evaluates the
-exact moments at every physics step instead (``substep``: polynomials and the hard limits'
-stiffness as applied joint forces, their damping as joint damping -- MuJoCo integrates it
+where no linearization from inside sees them: a joint that could reach a bound's blend within the
+control step (within twice its travel at the current rate plus ``LIMIT_MARGIN``) gets no spring
+and its exact moments at every physics step instead (``substep``: polynomial and hard-limit
+stiffness as an applied joint force, the limit's damping as joint damping -- MuJoCo integrates it
 implicitly; explicitly, 5e2 N m s/rad on the foot would need a 50 us step).  ``passive_substeps``
-does so everywhere (the reference the linearization is tested against).  The stance hip servos
+does so for every joint everywhere (the reference the linearization is tested against).  The stance hip servos
 integrate their ctrl into their target (their activation): each control step sets the target
 where the prescribed translation is and its rate to where it will be at the step's end, so the
 target moves continuously, not in 10 ms stairs.
@@ -106,6 +106,7 @@ class SwingTask(Task):
         kv = -model.actuator_biasprm[self.servo_ctrl, 2]
         self.servo_lead = kv / kp  # target = q_ref + (kv / kp) v_ref: the servo tracks position and rate
         self._low, self._high = RANGES[:, 0], RANGES[:, 1]
+        self._bounds = tuple((float(low), float(high)) for low, high in RANGES)
         adr = lambda s: model.sensor(s).adr[0]
         self._heel, self._toe, self._heel_vel, self._toe_vel = (
             slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity", "toe_velocity")
@@ -196,40 +197,55 @@ class SwingTask(Task):
         state["act"][..., self._servo_act] = signals[..., _SERVO_TARGET]
         ctrl[..., self._servo_slice] = signals[..., _SERVO_RATE]
         # the passive leg: the elastic moments linearized about the step's start, a joint spring
-        # MuJoCo applies at every physics step; near a hard limit, exact moments per physics step
+        # MuJoCo applies at every physics step -- except for the joints near a bound: no spring,
+        # their exact moments at every physics step (``substep``; a zero stiffness marks them)
         q = state["qpos"][..., self._leg_q_slice]
         moment, stiffness = linearization_scalar(q.tolist()) if q.ndim == 1 else elastic_linearization(q)
+        exact = self.near_bounds(state)
         state["qfrc_applied"][..., self._leg_v_slice] = moment
-        state["jnt_stiffness"][..., self._leg_joints] = np.where(self.needs_substeps(state)[..., None], 0.0, stiffness)
+        state["jnt_stiffness"][..., self._leg_joints] = (
+            [0.0 if e else k for e, k in zip(exact, stiffness)] if q.ndim == 1 else np.where(exact, 0.0, stiffness)
+        )
         state["qpos_spring"][..., self._leg_q_slice] = q
         state["dof_damping"][..., self._leg_v_slice] = self.base_damping
 
-    def needs_substeps(self, state):
-        """Whether this control step evaluates the passive moments at every physics step: with
-        ``passive_substeps``, or where a leg joint could reach a hard limit's blend within the step
-        (within twice its travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
+    def near_bounds(self, state):
+        """The leg joints simulated exactly this control step, (..., 5) bool: all with
+        ``passive_substeps``, else those that could reach a hard limit's blend within the step
+        (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
         q, v = state["qpos"][..., self._leg_q_slice], state["qvel"][..., self._leg_v_slice]
+        if q.ndim == 1:  # one simulation: the same arithmetic on floats
+            every = self.config.passive_substeps
+            return [every or x - low < (reach := abs(w) * (2.0 * self.dt) + LIMIT_MARGIN) or high - x < reach
+                    for x, w, (low, high) in zip(q.tolist(), v.tolist(), self._bounds)]  # fmt: skip
         reach = np.abs(v) * (2.0 * self.dt) + LIMIT_MARGIN
-        near = np.logical_or.reduce((q - self._low < reach) | (self._high - q < reach), -1)
-        return near | self.config.passive_substeps
+        return (q - self._low < reach) | (self._high - q < reach) | self.config.passive_substeps
+
+    def needs_substeps(self, state):
+        """Whether a leg joint is simulated exactly this control step (:meth:`near_bounds`)."""
+        exact = self.near_bounds(state)
+        return any(exact) if isinstance(exact, list) else np.logical_or.reduce(exact, -1)
 
     def substep(self, state, time, rows=None):
-        """The exact passive moments (polynomials and hard limits) at this physics step, for the
-        simulations ``rows`` (a mask over a batch; default all)."""
+        """The exact passive moments (polynomials and hard limits) at this physics step of the
+        joints without a linearized spring this control step (zero stiffness), in the simulations
+        ``rows`` (a mask over a batch; default all)."""
         if rows is None and state["qpos"].ndim == 1:  # one simulation: scalar arithmetic, bit-identical to the array path (tested)
-            moment, damping = passive_scalar(state["qpos"][self._leg_q_slice].tolist())
-            state["qfrc_applied"][self._leg_v_slice] = moment
-            state["dof_damping"][self._leg_v_slice] = self.base_damping + damping
+            joints = [j for j, k in enumerate(state["jnt_stiffness"][self._leg_joints].tolist()) if k == 0.0]
+            q = state["qpos"][self._leg_q_slice].tolist()
+            moment, damping = passive_scalar([q[j] for j in joints], joints)
+            v0 = self._leg_v_slice.start
+            for j, m, d in zip(joints, moment, damping):
+                state["qfrc_applied"][v0 + j] = m
+                state["dof_damping"][v0 + j] = self.base_damping[j] + d
             return
+        exact = state["jnt_stiffness"][..., self._leg_joints] == 0.0
         q = state["qpos"][..., self._leg_q_slice]
         stiff, damping = limit_moment(q)
         moment, damping = elastic_moment(q) + stiff, self.base_damping + damping
-        if rows is not None:
-            keep = ~np.asarray(rows)[..., None]
-            moment = np.where(keep, state["qfrc_applied"][..., self._leg_v_slice], moment)
-            damping = np.where(keep, state["dof_damping"][..., self._leg_v_slice], damping)
-        state["qfrc_applied"][..., self._leg_v_slice] = moment
-        state["dof_damping"][..., self._leg_v_slice] = damping
+        write = exact if rows is None else exact & np.asarray(rows)[..., None]
+        state["qfrc_applied"][..., self._leg_v_slice] = np.where(write, moment, state["qfrc_applied"][..., self._leg_v_slice])
+        state["dof_damping"][..., self._leg_v_slice] = np.where(write, damping, state["dof_damping"][..., self._leg_v_slice])
 
     # -- observation, reward, metrics ------------------------------------------------------------
     def sole_clearance(self, sensordata):
@@ -269,6 +285,12 @@ class SwingTask(Task):
         angles = np.add.reduce(np.square((obs[..., s["q"]] - self.target) / angle_scale), -1) / 7  # (np.mean's arithmetic)
         return angles + np.add.reduce(np.square(obs[..., s["heel_error"]] / position_scale), -1)  # (np.sum's arithmetic)
 
+    def _terminal(self, final, obs):
+        """The terminal term: the heel-strike error at the last step (``final`` = 1), else 0."""
+        if isinstance(final, np.float64) and final == 0.0:  # one env before heel strike: 0 * (a finite error), without computing it
+            return 0.0
+        return final * self.terminal_error(obs)
+
     def reward(self, obs, action, previous_action, signals, state):
         return self.evaluate(obs, action, previous_action, signals, state)[0]
 
@@ -286,7 +308,7 @@ class SwingTask(Task):
         leg_error = q[..., 2:] - obs[..., s["reference"]][..., 2:]
         terms = stack_terms(
             np.exp(-np.add.reduce(np.square(leg_error / self.scales[0]), -1) / 5),  # exp(-mean(...))
-            column(signals, _OBSERVED_SIGNALS) * self.terminal_error(obs),
+            self._terminal(column(signals, _OBSERVED_SIGNALS), obs),
             normalized_effort(action * self._effort_root, 1.0),
             bound_violation(q[..., 0:2], self._low_bounds, self.bounds),
             column(signals, _OBSERVED_SIGNALS + 1) * belt_force / self.leg_weight,
