@@ -33,7 +33,7 @@ def rate(step, n_envs: int, seconds: float) -> float:
     return calls * n_envs / elapsed
 
 
-def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str, float]:
+def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int, repeats: int = 3) -> dict[str, float]:
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
@@ -47,18 +47,25 @@ def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int) -> dict[str
     batch.reset()
     b, fs = batch.sim.batch, batch.sim.frame_skip
     start = b.state.copy()
-    out["batch"] = rate(lambda: batch.step(actions), n, seconds)
-    # raw physics of the same simulations, restarted like the env's episodes (same controls and loads)
-    b.state[:, : start.shape[1]] = start
     episode, counter = batch.sim.env._episode_steps, [0]
+    env_state = b.state.copy()
 
-    def physics():
+    def physics():  # raw physics of the same simulations, restarted like the env's episodes (same controls and loads)
         counter[0] += 1
         if counter[0] % episode == 0:
             b.state[:] = start
         b.step(nstep=fs)
 
-    out["raw batch physics"] = rate(physics, n, seconds)
+    # the batch and its raw physics in alternating passes, the fastest of each: on a shared machine
+    # a busy neighbour slows a pass, not the code
+    best = {"batch": 0.0, "raw batch physics": 0.0}
+    for _ in range(repeats):
+        b.state[:] = env_state
+        best["batch"] = max(best["batch"], rate(lambda: batch.step(actions), n, seconds))
+        env_state = b.state.copy()
+        b.state[:] = start
+        best["raw batch physics"] = max(best["raw batch physics"], rate(physics, n, seconds))
+    out.update(best)
     batch.close()
     dummy = make_vec_env(f"gaitgym:{env_id}", n_envs=n, seed=0)
     dummy.reset()
@@ -99,6 +106,7 @@ def main(argv=None):
     parser.add_argument("--env", default="gaitgym/BionicAnkle-v0")
     parser.add_argument("--sizes", nargs="+", type=int, default=[1, 4, 16, 64, 256])
     parser.add_argument("--seconds", type=float, default=1.0)
+    parser.add_argument("--repeats", type=int, default=3, help="alternating passes of the batch and its raw physics; the fastest counts")
     parser.add_argument("--max-subproc", type=int, default=16)
     parser.add_argument("--ppo-steps", type=int, default=16384)
     args = parser.parse_args(argv)
@@ -108,7 +116,7 @@ def main(argv=None):
     report.line("| N | " + " | ".join(names) + " | batch / raw physics | batch / DummyVecEnv |")
     report.line("|---|" + "---|" * (len(names) + 2))
     for n in args.sizes:
-        r = vec_rates(args.env, n, args.seconds, args.max_subproc)
+        r = vec_rates(args.env, n, args.seconds, args.max_subproc, args.repeats)
         cells = [f"{r[k]:,.0f}" if k in r else "–" for k in names]
         report.line(
             f"| {n} | " + " | ".join(cells) + f" | {r['batch'] / r['raw batch physics']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |"
