@@ -40,6 +40,8 @@ __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
 # rows of MjData.warning that mean MuJoCo reset a diverged simulation; the batch stores (lastinfo, number)
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
+if _BAD_STATE == list(range(_BAD_STATE[0], _BAD_STATE[0] + 3)):  # consecutive rows: a slice reads them without a copy
+    _BAD_STATE = slice(_BAD_STATE[0], _BAD_STATE[0] + 3)
 
 
 class BatchedSimulation:
