@@ -107,6 +107,7 @@ class SwingTask(Task):
         self.servo_lead = kv / kp  # target = q_ref + (kv / kp) v_ref: the servo tracks position and rate
         self._low, self._high = RANGES[:, 0], RANGES[:, 1]
         self._bounds = tuple((float(low), float(high)) for low, high in RANGES)
+        self._leg_dofs = tuple(int(i) for i in self.angle_v[2:])
         adr = lambda s: model.sensor(s).adr[0]
         self._heel, self._toe, self._heel_vel, self._toe_vel = (
             slice(adr(s), adr(s) + 3) for s in ("heel_position", "toe_position", "heel_velocity", "toe_velocity")
@@ -234,10 +235,9 @@ class SwingTask(Task):
             joints = [j for j, k in enumerate(state["jnt_stiffness"][self._leg_joints].tolist()) if k == 0.0]
             q = state["qpos"][self._leg_q_slice].tolist()
             moment, damping = passive_scalar([q[j] for j in joints], joints)
-            v0 = self._leg_v_slice.start
             for j, m, d in zip(joints, moment, damping):
-                state["qfrc_applied"][v0 + j] = m
-                state["dof_damping"][v0 + j] = self.base_damping[j] + d
+                state["qfrc_applied"][self._leg_dofs[j]] = m
+                state["dof_damping"][self._leg_dofs[j]] = self.base_damping[j] + d
             return
         exact = state["jnt_stiffness"][..., self._leg_joints] == 0.0
         q = state["qpos"][..., self._leg_q_slice]
