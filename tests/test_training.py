@@ -469,11 +469,14 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     from gaitgym.policies import make_policy
     from gaitgym.policies.residual import ResidualPolicy
 
+    from gaitgym.policies.residual import from_env_wrapper
+
+    base_name, scale = from_env_wrapper(yaml.safe_load(hyperparams_path("ppo").read_text())[ID]["env_wrapper"])  # the YAML's recipe
     env = gym.make(ID, n_cycles=1, preview_times=[0.1])
     policy = make_policy(str(run / "gaitgym-BionicAnkle-v0.zip"), env, trust=True)  # (rl-zoo's statistics are a pickle)
-    assert isinstance(policy, ResidualPolicy) and policy.base.name == "smc" and policy.scale == 0.2
+    assert isinstance(policy, ResidualPolicy) and policy.base.name == base_name and policy.scale == scale
     obs, _ = env.reset(seed=0)
-    assert np.all(np.abs(policy.predict(obs)[0] - make_policy("smc", env).predict(obs)[0]) <= 0.2 + 1e-6)
+    assert np.all(np.abs(policy.predict(obs)[0] - make_policy(base_name, env).predict(obs)[0]) <= scale + 1e-6)
     # its statistics are a pickle: refused without --trust; with it, evaluated in an env made with the
     # interface arguments it was trained with (one preview horizon: 20 observations, not 22)
     base = ["eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--no-plots", "--out", str(tmp_path / "results")]
