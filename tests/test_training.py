@@ -467,9 +467,7 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     import gymnasium as gym
 
     from gaitgym.policies import make_policy
-    from gaitgym.policies.residual import ResidualPolicy
-
-    from gaitgym.policies.residual import from_env_wrapper
+    from gaitgym.policies.residual import ResidualPolicy, from_env_wrapper
 
     base_name, scale = from_env_wrapper(yaml.safe_load(hyperparams_path("ppo").read_text())[ID]["env_wrapper"])  # the YAML's recipe
     env = gym.make(ID, n_cycles=1, preview_times=[0.1])
