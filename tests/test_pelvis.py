@@ -129,8 +129,8 @@ def test_the_linearized_spring_applies_the_polynomials_at_every_physics_step():
     while True:
         action, _ = policy.predict(obs)
         mujoco.mj_getState(u.model, u.data, saved, full)
-        exact = bool(t.needs_substeps(u._state))
         t.actuate(u._state, action, u._signals(u._step_index))
+        exact = bool(t.needs_substeps(u._state))
         for _ in range(u.frame_skip):
             q = u.data.qpos[t._leg_q_slice].copy()
             if exact:
@@ -177,13 +177,15 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
     t, state = u.task, u._state
     u.data.qvel[:] = 0.0
     u.data.qpos[t.angle_q[2:]] = passive.RANGES.mean(axis=1)
-    assert not t.needs_substeps(state)
+    t.actuate(state, np.zeros(2), u._signals(0))
+    assert not any(t.near_bounds(state)) and not t.needs_substeps(state)
     for j, bound in ((3, 0.0), (4, passive.RANGES[4, 1])):  # the knee near full extension, the ankle near full dorsiflexion
         q = passive.RANGES.mean(axis=1)
         q[j] = bound + (0.01 if j == 3 else -0.01)
         u.data.qpos[t.angle_q[2:]] = q
-        assert t.needs_substeps(state) and t.near_bounds(state) == [k == j for k in range(5)]
+        assert t.near_bounds(state) == [k == j for k in range(5)]
         t.actuate(state, np.zeros(2), u._signals(0))
+        assert t.needs_substeps(state)
         stiffness = u.model.jnt_stiffness[t._leg_joints]
         assert stiffness[j] == 0.0 and np.all(np.delete(stiffness, j) > 0)
         t.substep(state, u.data.time)  # the exact moment for that joint, the others' applied moments as linearized
@@ -192,7 +194,8 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
         np.testing.assert_array_equal(np.delete(u.data.qfrc_applied[t.leg_v], j), np.delete(passive.elastic_moment(q), j))
     exact = gym.make(ID, passive_substeps=True).unwrapped
     exact.reset(seed=0)
-    assert exact.task.needs_substeps(exact._state) and all(exact.task.near_bounds(exact._state))
+    exact.task.actuate(exact._state, np.zeros(2), exact._signals(0))
+    assert all(exact.task.near_bounds(exact._state)) and exact.task.needs_substeps(exact._state)
 
 
 def test_the_stance_hip_follows_the_prescribed_translation():

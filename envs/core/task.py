@@ -92,7 +92,7 @@ class Task:
         state["ctrl"][..., self.ctrl_index] = self.action_scale.to_physical(action)
 
     def needs_substeps(self, state: dict):
-        """Whether the coming control step calls :meth:`substep` before each physics step, (...) bool."""
+        """Whether this control step (after :meth:`actuate`) calls :meth:`substep` before each physics step, (...) bool."""
         return np.full(np.shape(state["qpos"])[:-1], self.has_substep)
 
     def substep(self, state: dict, time, rows=None) -> None:

@@ -223,9 +223,10 @@ class SwingTask(Task):
         return (q - self._low < reach) | (self._high - q < reach) | self.config.passive_substeps
 
     def needs_substeps(self, state):
-        """Whether a leg joint is simulated exactly this control step (:meth:`near_bounds`)."""
-        exact = self.near_bounds(state)
-        return any(exact) if isinstance(exact, list) else np.logical_or.reduce(exact, -1)
+        """Whether :meth:`actuate` left a leg joint to be simulated exactly this control step (a
+        joint without a linearized spring: zero stiffness; :meth:`near_bounds`)."""
+        stiffness = state["jnt_stiffness"][..., self._leg_joints]
+        return 0.0 in stiffness.tolist() if stiffness.ndim == 1 else np.logical_or.reduce(stiffness == 0.0, -1)
 
     def substep(self, state, time, rows=None):
         """The exact passive moments (polynomials and hard limits) at this physics step of the
