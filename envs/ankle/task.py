@@ -111,10 +111,11 @@ class AnkleTask(Task):
     def tracking_error(self, obs):
         return obs[..., self._theta] - obs[..., self._ref]
 
-    def reward(self, obs, action, previous_action, signals, state):
-        return self._reward(self.tracking_error(obs), action, previous_action)
+    def shared(self, obs, state):
+        return self.tracking_error(obs)
 
-    def _reward(self, err, action, previous_action):
+    def reward(self, obs, action, previous_action, signals, state, shared=None):
+        err = self.shared(obs, state) if shared is None else shared
         return stack_terms(
             exp_tracking(err, self.tracking_scale),
             normalized_effort(action, 1.0),
@@ -127,10 +128,8 @@ class AnkleTask(Task):
         d = state["site_xpos"][..., a, :] - state["site_xpos"][..., b, :]
         return np.sqrt(np.vecdot(d, d))
 
-    def metrics(self, obs, state):
-        return self._metrics(self.tracking_error(obs), obs, state)
-
-    def _metrics(self, err, obs, state):
+    def metrics(self, obs, state, shared=None):
+        err = self.shared(obs, state) if shared is None else shared
         force = state["actuator_force"]
         return {
             "tracking_error_x": column(err, 0),
@@ -140,10 +139,6 @@ class AnkleTask(Task):
             "loop_residual": self.loop_residual(state),
             "foot_load": column(obs, self._load.start),
         }
-
-    def evaluate(self, obs, action, previous_action, signals, state):
-        err = self.tracking_error(obs)
-        return self._reward(err, action, previous_action), self._metrics(err, obs, state)
 
     # -- reset -------------------------------------------------------------------------------------
     def closed_state(self, theta, rate):

@@ -116,10 +116,11 @@ class BipedTask(Task):
         q = obs[..., self._q]
         return np.concatenate([q[..., :1], q[..., 1:] - obs[..., self._ref]], -1)  # (q - 0 is q: the same values)
 
-    def reward(self, obs, action, previous_action, signals, state):
-        return self._reward(self.joint_error(obs), obs, action, previous_action, signals, state)
+    def shared(self, obs, state):
+        return self.joint_error(obs)
 
-    def _reward(self, err, obs, action, previous_action, signals, state):
+    def reward(self, obs, action, previous_action, signals, state, shared=None):
+        err = self.shared(obs, state) if shared is None else shared
         speed_err = state["qvel"][..., 0:1] - signals[..., -1:]
         return stack_terms(
             exp_tracking(speed_err, self.velocity_scale),
@@ -133,10 +134,8 @@ class BipedTask(Task):
         upright = -column(obs, self._gravity.start + 2)
         return (column(state["qpos"], 2) < self.fall_height) | (upright < np.cos(np.pi / 4))
 
-    def metrics(self, obs, state):
-        return self._metrics(self.joint_error(obs), obs, state)
-
-    def _metrics(self, err, obs, state):
+    def metrics(self, obs, state, shared=None):
+        err = self.shared(obs, state) if shared is None else shared
         q, v, s = state["qpos"], state["qvel"], state["sensordata"]
         power = np.add.reduce(np.abs(state["actuator_force"] * v[..., self.dof_index]), -1)  # np.sum, without its call overhead
         return {
@@ -150,10 +149,6 @@ class BipedTask(Task):
             "left_foot_x": column(s, self._sole_x[0]),
             "right_foot_x": column(s, self._sole_x[1]),
         }
-
-    def evaluate(self, obs, action, previous_action, signals, state):
-        err = self.joint_error(obs)
-        return self._reward(err, obs, action, previous_action, signals, state), self._metrics(err, obs, state)
 
     # -- reset ---------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):

@@ -107,13 +107,12 @@ class BatchedSimulation:
     def _signals(self, ids=None):
         """The time-only signals of ``ids`` (default all) at their current steps, looked up in the
         per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
+        ids = self._all if ids is None else ids
         if self.shared:
-            ids = self._all if ids is None else ids
             k = self.steps[ids]
             if k.max() >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
                 self._table = np.stack([self._episode_table(i, int(k.max()) + self._episode_steps + 1) for i in self._all])
             return self._table[ids, k]
-        ids = self._all if ids is None else ids
         return [self._schedule(i, self.steps[i]) for i in ids]
 
     def _episode_table(self, i: int, length: int) -> np.ndarray:

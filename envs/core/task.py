@@ -12,7 +12,8 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
 * ``reward(obs, action, previous_action, signals, state)`` -> unweighted terms ``(..., n_terms)``;
 * ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
 * ``evaluate(obs, action, previous_action, signals, state)`` -> ``(reward terms, metrics)`` of a
-  step, what the envs call: both in one pass (a task overrides it where the two share work);
+  step, what the envs call: ``shared(obs, state)`` -- what the two both use -- once, handed to
+  ``reward(..., shared)`` and ``metrics(..., shared)`` (called alone, they compute it themselves);
 * ``terminated(obs, state)`` -> ``(...)`` bool;
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
 * ``substep(state, time, rows=None)`` (only where ``has_substep``, and only in the control steps
@@ -101,15 +102,20 @@ class Task:
     def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def reward(self, obs: np.ndarray, action: np.ndarray, previous_action: np.ndarray, signals: np.ndarray, state: dict) -> np.ndarray:
+    def shared(self, obs: np.ndarray, state: dict):
+        """What :meth:`reward` and :meth:`metrics` both use at a step (``None``: nothing)."""
+        return None
+
+    def reward(self, obs, action, previous_action, signals, state, shared=None) -> np.ndarray:
         raise NotImplementedError
 
-    def metrics(self, obs: np.ndarray, state: dict) -> dict[str, np.ndarray]:
+    def metrics(self, obs: np.ndarray, state: dict, shared=None) -> dict[str, np.ndarray]:
         return {}
 
     def evaluate(self, obs, action, previous_action, signals, state) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """(:meth:`reward`, :meth:`metrics`) of a step; overridden where they share intermediate results."""
-        return self.reward(obs, action, previous_action, signals, state), self.metrics(obs, state)
+        """(:meth:`reward`, :meth:`metrics`) of a step, with :meth:`shared` computed once."""
+        shared = self.shared(obs, state)
+        return self.reward(obs, action, previous_action, signals, state, shared), self.metrics(obs, state, shared)
 
     def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
         return np.zeros(obs.shape[:-1], dtype=bool)

@@ -292,22 +292,19 @@ class SwingTask(Task):
             return 0.0
         return final * self.terminal_error(obs)
 
-    def reward(self, obs, action, previous_action, signals, state):
-        return self.evaluate(obs, action, previous_action, signals, state)[0]
-
     def scuff_force(self, state, signals):
         """The belt's normal force (N) while contact is a scuff (from 10 % of the swing to the step before heel strike), else 0."""
         return column(signals, _OBSERVED_SIGNALS + 1) * self.treadmill.normal_force(state["sensordata"])
 
-    def metrics(self, obs, state):
-        return self._metrics(obs, state, obs[..., self._s["q"]], self.treadmill.normal_force(state["sensordata"]))
+    def shared(self, obs, state):
+        """The 7 angles and the belt's normal force."""
+        return obs[..., self._s["q"]], self.treadmill.normal_force(state["sensordata"])
 
-    def evaluate(self, obs, action, previous_action, signals, state):
+    def reward(self, obs, action, previous_action, signals, state, shared=None):
         s = self._s
-        q = obs[..., s["q"]]
-        belt_force = self.treadmill.normal_force(state["sensordata"])
+        q, belt_force = self.shared(obs, state) if shared is None else shared
         leg_error = q[..., 2:] - obs[..., s["reference"]][..., 2:]
-        terms = stack_terms(
+        return stack_terms(
             np.exp(-np.add.reduce(np.square(leg_error / self.scales[0]), -1) / 5),  # exp(-mean(...))
             self._terminal(column(signals, _OBSERVED_SIGNALS), obs),
             normalized_effort(action * self._effort_root, 1.0),
@@ -315,10 +312,10 @@ class SwingTask(Task):
             column(signals, _OBSERVED_SIGNALS + 1) * belt_force / self.leg_weight,
             action_rate(action, previous_action),
         )
-        return terms, self._metrics(obs, state, q, belt_force)
 
-    def _metrics(self, obs, state, q, belt_force):
+    def metrics(self, obs, state, shared=None):
         s = self._s
+        q, belt_force = self.shared(obs, state) if shared is None else shared
         tau = self.action_scale.to_physical(obs[..., s["previous_action"]])
         servo = state["actuator_force"][..., self.servo_ctrl]
         heel_vx = column(state["sensordata"], self._heel_vel.start)

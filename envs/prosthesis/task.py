@@ -235,9 +235,6 @@ class ProsthesisTask(Task):
     def _targets(self, signals):
         return column(signals, self._n_obs_signals), column(signals, self._n_obs_signals + 1)
 
-    def reward(self, obs, action, previous_action, signals, state):
-        return self.evaluate(obs, action, previous_action, signals, state)[0]
-
     def belt_force(self, state):
         """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
         return self.treadmill.deck_support_force(state["qpos"], state["qvel"])
@@ -248,26 +245,23 @@ class ProsthesisTask(Task):
         touching = belt.normal_force(s) > 1.0
         return where(touching, column(s, self._foot_vx) - belt.velocity(state["qvel"]), 0.0)
 
-    def metrics(self, obs, state):
-        return self._metrics(obs, state, *self._shared(obs, state))
-
-    def _shared(self, obs, state):
-        """What reward and metrics both use: (hip, thigh) tracking errors, belt force, foot slip."""
+    def shared(self, obs, state):
+        """(hip, thigh) tracking errors, belt force, foot slip."""
         return obs[..., self._q][..., 0:2] - obs[..., self._ref], self.belt_force(state), self.foot_slip(state)
 
-    def evaluate(self, obs, action, previous_action, signals, state):
-        err, grf, slip = shared = self._shared(obs, state)
+    def reward(self, obs, action, previous_action, signals, state, shared=None):
+        err, grf, slip = self.shared(obs, state) if shared is None else shared
         knee_ref, grf_ref = self._targets(signals)
         # the four tracking kernels exp(-(error / scale)^2) at once (exp_tracking of each, elementwise)
         errors = np.concatenate([err, (-column(obs, 2) - knee_ref)[..., None], (grf - grf_ref)[..., None]], -1)
         tracking = exp_tracking(errors[..., None], self._kernel_scales)
-        terms = stack_terms(
+        return stack_terms(
             tracking[..., 0], tracking[..., 1], normalized_effort(action, 1.0), action_rate(action, previous_action), slip**2,
             tracking[..., 2], tracking[..., 3],
         )  # fmt: skip
-        return terms, self._metrics(obs, state, *shared)
 
-    def _metrics(self, obs, state, err, grf, slip):
+    def metrics(self, obs, state, shared=None):
+        err, grf, slip = self.shared(obs, state) if shared is None else shared
         volts = state["ctrl"][..., self.ctrl_index]
         at_rail = np.abs(volts - self._centre) >= self._rail
         return {
