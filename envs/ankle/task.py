@@ -13,10 +13,10 @@ import numpy as np
 from gaitgym.envs.ankle.load import FootLoad
 from gaitgym.envs.ankle.model import JOINTS, AnkleDynamics
 from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
+from gaitgym.envs.core.kernels import kernel, named, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
-from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, column
+from gaitgym.envs.core.task import Task
 
 __all__ = ["AnkleTask"]
 
@@ -60,6 +60,10 @@ class AnkleTask(Task):
         self._gain = action_scale.half_range
         self._centre = action_scale.centre
         self.tracking_scale = config.tracking_scale
+        ctrl = np.arange(model.nu)[self.ctrl_index]
+        self._k = np.array([*ctrl, self.plate, self._force, self._arm.start, self.slider_q, self.slider_v, self._n_obs_signals,
+                            self._ref.start, *self.anchor_sites, self._load.start], dtype=np.int64)  # fmt: skip
+        self._kp = np.array([*self._centre, *self._gain, self.tracking_scale])
 
     # -- time-only signals -----------------------------------------------------------------------
     def start_phase(self, rng):
@@ -84,61 +88,42 @@ class AnkleTask(Task):
             -1,
         )
 
-    # -- actuation: motor commands and the foot load ---------------------------------------------
+    # -- the per-step logic: compiled kernels over rows (module end; envs/core/kernels.py) ----------
     def actuate(self, state, action, signals):
-        qpos = state["qpos"]
-        force = column(signals, self._force)
-        ax, ay, az = column(signals, self._arm)
-        rx, ry = column(qpos, 0), column(qpos, 1)
-        cx, sx, cy, sy = np.cos(rx), np.sin(rx), np.cos(ry), np.sin(ry)
-        x, z = cy * ax + sy * az, -sy * ax + cy * az  # lever arm in the world: Rot(x) Rot(y) arm
-        wrench = state["xfrc_applied"][..., self.plate, :]
-        wrench[..., 2] = force
-        wrench[..., 3] = (cx * ay - sx * z) * force  # arm x (0, 0, F)
-        wrench[..., 4] = -x * force
-        state["ctrl"][..., self.ctrl_index] = self._centre + self._gain * action
+        """Motor commands, and the foot load as a wrench on the plate: the vertical force at the
+        lever arm turned by the plate's rotation Rot(x) Rot(y), held over the control step."""
+        _actuate(rows(state["ctrl"]), rows(state["xfrc_applied"], 2), rows(state["qpos"]), rows(signals), rows(action), self._k, self._kp)
 
-    # -- observation, reward, metrics ------------------------------------------------------------
     def observe(self, state, signals, previous_action):
-        q, v = state["qpos"], state["qvel"]
-        sq, sv = self.slider_q, self.slider_v
-        return np.concatenate(
-            [q[..., 0:2], v[..., 0:2], q[..., 0:1], q[..., sq : sq + 1], v[..., 0:1], v[..., sv : sv + 1],
-             signals[..., : self._n_obs_signals], previous_action],
-            -1,
-        )  # fmt: skip
-
-    def tracking_error(self, obs):
-        return obs[..., self._theta] - obs[..., self._ref]
-
-    def shared(self, obs, state):
-        return self.tracking_error(obs)
+        q = state["qpos"]
+        obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
+        _observe(rows(q), rows(state["qvel"]), rows(signals), rows(previous_action), self._k, rows(obs))
+        return obs
 
     def reward(self, obs, action, previous_action, signals, state, shared=None):
-        err = self.shared(obs, state) if shared is None else shared
-        return stack_terms(
-            exp_tracking(err, self.tracking_scale),
-            normalized_effort(action, 1.0),
-            action_rate(action, previous_action),
-        )
+        terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
+        _reward(rows(obs), rows(action), rows(previous_action), self._k, self._kp, rows(terms))
+        return terms
+
+    def metrics(self, obs, state, shared=None):
+        values = np.empty(obs.shape[:-1] + (len(METRICS),))
+        _metrics(rows(obs), rows(state["actuator_force"]), rows(state["site_xpos"], 2), self._k, rows(values))
+        return named(METRICS, values)
+
+    def outcome(self, state, signals, action, previous_action):
+        q = state["qpos"]
+        lead = q.shape[:-1]
+        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
+        values = np.empty(lead + (len(METRICS),))
+        _step(rows(q), rows(state["qvel"]), rows(state["actuator_force"]), rows(state["site_xpos"], 2), rows(signals), rows(action),
+              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
+        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
 
     def loop_residual(self, state):
         """Distance between the two halves of the welded universal-joint cross (m)."""
         a, b = self.anchor_sites
         d = state["site_xpos"][..., a, :] - state["site_xpos"][..., b, :]
         return np.sqrt(np.vecdot(d, d))
-
-    def metrics(self, obs, state, shared=None):
-        err = self.shared(obs, state) if shared is None else shared
-        force = state["actuator_force"]
-        return {
-            "tracking_error_x": column(err, 0),
-            "tracking_error_y": column(err, 1),
-            "arc_torque": column(force, 0),
-            "slider_force": column(force, 1),
-            "loop_residual": self.loop_residual(state),
-            "foot_load": column(obs, self._load.start),
-        }
 
     # -- reset -------------------------------------------------------------------------------------
     def closed_state(self, theta, rate):
@@ -158,3 +143,89 @@ class AnkleTask(Task):
             theta = theta + rng.uniform(-noise_scale, noise_scale, 2)
             rate = rate + rng.uniform(-noise_scale, noise_scale, 2)
         return self.closed_state(theta, rate)
+
+
+# -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
+METRICS = ("tracking_error_x", "tracking_error_y", "arc_torque", "slider_force", "loop_residual", "foot_load")
+# AnkleTask._k: actuator ids, the plate's body id, signal/state/observation addresses, the loop's sites
+_ARC_CTRL, _SLIDER_CTRL, _PLATE, _FORCE, _ARM, _SLIDER_Q, _SLIDER_V, _N_SIGNALS, _REF, _ANCHOR_ROD, _ANCHOR_PLATE, _LOAD = range(12)
+# AnkleTask._kp: motor command centre (2), gain (2), tracking kernel scale
+_CENTRE, _GAIN, _TRACKING_SCALE = 0, 2, 4
+
+
+@kernel
+def _actuate_row(ctrl, xfrc, q, signals, action, k, p):
+    force = signals[k[_FORCE]]
+    ax, ay, az = signals[k[_ARM]], signals[k[_ARM] + 1], signals[k[_ARM] + 2]
+    cx, sx, cy, sy = np.cos(q[0]), np.sin(q[0]), np.cos(q[1]), np.sin(q[1])
+    x, z = cy * ax + sy * az, -sy * ax + cy * az  # lever arm in the world: Rot(x) Rot(y) arm
+    wrench = xfrc[k[_PLATE]]
+    wrench[2] = force
+    wrench[3] = (cx * ay - sx * z) * force  # arm x (0, 0, F)
+    wrench[4] = -x * force
+    ctrl[k[_ARC_CTRL]] = p[_CENTRE] + p[_GAIN] * action[0]
+    ctrl[k[_SLIDER_CTRL]] = p[_CENTRE + 1] + p[_GAIN + 1] * action[1]
+
+
+@kernel
+def _observe_row(q, v, signals, previous_action, k, obs):
+    """theta, theta rate, actuator position and velocity (arc angle, slider), the signals, previous action."""
+    obs[0:2] = q[0:2]
+    obs[2:4] = v[0:2]
+    obs[4], obs[5], obs[6], obs[7] = q[0], q[k[_SLIDER_Q]], v[0], v[k[_SLIDER_V]]
+    n = k[_N_SIGNALS]
+    obs[8 : 8 + n] = signals[:n]
+    obs[8 + n :] = previous_action
+
+
+@kernel
+def _reward_row(obs, action, previous_action, k, p, terms):
+    """Tracking kernel exp(-|theta error / scale|^2), effort, action rate."""
+    x, y = (obs[0] - obs[k[_REF]]) / p[_TRACKING_SCALE], (obs[1] - obs[k[_REF] + 1]) / p[_TRACKING_SCALE]
+    effort = rate = 0.0
+    for j in range(action.size):
+        d = action[j] - previous_action[j]
+        effort += action[j] * action[j]
+        rate += d * d
+    terms[0], terms[1], terms[2] = np.exp(-(x * x + y * y)), effort / action.size, rate / action.size
+
+
+@kernel
+def _metrics_row(obs, force, sites, k, m):
+    d = sites[k[_ANCHOR_ROD]] - sites[k[_ANCHOR_PLATE]]  # the loop residual: the welded cross's two halves apart
+    m[0], m[1] = obs[0] - obs[k[_REF]], obs[1] - obs[k[_REF] + 1]
+    m[2], m[3] = force[0], force[1]
+    m[4] = np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    m[5] = obs[k[_LOAD]]
+
+
+@kernel
+def _actuate(ctrl, xfrc, q, signals, action, k, p):
+    for r in range(ctrl.shape[0]):
+        _actuate_row(ctrl[r], xfrc[r], q[r], signals[r], action[r], k, p)
+
+
+@kernel
+def _observe(q, v, signals, previous_action, k, obs):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], signals[r], previous_action[r], k, obs[r])
+
+
+@kernel
+def _reward(obs, action, previous_action, k, p, terms):
+    for r in range(obs.shape[0]):
+        _reward_row(obs[r], action[r], previous_action[r], k, p, terms[r])
+
+
+@kernel
+def _metrics(obs, force, sites, k, m):
+    for r in range(obs.shape[0]):
+        _metrics_row(obs[r], force[r], sites[r], k, m[r])
+
+
+@kernel
+def _step(q, v, force, sites, signals, action, previous_action, k, p, obs, terms, m):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], signals[r], action[r], k, obs[r])
+        _reward_row(obs[r], action[r], previous_action[r], k, p, terms[r])
+        _metrics_row(obs[r], force[r], sites[r], k, m[r])

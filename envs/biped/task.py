@@ -14,9 +14,9 @@ import numpy as np
 
 from gaitgym.envs.biped.gait import WalkingParameters, WalkingPattern
 from gaitgym.envs.biped.kinematics import JOINTS, BipedKinematics
+from gaitgym.envs.core.kernels import kernel, named, rows
 from gaitgym.envs.core.layout import Layout
-from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, as_slice, column
+from gaitgym.envs.core.task import Task, as_slice
 
 __all__ = ["BipedTask"]
 
@@ -74,6 +74,13 @@ class BipedTask(Task):
         self._n_signals = 2 + 10 + 10 * n
         self.tracking_scale, self.velocity_scale = config.tracking_scale, config.velocity_scale
         self._joint_scale = self.tracking_scale * np.sqrt(11)
+        if not all(isinstance(i, slice) for i in (self.qpos_index, self.dof_index, self.ctrl_index, self._gyro, self._vel)):
+            raise ValueError("biped MJCF: the joints, their actuators and the torso sensors must be in order")
+        self._k = np.array([self.ctrl_index.start, self.qpos_index.start, self.dof_index.start, self._quat.start, self._gyro.start,
+                            self._vel.start, *self._touch, *self._sole_x, self._n_signals, self._ref.start,
+                            int(config.action_mode == "residual")], dtype=np.int64)  # fmt: skip
+        scalars = [self.velocity_scale, self._joint_scale, self.force_limit, self.fall_height, np.cos(np.pi / 4)]
+        self._kp = np.concatenate([action_scale.centre, action_scale.half_range, self.ctrl_low, self.ctrl_high, scalars])
 
     # -- time-only signals -----------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -94,61 +101,43 @@ class BipedTask(Task):
             [np.sin(angle)[..., None], np.cos(angle)[..., None], self.pattern.at(t)[..., 1:], preview, target_speed[..., None]], -1
         )
 
-    # -- actuation -------------------------------------------------------------------------------------
+    # -- the per-step logic: compiled kernels over rows (module end; envs/core/kernels.py) ----------
     def actuate(self, state, action, signals):
-        if self.config.action_mode != "residual":
-            return super().actuate(state, action, signals)
-        reference = np.concatenate([np.zeros(signals.shape[:-1] + (1,)), signals[..., 2:12]], -1)  # waist at 0
-        target = reference + self.action_scale.to_physical(action)
-        state["ctrl"][..., self.ctrl_index] = np.clip(target, self.ctrl_low, self.ctrl_high)
+        """Servo targets: the normalized action mapped to the joint range, or (``residual``) added to
+        the pattern's joint angles (waist at 0) and clipped to the range."""
+        _actuate(rows(state["ctrl"]), rows(signals), rows(action), self._k, self._kp)
 
-    # -- observation, reward, metrics --------------------------------------------------------------
     def observe(self, state, signals, previous_action):
-        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        w, x, y, z = column(s, self._quat)
-        gravity = stack_terms(-2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y)))  # world -z in the torso frame
-        contact = (s[..., self._touch] > 0.5).astype(float)
-        return np.concatenate([q[..., self.qpos_index], v[..., self.dof_index], gravity, s[..., self._gyro], s[..., self._vel], contact,
-                               signals[..., : self._n_signals], previous_action], -1)  # fmt: skip
-
-    def joint_error(self, obs):
-        """Joint angles minus the reference (the waist's reference is 0), (..., 11)."""
-        q = obs[..., self._q]
-        return np.concatenate([q[..., :1], q[..., 1:] - obs[..., self._ref]], -1)  # (q - 0 is q: the same values)
-
-    def shared(self, obs, state):
-        return self.joint_error(obs)
+        q = state["qpos"]
+        obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
+        _observe(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(signals), rows(previous_action), self._k, rows(obs))
+        return obs
 
     def reward(self, obs, action, previous_action, signals, state, shared=None):
-        err = self.shared(obs, state) if shared is None else shared
-        speed_err = state["qvel"][..., 0:1] - signals[..., -1:]
-        return stack_terms(
-            exp_tracking(speed_err, self.velocity_scale),
-            exp_tracking(err, self._joint_scale),
-            normalized_effort(state["actuator_force"], self.force_limit),
-            action_rate(action, previous_action),
-            np.ones(obs.shape[:-1]) if obs.ndim > 1 else 1.0,
-        )
+        terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
+        _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qvel"]), rows(state["actuator_force"]),
+                self._k, self._kp, rows(terms))  # fmt: skip
+        return terms
 
     def terminated(self, obs, state):
-        upright = -column(obs, self._gravity.start + 2)
-        return (column(state["qpos"], 2) < self.fall_height) | (upright < np.cos(np.pi / 4))
+        fallen = np.empty(obs.shape[:-1], dtype=bool)
+        _terminated(rows(obs), rows(state["qpos"]), self._k, self._kp, fallen.reshape(-1))
+        return fallen if obs.ndim > 1 else bool(fallen)
 
     def metrics(self, obs, state, shared=None):
-        err = self.shared(obs, state) if shared is None else shared
-        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        power = np.add.reduce(np.abs(state["actuator_force"] * v[..., self.dof_index]), -1)  # np.sum, without its call overhead
-        return {
-            "speed": column(v, 0),
-            "torso_x": column(q, 0),
-            "torso_height": column(q, 2),
-            "tracking_error": np.sqrt(np.add.reduce(err * err, -1) / err.shape[-1]),  # (np.mean's arithmetic)
-            "power": power,
-            "left_contact": column(obs, self._contact),  # (the observation's contact flags)
-            "right_contact": column(obs, self._contact + 1),
-            "left_foot_x": column(s, self._sole_x[0]),
-            "right_foot_x": column(s, self._sole_x[1]),
-        }
+        values = np.empty(obs.shape[:-1] + (len(METRICS),))
+        _metrics(rows(obs), rows(state["qpos"]), rows(state["qvel"]), rows(state["sensordata"]), rows(state["actuator_force"]),
+                 self._k, rows(values))  # fmt: skip
+        return named(METRICS, values)
+
+    def outcome(self, state, signals, action, previous_action):
+        q = state["qpos"]
+        lead = q.shape[:-1]
+        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
+        values, fallen = np.empty(lead + (len(METRICS),)), np.empty(lead, dtype=bool)
+        _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["actuator_force"]), rows(signals), rows(action),
+              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values), fallen.reshape(-1))  # fmt: skip
+        return obs, terms, named(METRICS, values), bool(fallen) if q.ndim == 1 else fallen
 
     # -- reset ---------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
@@ -160,3 +149,118 @@ class BipedTask(Task):
         qpos[self.qpos_index] = q
         qpos[2] = self.params.hip_height + 1e-4
         return qpos, qvel
+
+
+# -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
+METRICS = ("speed", "torso_x", "torso_height", "tracking_error", "power", "left_contact", "right_contact", "left_foot_x", "right_foot_x")
+NJ = len(JOINTS)  # 11 servos: waist, then the legs
+# BipedTask._k: first actuator, qpos and dof of the joints; sensordata addresses; signals; reference; residual mode
+_CTRL, _QPOS, _DOF, _QUAT, _GYRO, _VEL, _LEFT_TOUCH, _RIGHT_TOUCH, _LEFT_SOLE, _RIGHT_SOLE, _N_SIGNALS, _REF, _RESIDUAL = range(13)
+# BipedTask._kp: action centre, half range, ctrl low, ctrl high (NJ each); scales, force limit, fall height, cos 45 deg
+_CENTRE, _HALF, _LOW, _HIGH = 0, NJ, 2 * NJ, 3 * NJ
+_VELOCITY_SCALE, _JOINT_SCALE, _FORCE_LIMIT, _FALL_HEIGHT, _COS_TILT = range(4 * NJ, 4 * NJ + 5)
+
+
+@kernel
+def _actuate_row(ctrl, signals, action, k, p):
+    for j in range(NJ):
+        target = p[_CENTRE + j] + p[_HALF + j] * action[j]
+        if k[_RESIDUAL]:  # on the pattern's joint angles (the waist's is 0), within the joint range
+            target = (0.0 if j == 0 else signals[1 + j]) + target
+            target = min(max(target, p[_LOW + j]), p[_HIGH + j])
+        ctrl[k[_CTRL] + j] = target
+
+
+@kernel
+def _observe_row(q, v, s, signals, previous_action, k, obs):
+    """Joint angles, rates, gravity (world -z) in the torso frame, gyro, velocity, contacts, signals, previous action."""
+    obs[0:NJ] = q[k[_QPOS] : k[_QPOS] + NJ]
+    obs[NJ : 2 * NJ] = v[k[_DOF] : k[_DOF] + NJ]
+    w, x, y, z = s[k[_QUAT]], s[k[_QUAT] + 1], s[k[_QUAT] + 2], s[k[_QUAT] + 3]
+    g = 2 * NJ
+    obs[g], obs[g + 1], obs[g + 2] = -2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y))
+    obs[g + 3 : g + 6] = s[k[_GYRO] : k[_GYRO] + 3]
+    obs[g + 6 : g + 9] = s[k[_VEL] : k[_VEL] + 3]
+    obs[g + 9] = 1.0 if s[k[_LEFT_TOUCH]] > 0.5 else 0.0
+    obs[g + 10] = 1.0 if s[k[_RIGHT_TOUCH]] > 0.5 else 0.0
+    n = k[_N_SIGNALS]
+    obs[g + 11 : g + 11 + n] = signals[:n]
+    obs[g + 11 + n :] = previous_action
+
+
+@kernel
+def _joint_error(obs, k, j):
+    """Joint ``j``'s angle minus the pattern's (the waist's reference is 0)."""
+    return obs[0] if j == 0 else obs[j] - obs[k[_REF] + j - 1]
+
+
+@kernel
+def _reward_row(obs, action, previous_action, signals, v, force, k, p, terms):
+    """Forward-speed and joint tracking kernels, effort (normalized servo torque^2), action rate, alive."""
+    speed = (v[0] - signals[signals.size - 1]) / p[_VELOCITY_SCALE]
+    tracking = effort = rate = 0.0
+    for j in range(NJ):
+        e = _joint_error(obs, k, j) / p[_JOINT_SCALE]
+        f = force[j] / p[_FORCE_LIMIT]
+        d = action[j] - previous_action[j]
+        tracking += e * e
+        effort += f * f
+        rate += d * d
+    terms[0], terms[1], terms[2], terms[3], terms[4] = np.exp(-(speed * speed)), np.exp(-tracking), effort / NJ, rate / NJ, 1.0
+
+
+@kernel
+def _fallen(obs, q, k, p):
+    """The torso below the fall height or tilted past 45 deg."""
+    return q[2] < p[_FALL_HEIGHT] or -obs[2 * NJ + 2] < p[_COS_TILT]
+
+
+@kernel
+def _metrics_row(obs, q, v, s, force, k, m):
+    squares = power = 0.0
+    for j in range(NJ):
+        e = _joint_error(obs, k, j)
+        squares += e * e
+        power += abs(force[j] * v[k[_DOF] + j])
+    m[0], m[1], m[2], m[3], m[4] = v[0], q[0], q[2], np.sqrt(squares / NJ), power
+    m[5], m[6] = obs[2 * NJ + 9], obs[2 * NJ + 10]  # the observation's contact flags
+    m[7], m[8] = s[k[_LEFT_SOLE]], s[k[_RIGHT_SOLE]]
+
+
+@kernel
+def _actuate(ctrl, signals, action, k, p):
+    for r in range(ctrl.shape[0]):
+        _actuate_row(ctrl[r], signals[r], action[r], k, p)
+
+
+@kernel
+def _observe(q, v, s, signals, previous_action, k, obs):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], previous_action[r], k, obs[r])
+
+
+@kernel
+def _reward(obs, action, previous_action, signals, v, force, k, p, terms):
+    for r in range(obs.shape[0]):
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, p, terms[r])
+
+
+@kernel
+def _terminated(obs, q, k, p, fallen):
+    for r in range(obs.shape[0]):
+        fallen[r] = _fallen(obs[r], q[r], k, p)
+
+
+@kernel
+def _metrics(obs, q, v, s, force, k, m):
+    for r in range(obs.shape[0]):
+        _metrics_row(obs[r], q[r], v[r], s[r], force[r], k, m[r])
+
+
+@kernel
+def _step(q, v, s, force, signals, action, previous_action, k, p, obs, terms, m, fallen):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], action[r], k, obs[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, p, terms[r])
+        _metrics_row(obs[r], q[r], v[r], s[r], force[r], k, m[r])
+        fallen[r] = _fallen(obs[r], q[r], k, p)

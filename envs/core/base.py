@@ -43,6 +43,7 @@ from gaitgym.envs.core.config import configure
 from gaitgym.envs.core.contract import RewardComposer, check_action
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.inertia import check_spec_inertias
+from gaitgym.envs.core.kernels import all_finite
 from gaitgym.envs.core.layout import ActionScale
 from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.task import Task
@@ -283,16 +284,15 @@ class GaitEnv(MujocoEnv):
             return self._unstable_step()
         self._step_index = k + 1
         signals = self._signals(k + 1)
-        obs = task.observe(self._state, signals, a)  # the true state: rewards and metrics
-        if not math.isfinite(np.add.reduce(obs)):  # the last substep's integration is not checked by MuJoCo
+        obs, terms, metrics, terminated = task.outcome(self._state, signals, a, self._prev_action)  # of the true state
+        if not all_finite(obs):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
-        terms, metrics = task.evaluate(obs, a, self._prev_action, signals, self._state)
         reward, info, _ = self._rewards.weigh(terms)
-        self._last_metrics = {name: float(v) for name, v in metrics.items()}
-        info.update(self._last_metrics)
+        self._last_metrics = metrics
+        info.update(metrics)
         info["sim_unstable"] = False
         self._prev_action = a
-        terminated = bool(task.terminated(obs, self._state))
+        terminated = bool(terminated)
         self._last_obs = obs = self._sensing.observe(obs, self.np_random)  # what the policy sees
         truncated = self.data.time >= self._end_time
         if self.render_mode == "human":

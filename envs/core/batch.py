@@ -243,17 +243,14 @@ class BatchedSimulation:
         self.steps += 1
         signals = self._signals()
         if self.shared:
-            obs = self.task.observe(self.state, signals, a)
-            terms, metrics = self.task.evaluate(obs, a, self.previous_action, signals, self.state)
-            terminated = np.asarray(self.task.terminated(obs, self.state), dtype=bool)
+            obs, terms, metrics, terminated = self.task.outcome(self.state, signals, a, self.previous_action)
+            terminated = np.asarray(terminated, dtype=bool)
         else:
-            rows = [self._row(self.state, i) for i in ids]
-            obs = np.stack([self.tasks[i].observe(rows[i], signals[i], a[i]) for i in ids])
-            evaluated = [self.tasks[i].evaluate(obs[i], a[i], self.previous_action[i], signals[i], rows[i]) for i in ids]
-            terms = np.stack([t for t, _ in evaluated])
-            per = [m for _, m in evaluated]
-            metrics = {k: np.array([m[k] for m in per]) for k in per[0]}
-            terminated = np.array([bool(self.tasks[i].terminated(obs[i], rows[i])) for i in ids])
+            per = [self.tasks[i].outcome(self._row(self.state, i), signals[i], a[i], self.previous_action[i]) for i in ids]
+            obs = np.stack([o for o, _, _, _ in per])
+            terms = np.stack([t for _, t, _, _ in per])
+            metrics = {k: np.array([m[k] for _, _, m, _ in per]) for k in per[0][2]}
+            terminated = np.array([bool(d) for _, _, _, d in per])
         unstable = (self._time < t_min) | (self.batch.warning[:, _BAD_STATE, 1].sum(axis=1) != warnings) | ~np.isfinite(obs).all(axis=1)
         weighted = self.weights * terms
         truncated = self._time >= self.end_time

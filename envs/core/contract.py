@@ -9,23 +9,23 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
+
+from gaitgym.envs.core.kernels import clip_finite
 
 __all__ = ["RewardComposer", "check_action"]
 
 
 def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
     try:
-        a = np.asarray(action, dtype=float)
+        a = np.array(action, dtype=float)  # a copy: clipped in place
     except (TypeError, ValueError):
         raise ValueError(f"action must be an array of {shape[0]} numbers, got {action!r}") from None
     if a.shape != shape:
         raise ValueError(f"action must have shape {shape} ({', '.join(names)}, normalized to [-1, 1]), got shape {a.shape}")
-    if not math.isfinite(np.add.reduce(a)):
-        raise ValueError(f"action must be finite, got {a.tolist()} for {list(names)}")
-    return np.minimum(np.maximum(a, -1.0), 1.0)  # clip (finite: the same values), without np.clip's call overhead
+    if not clip_finite(a):
+        raise ValueError(f"action must be finite, got {np.asarray(action, dtype=float).tolist()} for {list(names)}")
+    return a
 
 
 class RewardComposer:

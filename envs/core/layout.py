@@ -7,6 +7,7 @@ name, so classical controllers read exactly the observation a learned policy get
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -26,7 +27,7 @@ class Layout:
         if any(int(e[1]) <= 0 for e in self.entries):
             raise ValueError("layout sizes must be positive")
 
-    @property
+    @cached_property  # read at every step
     def size(self) -> int:
         return sum(e[1] for e in self.entries)
 

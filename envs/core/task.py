@@ -15,6 +15,10 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   step, what the envs call: ``shared(obs, state)`` -- what the two both use -- once, handed to
   ``reward(..., shared)`` and ``metrics(..., shared)`` (called alone, they compute it themselves);
 * ``terminated(obs, state)`` -> ``(...)`` bool;
+* ``outcome(state, signals, action, previous_action)`` -> ``(obs, reward terms, metrics,
+  terminated)`` of a step: what the envs call after the physics (default: :meth:`observe`, then
+  :meth:`evaluate` and :meth:`terminated`; a task with compiled kernels does it in one call,
+  ``envs/core/kernels.py``);
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
 * ``substep(state, time, rows=None)`` (only where ``has_substep``, and only in the control steps
   for which ``needs_substeps(state)`` is true): inputs that must follow the state or the time at
@@ -119,6 +123,15 @@ class Task:
 
     def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
         return np.zeros(obs.shape[:-1], dtype=bool)
+
+    def outcome(self, state, signals, action, previous_action):
+        """(observation, reward terms, metrics, terminated) after a step that applied ``action``; one
+        env's metrics are floats."""
+        obs = self.observe(state, signals, action)
+        terms, metrics = self.evaluate(obs, action, previous_action, signals, state)
+        if obs.ndim == 1:
+            metrics = {name: float(v) for name, v in metrics.items()}
+        return obs, terms, metrics, self.terminated(obs, state)
 
     def initial_state(self, rng: np.random.Generator, noise_scale: float, phase0: float) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError

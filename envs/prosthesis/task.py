@@ -38,10 +38,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
+from gaitgym.envs.core.kernels import kernel, named, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
-from gaitgym.envs.core.rewards import action_rate, exp_tracking, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, column, where
+from gaitgym.envs.core.task import Task
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.prosthesis.model import JOINTS, RigModel
 
@@ -103,8 +103,13 @@ class ProsthesisTask(Task):
         self._gain, self._centre = action_scale.half_range, action_scale.centre
         self._rail = self._gain * (1.0 - 1e-6)  # an amplifier command this close to its limit is at the rail
         self.scales = (config.hip_tracking_scale, config.thigh_tracking_scale, config.knee_scale, config.grf_scale)
-        self._kernel_scales = np.array(self.scales)[:, None]  # (hip, thigh, knee, grf) for exp_tracking over (..., 4, 1)
         self.grf_target = config.target_peak_force if config.contact else 0.0
+        tm = self.treadmill
+        ctrl = np.arange(model.nu)[self.ctrl_index]
+        self._k = np.array([*ctrl, self.damper_ctrl, tm.drive, adr["load_cell_force"], self._n_obs_signals, self._ref.start,
+                            tm.deck_q, tm.deck_v, tm.force, self._foot_vx, tm.belt_v], dtype=np.int64)  # fmt: skip
+        self._kp = np.array([*self._centre, *self._gain, *self._rail, self.flexion_gain, self.extension_gain, self.belt_speed,
+                             *self.scales, tm.deck_stiffness, tm.deck_rest, tm.deck_damping])  # fmt: skip
 
     # -- no-slip stance (belt speed and landing) --------------------------------------------------
     def _place_rig(self, config, grid, values):
@@ -216,64 +221,40 @@ class ProsthesisTask(Task):
             -1,
         )
 
-    # -- actuation ---------------------------------------------------------------------------------
+    # -- the per-step logic: compiled kernels over rows (module end; envs/core/kernels.py) ----------
     def actuate(self, state, action, signals):
-        ctrl = state["ctrl"]
-        ctrl[..., self.ctrl_index] = self._centre + self._gain * action
-        flexing = column(state["qvel"], 2) < 0.0
-        ctrl[..., self.damper_ctrl] = where(flexing, self.flexion_gain, self.extension_gain)
-        self.treadmill.run(ctrl, self.belt_speed)
+        _actuate(rows(state["ctrl"]), rows(state["qvel"]), rows(action), self._k, self._kp)
 
-    # -- observation, reward, metrics ------------------------------------------------------------
     def observe(self, state, signals, previous_action):
-        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        load = s[..., self._load_cell]
-        return np.concatenate(
-            [q[..., 0:3], v[..., 0:3], load[..., 0:1], load[..., 2:3], signals[..., : self._n_obs_signals], previous_action], -1
-        )
+        q = state["qpos"]
+        obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
+        _observe(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(signals), rows(previous_action), self._k, rows(obs))
+        return obs
 
-    def _targets(self, signals):
-        return column(signals, self._n_obs_signals), column(signals, self._n_obs_signals + 1)
+    def reward(self, obs, action, previous_action, signals, state, shared=None):
+        terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
+        _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qpos"]), rows(state["qvel"]),
+                rows(state["sensordata"]), self._k, self._kp, rows(terms))  # fmt: skip
+        return terms
+
+    def metrics(self, obs, state, shared=None):
+        values = np.empty(obs.shape[:-1] + (len(METRICS),))
+        _metrics(rows(obs), rows(state["qpos"]), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]),
+                 self._k, self._kp, rows(values))  # fmt: skip
+        return named(METRICS, values)
+
+    def outcome(self, state, signals, action, previous_action):
+        q = state["qpos"]
+        lead = q.shape[:-1]
+        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
+        values = np.empty(lead + (len(METRICS),))
+        _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]), rows(signals), rows(action),
+              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
+        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
 
     def belt_force(self, state):
         """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
         return self.treadmill.deck_support_force(state["qpos"], state["qvel"])
-
-    def foot_slip(self, state):
-        """Foot minus belt speed while the foot touches the belt (m/s), else 0."""
-        s, belt = state["sensordata"], self.treadmill
-        touching = belt.normal_force(s) > 1.0
-        return where(touching, column(s, self._foot_vx) - belt.velocity(state["qvel"]), 0.0)
-
-    def shared(self, obs, state):
-        """(hip, thigh) tracking errors, belt force, foot slip."""
-        return obs[..., self._q][..., 0:2] - obs[..., self._ref], self.belt_force(state), self.foot_slip(state)
-
-    def reward(self, obs, action, previous_action, signals, state, shared=None):
-        err, grf, slip = self.shared(obs, state) if shared is None else shared
-        knee_ref, grf_ref = self._targets(signals)
-        # the four tracking kernels exp(-(error / scale)^2) at once (exp_tracking of each, elementwise)
-        errors = np.concatenate([err, (-column(obs, 2) - knee_ref)[..., None], (grf - grf_ref)[..., None]], -1)
-        tracking = exp_tracking(errors[..., None], self._kernel_scales)
-        return stack_terms(
-            tracking[..., 0], tracking[..., 1], normalized_effort(action, 1.0), action_rate(action, previous_action), slip**2,
-            tracking[..., 2], tracking[..., 3],
-        )  # fmt: skip
-
-    def metrics(self, obs, state, shared=None):
-        err, grf, slip = self.shared(obs, state) if shared is None else shared
-        volts = state["ctrl"][..., self.ctrl_index]
-        at_rail = np.abs(volts - self._centre) >= self._rail
-        return {
-            "hip_error": column(err, 0),
-            "thigh_error": column(err, 1),
-            "knee_flexion": -column(obs, 2),
-            "vertical_grf": grf,
-            "hip_voltage": column(volts, 0),
-            "thigh_voltage": column(volts, 1),
-            "foot_slip": slip,
-            "saturated": np.logical_or.reduce(at_rail, axis=-1).astype(float),  # np.any, without its call overhead
-        }
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
@@ -299,3 +280,98 @@ class ProsthesisTask(Task):
         qpos[self.treadmill.deck_q] = min(foot_z, self.deck_rest) if on_path else self.deck_rest
         self.treadmill.start(qvel, self.belt_speed)
         return qpos, qvel
+
+
+# -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
+METRICS = ("hip_error", "thigh_error", "knee_flexion", "vertical_grf", "hip_voltage", "thigh_voltage", "foot_slip", "saturated")
+# ProsthesisTask._k: actuator ids, sensordata/observation addresses, joint addresses
+_HIP_CTRL, _THIGH_CTRL, _DAMPER, _DRIVE, _LOAD_CELL, _N_SIGNALS, _REF, _DECK_Q, _DECK_V, _TOUCH, _FOOT_VX, _BELT_V = range(12)
+# ProsthesisTask._kp: amplifier centre (2), gain (2), rail (2); damper gains; belt speed; kernel scales; deck
+_CENTRE, _GAIN, _RAIL, _FLEX_GAIN, _EXT_GAIN, _BELT_SPEED = 0, 2, 4, 6, 7, 8
+_HIP_SCALE, _THIGH_SCALE, _KNEE_SCALE, _GRF_SCALE, _DECK_K, _DECK_REST, _DECK_C = range(9, 16)
+
+
+@kernel
+def _actuate_row(ctrl, v, action, k, p):
+    """Amplifier commands, the damper's check valve (flexion coefficient while the knee flexes), the belt."""
+    ctrl[k[_HIP_CTRL]] = p[_CENTRE] + p[_GAIN] * action[0]
+    ctrl[k[_THIGH_CTRL]] = p[_CENTRE + 1] + p[_GAIN + 1] * action[1]
+    ctrl[k[_DAMPER]] = p[_FLEX_GAIN] if v[2] < 0.0 else p[_EXT_GAIN]
+    ctrl[k[_DRIVE]] = -p[_BELT_SPEED]
+
+
+@kernel
+def _observe_row(q, v, s, signals, previous_action, k, obs):
+    """q (3), q_rate (3), load cell x and z, phase .. reference preview, previous action."""
+    obs[0:3] = q[0:3]
+    obs[3:6] = v[0:3]
+    obs[6], obs[7] = s[k[_LOAD_CELL]], s[k[_LOAD_CELL] + 2]
+    n = k[_N_SIGNALS]
+    obs[8 : 8 + n] = signals[:n]
+    obs[8 + n :] = previous_action
+
+
+@kernel
+def _shared_row(obs, q, v, s, k, p):
+    """(hip error, thigh error, belt force on the deck's support, foot slip while touching)."""
+    grf = -p[_DECK_K] * (q[k[_DECK_Q]] - p[_DECK_REST]) - p[_DECK_C] * v[k[_DECK_V]]
+    slip = s[k[_FOOT_VX]] - v[k[_BELT_V]] if s[k[_TOUCH]] > 1.0 else 0.0
+    return obs[0] - obs[k[_REF]], obs[1] - obs[k[_REF] + 1], grf, slip
+
+
+@kernel
+def _reward_row(obs, action, previous_action, signals, q, v, s, k, p, terms):
+    """Tracking kernels exp(-(error / scale)^2) of hip, thigh, knee and belt force; effort; action rate; slip^2."""
+    hip, thigh, grf, slip = _shared_row(obs, q, v, s, k, p)
+    n = k[_N_SIGNALS]  # the knee and force references follow the observed signals
+    knee, force = (-obs[2] - signals[n]) / p[_KNEE_SCALE], (grf - signals[n + 1]) / p[_GRF_SCALE]
+    hip, thigh = hip / p[_HIP_SCALE], thigh / p[_THIGH_SCALE]
+    effort = rate = 0.0
+    for j in range(action.size):
+        d = action[j] - previous_action[j]
+        effort += action[j] * action[j]
+        rate += d * d
+    terms[0], terms[1] = np.exp(-(hip * hip)), np.exp(-(thigh * thigh))
+    terms[2], terms[3], terms[4] = effort / action.size, rate / action.size, slip * slip
+    terms[5], terms[6] = np.exp(-(knee * knee)), np.exp(-(force * force))
+
+
+@kernel
+def _metrics_row(obs, q, v, s, ctrl, k, p, m):
+    hip, thigh, grf, slip = _shared_row(obs, q, v, s, k, p)
+    hip_v, thigh_v = ctrl[k[_HIP_CTRL]], ctrl[k[_THIGH_CTRL]]
+    saturated = abs(hip_v - p[_CENTRE]) >= p[_RAIL] or abs(thigh_v - p[_CENTRE + 1]) >= p[_RAIL + 1]
+    m[0], m[1], m[2], m[3] = hip, thigh, -obs[2], grf
+    m[4], m[5], m[6], m[7] = hip_v, thigh_v, slip, 1.0 if saturated else 0.0
+
+
+@kernel
+def _actuate(ctrl, v, action, k, p):
+    for r in range(ctrl.shape[0]):
+        _actuate_row(ctrl[r], v[r], action[r], k, p)
+
+
+@kernel
+def _observe(q, v, s, signals, previous_action, k, obs):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], previous_action[r], k, obs[r])
+
+
+@kernel
+def _reward(obs, action, previous_action, signals, q, v, s, k, p, terms):
+    for r in range(obs.shape[0]):
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, p, terms[r])
+
+
+@kernel
+def _metrics(obs, q, v, s, ctrl, k, p, m):
+    for r in range(obs.shape[0]):
+        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, p, m[r])
+
+
+@kernel
+def _step(q, v, s, ctrl, signals, action, previous_action, k, p, obs, terms, m):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], action[r], k, obs[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, p, terms[r])
+        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, p, m[r])

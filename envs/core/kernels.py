@@ -1,0 +1,67 @@
+"""Compiled per-step task logic (Numba): one implementation for one env and for a batch.
+
+A task's per-step arithmetic -- observation, reward terms, metrics, termination -- touches a few
+dozen numbers per env.  In NumPy each operation is a ufunc call with a ~1 us floor, which made the
+Python layer cost more than the physics (issue 18).  A task may instead write that arithmetic as
+:func:`kernel` functions that loop over the rows of ``(N, k)`` arrays: the single env passes its
+``(k,)`` MjData views as one-row ``(1, k)`` views (:func:`rows`), the batched env its bound
+``(N, k)`` fields, so both run the same compiled code and stay bit-identical by construction.
+
+Kernels are compiled on first use and cached on disk next to the source (Numba's ``cache=True``;
+a read-only install falls back to the user's cache directory), so a fresh process loads them in
+milliseconds.  They use strict IEEE arithmetic (no ``fastmath``): sums and products round as
+NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
+
+Constants reach a kernel as one float64 array and one int64 array (cheaper to pass than many
+scalars or a tuple), read through index names declared beside the kernel.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+__all__ = ["all_finite", "clip_finite", "kernel", "named", "rows"]
+
+kernel = numba.njit(cache=True, nogil=True)
+
+
+def rows(x: np.ndarray, ndim: int = 1) -> np.ndarray:
+    """``x`` as ``(N, ...)`` rows: a one-row view of one env's array of ``ndim`` dimensions (``(k,)``;
+    ``(nbody, 6)`` for ``xfrc_applied``: ``ndim=2``), a batch's ``(N, ...)`` as is."""
+    return x[None] if x.ndim == ndim else x
+
+
+def named(names: tuple[str, ...], values: np.ndarray) -> dict:
+    """Metrics ``{name: value}`` from a kernel's ``(..., len(names))`` output: floats for one env's
+    ``(k,)`` row, ``(N,)`` column views for a batch's."""
+    return dict(zip(names, values.tolist() if values.ndim == 1 else values.T))
+
+
+@kernel
+def all_finite(x):
+    """Whether every entry of the C-contiguous array ``x`` is finite."""
+    for v in x.reshape(-1):
+        if not np.isfinite(v):
+            return False
+    return True
+
+
+@kernel
+def _clip_finite(a):
+    finite = True
+    for i in range(a.size):
+        v = a[i]
+        if not np.isfinite(v):
+            finite = False
+        elif v > 1.0:
+            a[i] = 1.0
+        elif v < -1.0:
+            a[i] = -1.0
+    return finite
+
+
+def clip_finite(a: np.ndarray) -> bool:
+    """Clip the C-contiguous float64 array ``a`` to [-1, 1] in place (``np.clip``'s values for
+    finite entries); False if any entry is not finite."""
+    return _clip_finite(a.reshape(-1))
