@@ -272,18 +272,21 @@ class GaitEnv(MujocoEnv):
 
     def step(self, action):
         a = check_action(action, self.action_space.shape, self.action_scale.names)
-        data, k = self.data, self._step_index
-        t_min = data.time + self._half_dt
+        data, k, schedule = self.data, self._step_index, self._schedule
+        t_min = data.time + 0.5 * self._dt
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
         # time running backwards, except in a first step, where the warning counters are read
         warnings = self._bad_state_warnings() if t_min < self._dt else None
         task = self._task
-        task.actuate(self._state, self._delay.push(a), self._signals(k))
-        self._physics_steps()
+        task.actuate(self._state, self._delay.push(a), schedule[k] if k < len(schedule) else self._signals(k))
+        if task.has_substep and task.needs_substeps(self._state):
+            self._substeps()
+        else:
+            mujoco.mj_step(self.model, data, nstep=self.frame_skip)
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
-        self._step_index = k + 1
-        signals = self._signals(k + 1)
+        self._step_index = k = k + 1
+        signals = schedule[k] if k < len(schedule) else self._signals(k)
         obs, terms, metrics, terminated = task.outcome(self._state, signals, a, self._prev_action)  # of the true state
         if not all_finite(obs):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()
@@ -292,29 +295,17 @@ class GaitEnv(MujocoEnv):
         info.update(metrics)
         info["sim_unstable"] = False
         self._prev_action = a
-        terminated = bool(terminated)
         self._last_obs = obs = self._sensing.observe(obs, self.np_random)  # what the policy sees
-        truncated = self.data.time >= self._end_time
         if self.render_mode == "human":
             self.render()
-        return obs, reward, terminated, bool(truncated), info
+        return obs, reward, bool(terminated), data.time >= self.episode_duration - 0.5 * self._dt, info
 
-    def _physics_steps(self) -> None:
+    def _substeps(self) -> None:
+        """A control step whose inputs follow the state or the time at every physics step (``Task.substep``)."""
         task = self._task
-        if not (task.has_substep and task.needs_substeps(self._state)):
-            mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
-            return
         for _ in range(self.frame_skip):
             task.substep(self._state, self.data.time)
             mujoco.mj_step(self.model, self.data)
-
-    @property
-    def _half_dt(self) -> float:
-        return 0.5 * self._dt
-
-    @property
-    def _end_time(self) -> float:
-        return self.episode_duration - 0.5 * self._dt
 
     def _bad_state_warnings(self) -> int:
         return int(self.data.warning.number[_BAD_STATE].sum())

@@ -65,7 +65,7 @@ class BatchedSimulation:
         self.state = {name: self.batch.bind(name) for name in self.task.state_fields}
         self.state.update({name: self.batch.expand(name) for name in self.task.model_fields})
         self._time = self.batch.bind("time")
-        self.weights = env._weights
+        self.rewards = env._rewards
         self.reward_keys = env._reward_keys
         self.dt = env.dt
         self.rngs = [seeding.np_random()[0] for _ in range(n)]
@@ -252,18 +252,18 @@ class BatchedSimulation:
             metrics = {k: np.array([m[k] for _, _, m, _ in per]) for k in per[0][2]}
             terminated = np.array([bool(d) for _, _, _, d in per])
         unstable = (self._time < t_min) | (self.batch.warning[:, _BAD_STATE, 1].sum(axis=1) != warnings) | ~np.isfinite(obs).all(axis=1)
-        weighted = self.weights * terms
+        reward, weighted = self.rewards.weigh_batch(np.asarray(terms, dtype=float))
         truncated = self._time >= self.end_time
         obs = self._sense(obs, ids)
         if unstable.any():  # as the single env: last finite observation, no reward, truncated
             obs[unstable] = self.obs[unstable]
-            weighted[unstable] = 0.0
+            weighted[unstable], reward[unstable] = 0.0, 0.0
             terminated = terminated & ~unstable
             truncated = truncated | unstable
             metrics = {k: np.where(unstable, self.metrics[k], v) for k, v in metrics.items()}
         self.obs, self.metrics = obs, {k: np.array(v, dtype=float) for k, v in metrics.items()}
         self.previous_action = a
-        return obs.copy(), weighted.sum(axis=1), terminated, truncated, weighted, self.metrics, unstable
+        return obs.copy(), reward, terminated, truncated, weighted, self.metrics, unstable
 
     def reset_infos(self, ids) -> dict:
         """Per-simulation draws of ``randomize`` for ``ids``: {"randomized/<field>": array}."""

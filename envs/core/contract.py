@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitgym.envs.core.kernels import clip_finite
+from gaitgym.envs.core.kernels import clip_finite, weigh_rows
 
 __all__ = ["RewardComposer", "check_action"]
 
@@ -40,8 +40,17 @@ class RewardComposer:
         self.keys = tuple(f"reward/{k}" for k in terms)
 
     def weigh(self, unweighted) -> tuple[float, dict[str, float], np.ndarray]:
-        weighted = self.weights * np.asarray(unweighted, dtype=float)
-        return float(np.add.reduce(weighted)), dict(zip(self.keys, weighted.tolist())), weighted  # (add.reduce: sum's arithmetic)
+        """One env's (reward, ``{"reward/<term>": weighted}``, weighted terms)."""
+        reward, weighted = self.weigh_batch(np.asarray(unweighted, dtype=float)[None])
+        return float(reward[0]), dict(zip(self.keys, weighted[0].tolist())), weighted[0]
+
+    def weigh_batch(self, terms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(reward (N,), weighted terms (N, n_terms)) of a batch's ``(N, n_terms)`` terms: the same
+        arithmetic as :meth:`weigh`, row by row (a compiled kernel: a NumPy reduction of a few
+        numbers costs microseconds)."""
+        weighted, reward = np.empty(terms.shape), np.empty(terms.shape[0])
+        weigh_rows(self.weights, terms, weighted, reward)
+        return reward, weighted
 
     def zeros(self) -> dict[str, float]:
         return {key: 0.0 for key in self.keys}

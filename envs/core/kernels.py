@@ -21,7 +21,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["all_finite", "clip_finite", "kernel", "named", "rows"]
+__all__ = ["all_finite", "clip_finite", "kernel", "named", "rows", "weigh_rows"]
 
 kernel = numba.njit(cache=True, nogil=True)
 
@@ -36,6 +36,18 @@ def named(names: tuple[str, ...], values: np.ndarray) -> dict:
     """Metrics ``{name: value}`` from a kernel's ``(..., len(names))`` output: floats for one env's
     ``(k,)`` row, ``(N,)`` column views for a batch's."""
     return dict(zip(names, values.tolist() if values.ndim == 1 else values.T))
+
+
+@kernel
+def weigh_rows(weights, terms, weighted, reward):
+    """``weighted = weights * terms`` per row of ``(N, n_terms)`` terms, ``reward`` (N,) their sum in term order."""
+    for r in range(terms.shape[0]):
+        total = 0.0
+        for i in range(weights.size):
+            w = weights[i] * terms[r, i]
+            weighted[r, i] = w
+            total += w
+        reward[r] = total
 
 
 @kernel
