@@ -44,9 +44,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from gaitgym.envs.core.kernels import kernel
+
 __all__ = [
     "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_linearization", "elastic_moment",
-    "limit_moment", "linearization_scalar", "passive_moment", "passive_scalar",
+    "joint_linearization", "joint_passive", "limit_moment", "linearization_scalar", "passive_moment", "passive_scalar",
 ]  # fmt: skip
 
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
@@ -113,42 +115,45 @@ def limit_moment(q):
     return -beta * LIMIT_STIFFNESS * (q - bound), beta * LIMIT_DAMPING
 
 
-_HORNER = tuple(tuple(float(c) for c in row[::-1]) for row in _COEFFS)  # highest power first
-_BOUNDS = tuple((float(lo), float(hi)) for lo, hi in RANGES)
+_HORNER = _COEFFS[:, ::-1].copy()  # highest power first, for the kernels
+_LOW, _HIGH = RANGES[:, 0].copy(), RANGES[:, 1].copy()
+
+
+@kernel
+def joint_linearization(j, x):
+    """:func:`elastic_linearization` of leg joint ``j`` at angle ``x`` (compiled, the same
+    operations in the same order: bit-identical, tested).  Returns (moment, stiffness)."""
+    m = slope = 0.0
+    for c in _HORNER[j]:
+        slope = slope * x + m
+        m = m * x + c
+    return m, -slope
+
+
+@kernel
+def joint_passive(j, x):
+    """:func:`elastic_moment` + :func:`limit_moment` of leg joint ``j`` at angle ``x`` (compiled,
+    bit-identical, tested).  Returns (moment, damping)."""
+    m = 0.0
+    for c in _HORNER[j]:
+        m = m * x + c
+    low, high = _LOW[j], _HIGH[j]
+    over = x - high
+    d = min(max(over, low - x, 0.0), BLEND_WIDTH)
+    beta = 1.0 if d >= BLEND_WIDTH else d**3.0 * (1e4 + d * (-1.5e5 + d * 6e5))  # (pow, as numpy: d * d * d differs in the last bit)
+    return m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)), beta * LIMIT_DAMPING
 
 
 def passive_scalar(q, joints=None) -> tuple[list[float], list[float]]:
-    """:func:`elastic_moment` + :func:`limit_moment` for one leg (five floats, or the angles of the
-    joint indices ``joints``), in scalar arithmetic: the same operations in the same order, so
-    bit-identical to the array functions (tested), at a fraction of their cost on five-element
-    arrays.  Returns (moment, damping)."""
-    joints = range(len(_HORNER)) if joints is None else joints
-    moment, damping = [], []
-    for x, j in zip(q, joints):
-        coeffs, (low, high) = _HORNER[j], _BOUNDS[j]
-        m = 0.0
-        for c in coeffs:
-            m = m * x + c
-        over = x - high
-        d = min(max(over, low - x, 0.0), BLEND_WIDTH)
-        beta = 1.0 if d >= BLEND_WIDTH else d**3 * (1e4 + d * (-1.5e5 + d * 6e5))  # (pow, as numpy: d * d * d differs in the last bit)
-        moment.append(m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)))
-        damping.append(beta * LIMIT_DAMPING)
-    return moment, damping
+    """:func:`joint_passive` of one leg's five angles (or of the joint indices ``joints``): (moment, damping) lists."""
+    pairs = [joint_passive(j, x) for x, j in zip(q, range(len(JOINTS)) if joints is None else joints)]
+    return [m for m, _ in pairs], [d for _, d in pairs]
 
 
 def linearization_scalar(q) -> tuple[list[float], list[float]]:
-    """:func:`elastic_linearization` for one leg (five floats) in scalar arithmetic, bit-identical
-    to the array function (tested).  Returns (moment, stiffness)."""
-    moment, stiffness = [], []
-    for x, coeffs in zip(q, _HORNER):
-        m = slope = 0.0
-        for c in coeffs:
-            slope = slope * x + m
-            m = m * x + c
-        moment.append(m)
-        stiffness.append(-slope)
-    return moment, stiffness
+    """:func:`joint_linearization` of one leg's five angles: (moment, stiffness) lists."""
+    pairs = [joint_linearization(j, x) for j, x in enumerate(q)]
+    return [m for m, _ in pairs], [k for _, k in pairs]
 
 
 def passive_moment(q, q_rate):

@@ -48,13 +48,14 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from gaitgym.envs.core.kernels import kernel, named
+from gaitgym.envs.core.kernels import rows as as_rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
-from gaitgym.envs.core.rewards import action_rate, bound_violation, normalized_effort, stack_terms
-from gaitgym.envs.core.task import Task, as_slice, column, where
+from gaitgym.envs.core.task import Task, as_slice
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
-from gaitgym.envs.pelvis.passive import RANGES, elastic_linearization, elastic_moment, limit_moment, linearization_scalar, passive_scalar
+from gaitgym.envs.pelvis.passive import RANGES, joint_linearization, joint_passive
 
 __all__ = ["ANGLES", "SwingTask"]
 
@@ -144,6 +145,21 @@ class SwingTask(Task):
         ))  # fmt: skip
         self._s = self.observation_layout.slices
         self.scales = (config.tracking_scale, config.terminal_angle_scale, config.terminal_position_scale)
+        leg_q, leg_v = self._leg_q_slice, self._leg_v_slice
+        if not all(isinstance(i, slice) for i in (self._angle_q, self._angle_v, self._slide_q, leg_q, leg_v, self._leg_joints)):
+            raise ValueError("pelvis MJCF: the pelvis and leg joints and the stance hip slides must each be in order")
+        s = self._s
+        self._k = np.array([
+            *np.arange(model.nu)[self.ctrl_index], self.treadmill.drive, *self.servo_ctrl, *self.servo_act, leg_q.start, leg_v.start,
+            self._leg_joints.start, self._angle_q.start, self._angle_v.start, self._slide_q.start, self._heel.start, self._toe.start,
+            self._heel_vel.start, self._toe_vel.start, self.treadmill.force, self.treadmill.belt_v, int(config.passive_substeps),
+        ], dtype=np.int64)  # fmt: skip
+        assert s["reference"].start == _REF_OBS and s["previous_action"].start == _PREVIOUS_OBS  # the kernels' layout
+        self._kp = np.concatenate([
+            action_scale.centre, action_scale.half_range, self.base_damping, self.target, self.heel_target, self.sole_radius,
+            self.effort_weights, self._effort_root, self.bounds,
+            [self.belt_speed, self.dt, self.belt_height, *self.scales, self.leg_weight],
+        ])  # fmt: skip
 
     # -- references ------------------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -188,39 +204,29 @@ class SwingTask(Task):
         """The stance hip servos' targets (m): the prescribed translation, led by its rate (``servo_lead``)."""
         return self.stance_hip(progress) + self.servo_lead * self.stance_hip(progress, 1)
 
-    # -- actuation and passive moments -----------------------------------------------------------
+    # -- the per-step logic: compiled kernels over rows (module end; envs/core/kernels.py) ----------
     def actuate(self, state, action, signals):
-        ctrl = state["ctrl"]
-        ctrl[..., self.ctrl_index] = self.action_scale.to_physical(action)
-        self.treadmill.run(ctrl, self.belt_speed)
-        # the stance hip servos' targets (their activations) start the step on the prescribed
-        # translation and move at its rate (their ctrl) to where it is at the step's end
-        state["act"][..., self._servo_act] = signals[..., _SERVO_TARGET]
-        ctrl[..., self._servo_slice] = signals[..., _SERVO_RATE]
-        # the passive leg: the elastic moments linearized about the step's start, a joint spring
-        # MuJoCo applies at every physics step -- except for the joints near a bound: no spring,
-        # their exact moments at every physics step (``substep``; a zero stiffness marks them)
-        q = state["qpos"][..., self._leg_q_slice]
-        moment, stiffness = linearization_scalar(q.tolist()) if q.ndim == 1 else elastic_linearization(q)
-        exact = self.near_bounds(state)
-        state["qfrc_applied"][..., self._leg_v_slice] = moment
-        state["jnt_stiffness"][..., self._leg_joints] = (
-            [0.0 if e else k for e, k in zip(exact, stiffness)] if q.ndim == 1 else np.where(exact, 0.0, stiffness)
-        )
-        state["qpos_spring"][..., self._leg_q_slice] = q
-        state["dof_damping"][..., self._leg_v_slice] = self.base_damping
+        """Pelvis moments, the belt, the stance hip servos, the passive leg's springs.
+
+        The stance hip servos' targets (their activations) start the step on the prescribed
+        translation and move at its rate (their ctrl) to where it is at the step's end.  The
+        passive leg: the elastic moments linearized about the step's start, a joint spring MuJoCo
+        applies at every physics step -- except for the joints near a bound (:meth:`near_bounds`):
+        no spring, their exact moments at every physics step (:meth:`substep`; a zero stiffness
+        marks them).
+        """
+        _actuate(as_rows(state["ctrl"]), as_rows(state["act"]), as_rows(state["qpos"]), as_rows(state["qvel"]),
+                 as_rows(state["qfrc_applied"]), as_rows(state["jnt_stiffness"]), as_rows(state["qpos_spring"]),
+                 as_rows(state["dof_damping"]), as_rows(signals), as_rows(action), self._k, self._kp)  # fmt: skip
 
     def near_bounds(self, state):
-        """The leg joints simulated exactly this control step, (..., 5) bool: all with
-        ``passive_substeps``, else those that could reach a hard limit's blend within the step
-        (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
-        q, v = state["qpos"][..., self._leg_q_slice], state["qvel"][..., self._leg_v_slice]
-        if q.ndim == 1:  # one simulation: the same arithmetic on floats
-            every = self.config.passive_substeps
-            return [every or x - low < (reach := abs(w) * (2.0 * self.dt) + LIMIT_MARGIN) or high - x < reach
-                    for x, w, (low, high) in zip(q.tolist(), v.tolist(), self._bounds)]  # fmt: skip
-        reach = np.abs(v) * (2.0 * self.dt) + LIMIT_MARGIN
-        return (q - self._low < reach) | (self._high - q < reach) | self.config.passive_substeps
+        """The leg joints simulated exactly this control step, (..., 5) bool (a list for one env):
+        all with ``passive_substeps``, else those that could reach a hard limit's blend within the
+        step (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
+        q = state["qpos"]
+        near = np.empty(q.shape[:-1] + (len(LEG_JOINTS),), dtype=bool)
+        _near_bounds(as_rows(q), as_rows(state["qvel"]), self._k, self._kp, as_rows(near))
+        return near.tolist() if q.ndim == 1 else near
 
     def needs_substeps(self, state):
         """Whether :meth:`actuate` left a leg joint to be simulated exactly this control step (a
@@ -232,23 +238,11 @@ class SwingTask(Task):
         """The exact passive moments (polynomials and hard limits) at this physics step of the
         joints without a linearized spring this control step (zero stiffness), in the simulations
         ``rows`` (a mask over a batch; default all)."""
-        if rows is None and state["qpos"].ndim == 1:  # one simulation: scalar arithmetic, bit-identical to the array path (tested)
-            joints = [j for j, k in enumerate(state["jnt_stiffness"][self._leg_joints].tolist()) if k == 0.0]
-            q = state["qpos"][self._leg_q_slice].tolist()
-            moment, damping = passive_scalar([q[j] for j in joints], joints)
-            for j, m, d in zip(joints, moment, damping):
-                state["qfrc_applied"][self._leg_dofs[j]] = m
-                state["dof_damping"][self._leg_dofs[j]] = self.base_damping[j] + d
-            return
-        exact = state["jnt_stiffness"][..., self._leg_joints] == 0.0
-        q = state["qpos"][..., self._leg_q_slice]
-        stiff, damping = limit_moment(q)
-        moment, damping = elastic_moment(q) + stiff, self.base_damping + damping
-        write = exact if rows is None else exact & np.asarray(rows)[..., None]
-        state["qfrc_applied"][..., self._leg_v_slice] = np.where(write, moment, state["qfrc_applied"][..., self._leg_v_slice])
-        state["dof_damping"][..., self._leg_v_slice] = np.where(write, damping, state["dof_damping"][..., self._leg_v_slice])
+        q = state["qpos"]
+        mask = np.ones(q.shape[:-1], dtype=bool) if rows is None else np.asarray(rows, dtype=bool)
+        _substep(as_rows(q), as_rows(state["jnt_stiffness"]), as_rows(state["qfrc_applied"]), as_rows(state["dof_damping"]),
+                 mask.reshape(-1), self._k, self._kp)  # fmt: skip
 
-    # -- observation, reward, metrics ------------------------------------------------------------
     def sole_clearance(self, sensordata):
         """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (..., 2)."""
         s = sensordata
@@ -258,88 +252,40 @@ class SwingTask(Task):
         """The foot's clearance above the belt (m): the lower of heel and toe."""
         return np.minimum.reduce(self.sole_clearance(state["sensordata"]), -1)
 
-    def foot_slip(self, state):
-        """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
-        s = state["sensordata"]
-        force = self.treadmill.normal_force(s)
-        if np.ndim(force) == 0 and force < TOUCH_FORCE:  # one simulation off the belt (the common case): 0, as below
-            return 0.0
-        belt = self.treadmill.velocity(state["qvel"])
-        relative = np.hypot(s[..., self._sole_vx] - np.asarray(belt)[..., None], s[..., self._sole_vy])  # heel, toe
-        touching = (self.sole_clearance(s) <= 1e-3) & (np.asarray(force) >= TOUCH_FORCE)[..., None]
-        return np.maximum.reduce(np.where(touching, relative, 0.0), -1)
-
     def observe(self, state, signals, previous_action):
-        q, v, s = state["qpos"], state["qvel"], state["sensordata"]
-        target = self.target if q.ndim == 1 else np.broadcast_to(self.target, q.shape[:-1] + (7,))
-        return np.concatenate([
-            q[..., self._angle_q], v[..., self._angle_v], q[..., self._slide_q], signals[..., :_OBSERVED_SIGNALS],
-            target, s[..., self._heel] - self.heel_target, np.minimum.reduce(self.sole_clearance(s), -1)[..., None],
-            previous_action,
-        ], -1)  # fmt: skip
+        q = state["qpos"]
+        obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
+        _observe(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(signals), as_rows(previous_action),
+                 self._k, self._kp, as_rows(obs))  # fmt: skip
+        return obs
 
     def terminal_error(self, obs):
         """Heel-strike error of ``obs``: mean squared angle error over ``terminal_angle_scale`` plus
         squared heel position error over ``terminal_position_scale`` (dimensionless)."""
-        s = self._s
-        _, angle_scale, position_scale = self.scales
-        angles = np.add.reduce(np.square((obs[..., s["q"]] - self.target) / angle_scale), -1) / 7  # (np.mean's arithmetic)
-        return angles + np.add.reduce(np.square(obs[..., s["heel_error"]] / position_scale), -1)  # (np.sum's arithmetic)
-
-    def _terminal(self, final, obs):
-        """The terminal term: the heel-strike error at the last step (``final`` = 1), else 0."""
-        if isinstance(final, np.float64) and final == 0.0:  # one env before heel strike: 0 * (a finite error), without computing it
-            return 0.0
-        return final * self.terminal_error(obs)
-
-    def scuff_force(self, state, signals):
-        """The belt's normal force (N) while contact is a scuff (from 10 % of the swing to the step before heel strike), else 0."""
-        return column(signals, _OBSERVED_SIGNALS + 1) * self.treadmill.normal_force(state["sensordata"])
-
-    def shared(self, obs, state):
-        """The 7 angles and the belt's normal force."""
-        return obs[..., self._s["q"]], self.treadmill.normal_force(state["sensordata"])
+        error = np.empty(obs.shape[:-1])
+        _terminal_errors(as_rows(obs), self._kp, error.reshape(-1))
+        return error if obs.ndim > 1 else float(error)
 
     def reward(self, obs, action, previous_action, signals, state, shared=None):
-        s = self._s
-        q, belt_force = self.shared(obs, state) if shared is None else shared
-        leg_error = q[..., 2:] - obs[..., s["reference"]][..., 2:]
-        return stack_terms(
-            np.exp(-np.add.reduce(np.square(leg_error / self.scales[0]), -1) / 5),  # exp(-mean(...))
-            self._terminal(column(signals, _OBSERVED_SIGNALS), obs),
-            normalized_effort(action * self._effort_root, 1.0),
-            bound_violation(q[..., 0:2], self._low_bounds, self.bounds),
-            column(signals, _OBSERVED_SIGNALS + 1) * belt_force / self.leg_weight,
-            action_rate(action, previous_action),
-        )
+        terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
+        _reward(as_rows(obs), as_rows(action), as_rows(previous_action), as_rows(signals), as_rows(state["sensordata"]),
+                self._k, self._kp, as_rows(terms))  # fmt: skip
+        return terms
 
     def metrics(self, obs, state, shared=None):
-        s = self._s
-        q, belt_force = self.shared(obs, state) if shared is None else shared
-        tau = self.action_scale.to_physical(obs[..., s["previous_action"]])
-        servo = state["actuator_force"][..., self.servo_ctrl]
-        heel_vx = column(state["sensordata"], self._heel_vel.start)
-        progress, remaining = column(obs, s["progress"].start), column(obs, s["time_remaining"].start)
-        in_window = (progress >= SCUFF_START) & (remaining > 0.5 * self.dt)
-        heel_error = obs[..., s["heel_error"]]
-        joint_error = q - self.target
-        return {
-            "swing_progress": progress,
-            "tilt_moment": column(tau, 0),
-            "swivel_moment": column(tau, 1),
-            "effort": np.add.reduce(self.effort_weights * tau * tau, -1) * self.dt,  # N^2 m^2 s this step
-            "pelvis_tilt": column(q, 0),
-            "pelvis_swivel": column(q, 1),
-            "position_error": np.sqrt(np.add.reduce(heel_error * heel_error, -1)),  # (np.linalg.norm's arithmetic)
-            "joint_error": np.sqrt(np.add.reduce(np.square(joint_error), -1) / 7),
-            "foot_clearance": column(obs, s["foot_clearance"].start),
-            "heel_slip": heel_vx - self.treadmill.velocity(state["qvel"]),
-            "stance_hip_force": np.sqrt(np.add.reduce(servo * servo, -1)),
-            "belt_force": belt_force,
-            "scuff_force": where(in_window, belt_force, 0.0),
-            "scuff_time": (in_window & (belt_force >= TOUCH_FORCE)) * self.dt,  # s of scuffing this step
-            "foot_slip": self.foot_slip(state),
-        }
+        values = np.empty(obs.shape[:-1] + (len(METRICS),))
+        _metrics(as_rows(obs), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]),
+                 self._k, self._kp, as_rows(values))  # fmt: skip
+        return named(METRICS, values)
+
+    def outcome(self, state, signals, action, previous_action):
+        q = state["qpos"]
+        lead = q.shape[:-1]
+        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
+        values = np.empty(lead + (len(METRICS),))
+        _step(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]), as_rows(signals),
+              as_rows(action), as_rows(previous_action), self._k, self._kp, as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
+        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
@@ -369,3 +315,202 @@ class SwingTask(Task):
         mujoco.mj_kinematics(self._model, data)
         centres = np.array([data.site("heel").xpos[2], data.site("toe").xpos[2]])
         return float(np.min(centres - self.sole_radius - self.belt_height))
+
+
+# -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
+METRICS = (
+    "swing_progress", "tilt_moment", "swivel_moment", "effort", "pelvis_tilt", "pelvis_swivel", "position_error", "joint_error",
+    "foot_clearance", "heel_slip", "stance_hip_force", "belt_force", "scuff_force", "scuff_time", "foot_slip",
+)  # fmt: skip
+NL = len(LEG_JOINTS)
+_LOW, _HIGH = RANGES[:, 0].copy(), RANGES[:, 1].copy()
+# the observation's layout (SwingTask.observation_layout; checked at construction)
+_PROGRESS_OBS, _REMAINING_OBS, _REF_OBS, _TARGET_OBS, _HEEL_OBS, _CLEARANCE_OBS, _PREVIOUS_OBS = 17, 18, 19, 33, 40, 43, 44
+# SwingTask._k: the moments' actuators, the belt drive, the servos (3) and their activations (3); the leg's qpos, dof and
+# joint starts; the angles' qpos and dof and the slides' qpos starts; sensordata starts; the belt; passive_substeps
+_TILT_CTRL, _SWIVEL_CTRL, _DRIVE, _SERVO, _SERVO_ACT = 0, 1, 2, 3, 6
+_LEG_Q, _LEG_V, _LEG_JOINT, _ANGLE_Q, _ANGLE_V, _SLIDE_Q, _HEEL, _TOE, _HEEL_VEL, _TOE_VEL, _TOUCH, _BELT_V, _EVERY = range(9, 22)
+# SwingTask._kp: moment centre (2), half range (2); leg base damping (5); target angles (7), heel (3); sole radii (2);
+# effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight
+_CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFORT_ROOT, _BOUNDS = 0, 2, 4, 9, 16, 19, 21, 23, 25
+_BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT = range(27, 34)
+
+
+@kernel
+def _near_row(q, v, k, p, j):
+    """Whether leg joint ``j`` could reach a bound's blend within the step (SwingTask.near_bounds)."""
+    x, w = q[k[_LEG_Q] + j], v[k[_LEG_V] + j]
+    reach = abs(w) * (2.0 * p[_DT]) + LIMIT_MARGIN
+    return k[_EVERY] != 0 or x - _LOW[j] < reach or _HIGH[j] - x < reach
+
+
+@kernel
+def _actuate_row(ctrl, act, q, v, applied, stiffness, spring, damping, signals, action, k, p):
+    ctrl[k[_TILT_CTRL]] = p[_CENTRE] + p[_HALF] * action[0]
+    ctrl[k[_SWIVEL_CTRL]] = p[_CENTRE + 1] + p[_HALF + 1] * action[1]
+    ctrl[k[_DRIVE]] = -p[_BELT_SPEED]
+    for i in range(3):
+        act[k[_SERVO_ACT + i]] = signals[_SERVO_TARGET.start + i]
+        ctrl[k[_SERVO + i]] = signals[_SERVO_RATE.start + i]
+    for j in range(NL):
+        x = q[k[_LEG_Q] + j]
+        moment, spring_k = joint_linearization(j, x)
+        applied[k[_LEG_V] + j] = moment
+        stiffness[k[_LEG_JOINT] + j] = 0.0 if _near_row(q, v, k, p, j) else spring_k
+        spring[k[_LEG_Q] + j] = x
+        damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j]
+
+
+@kernel
+def _substep_row(q, stiffness, applied, damping, k, p):
+    for j in range(NL):
+        if stiffness[k[_LEG_JOINT] + j] == 0.0:
+            moment, limit_damping = joint_passive(j, q[k[_LEG_Q] + j])
+            applied[k[_LEG_V] + j] = moment
+            damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j] + limit_damping
+
+
+@kernel
+def _clearance(s, k, p, i):
+    """Height (m) of the heel's (i = 0) or toe's (1) sphere's lowest point above the belt surface."""
+    return s[(k[_HEEL] if i == 0 else k[_TOE]) + 2] - p[_RADIUS + i] - p[_BELT_HEIGHT]
+
+
+@kernel
+def _observe_row(q, v, s, signals, previous_action, k, p, obs):
+    """Angles, rates, stance hip, progress .. reference rates, target, heel error, clearance, previous action."""
+    obs[0:7] = q[k[_ANGLE_Q] : k[_ANGLE_Q] + 7]
+    obs[7:14] = v[k[_ANGLE_V] : k[_ANGLE_V] + 7]
+    obs[14:17] = q[k[_SLIDE_Q] : k[_SLIDE_Q] + 3]
+    obs[17:_TARGET_OBS] = signals[:_OBSERVED_SIGNALS]
+    obs[_TARGET_OBS:_HEEL_OBS] = p[_TARGET : _TARGET + 7]
+    for i in range(3):
+        obs[_HEEL_OBS + i] = s[k[_HEEL] + i] - p[_HEEL_TARGET + i]
+    obs[_CLEARANCE_OBS] = min(_clearance(s, k, p, 0), _clearance(s, k, p, 1))
+    obs[_PREVIOUS_OBS:] = previous_action
+
+
+@kernel
+def _terminal_error(obs, p):
+    angles = position = 0.0
+    for i in range(7):
+        e = (obs[i] - p[_TARGET + i]) / p[_ANGLE_SCALE]
+        angles += e * e
+    for i in range(3):
+        e = obs[_HEEL_OBS + i] / p[_POSITION_SCALE]
+        position += e * e
+    return angles / 7 + position
+
+
+@kernel
+def _reward_row(obs, action, previous_action, signals, s, k, p, terms):
+    """Leg tracking exp(-mean((error / scale)^2)), the heel-strike error at the last step, effort (w tau^2),
+    squared excursion past the pelvis bounds, scuffing (belt force in leg weights), action rate."""
+    tracking = 0.0
+    for i in range(2, 7):
+        e = (obs[i] - obs[_REF_OBS + i]) / p[_TRACKING_SCALE]
+        tracking += e * e
+    final = signals[_OBSERVED_SIGNALS]
+    effort = rate = bound = 0.0
+    for j in range(2):
+        z = action[j] * p[_EFFORT_ROOT + j]
+        d = action[j] - previous_action[j]
+        high = p[_BOUNDS + j]
+        excess = max(obs[j] - high, 0.0) + max(-high - obs[j], 0.0)
+        effort += z * z
+        rate += d * d
+        bound += excess * excess
+    terms[0] = np.exp(-tracking / NL)
+    terms[1] = 0.0 if final == 0.0 else final * _terminal_error(obs, p)
+    terms[2], terms[3] = effort / 2, bound
+    terms[4] = signals[_OBSERVED_SIGNALS + 1] * s[k[_TOUCH]] / p[_LEG_WEIGHT]
+    terms[5] = rate / 2
+
+
+@kernel
+def _foot_slip(v, s, k, p):
+    """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
+    if s[k[_TOUCH]] < TOUCH_FORCE:
+        return 0.0
+    slip = 0.0
+    for i in range(2):
+        if _clearance(s, k, p, i) <= 1e-3:
+            vel = k[_HEEL_VEL] if i == 0 else k[_TOE_VEL]
+            slip = max(slip, np.hypot(s[vel] - v[k[_BELT_V]], s[vel + 1]))
+    return slip
+
+
+@kernel
+def _metrics_row(obs, v, s, force, k, p, m):
+    tilt = p[_CENTRE] + p[_HALF] * obs[_PREVIOUS_OBS]
+    swivel = p[_CENTRE + 1] + p[_HALF + 1] * obs[_PREVIOUS_OBS + 1]
+    heel = joint = servo = 0.0
+    for i in range(3):
+        heel += obs[_HEEL_OBS + i] * obs[_HEEL_OBS + i]
+        f = force[k[_SERVO + i]]
+        servo += f * f
+    for i in range(7):
+        e = obs[i] - p[_TARGET + i]
+        joint += e * e
+    belt = s[k[_TOUCH]]
+    progress, remaining = obs[_PROGRESS_OBS], obs[_REMAINING_OBS]
+    in_window = progress >= SCUFF_START and remaining > 0.5 * p[_DT]
+    m[0], m[1], m[2] = progress, tilt, swivel
+    m[3] = (p[_EFFORT_W] * tilt * tilt + p[_EFFORT_W + 1] * swivel * swivel) * p[_DT]  # N^2 m^2 s this step
+    m[4], m[5], m[6], m[7] = obs[0], obs[1], np.sqrt(heel), np.sqrt(joint / 7)
+    m[8], m[9], m[10], m[11] = obs[_CLEARANCE_OBS], s[k[_HEEL_VEL]] - v[k[_BELT_V]], np.sqrt(servo), belt
+    m[12] = belt if in_window else 0.0
+    m[13] = p[_DT] if in_window and belt >= TOUCH_FORCE else 0.0  # s of scuffing this step
+    m[14] = _foot_slip(v, s, k, p)
+
+
+@kernel
+def _actuate(ctrl, act, q, v, applied, stiffness, spring, damping, signals, action, k, p):
+    for r in range(ctrl.shape[0]):
+        _actuate_row(ctrl[r], act[r], q[r], v[r], applied[r], stiffness[r], spring[r], damping[r], signals[r], action[r], k, p)
+
+
+@kernel
+def _near_bounds(q, v, k, p, near):
+    for r in range(q.shape[0]):
+        for j in range(NL):
+            near[r, j] = _near_row(q[r], v[r], k, p, j)
+
+
+@kernel
+def _substep(q, stiffness, applied, damping, mask, k, p):
+    for r in range(q.shape[0]):
+        if mask[r]:
+            _substep_row(q[r], stiffness[r], applied[r], damping[r], k, p)
+
+
+@kernel
+def _observe(q, v, s, signals, previous_action, k, p, obs):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], previous_action[r], k, p, obs[r])
+
+
+@kernel
+def _terminal_errors(obs, p, error):
+    for r in range(obs.shape[0]):
+        error[r] = _terminal_error(obs[r], p)
+
+
+@kernel
+def _reward(obs, action, previous_action, signals, s, k, p, terms):
+    for r in range(obs.shape[0]):
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, p, terms[r])
+
+
+@kernel
+def _metrics(obs, v, s, force, k, p, m):
+    for r in range(obs.shape[0]):
+        _metrics_row(obs[r], v[r], s[r], force[r], k, p, m[r])
+
+
+@kernel
+def _step(q, v, s, force, signals, action, previous_action, k, p, obs, terms, m):
+    for r in range(obs.shape[0]):
+        _observe_row(q[r], v[r], s[r], signals[r], action[r], k, p, obs[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, p, terms[r])
+        _metrics_row(obs[r], v[r], s[r], force[r], k, p, m[r])
