@@ -223,7 +223,11 @@ class AnkleGeometry:
 
     def joint_coordinates(self, theta) -> np.ndarray:
         """All MJCF joint coordinates (order :data:`JOINTS`) of the closed loop at theta."""
-        f = self._frames(theta)
+        return self.frame_coordinates(self._frames(theta))
+
+    @staticmethod
+    def frame_coordinates(f) -> np.ndarray:
+        """:meth:`joint_coordinates` from the loop's frames (:meth:`joint_jacobian` returns them)."""
         th = f["theta"]
         return np.stack([th[..., 0], th[..., 1], f["w1"], f["l"], f["u1"], f["u2"], f["u3"], f["w2"]], -1)
 

@@ -130,8 +130,8 @@ class AnkleTask(Task):
         """Loop-closed (qpos, qvel) for ankle angles and rates (inverse kinematics)."""
         qpos = self.qpos0.copy()
         qvel = np.zeros(self.nv)
-        jq, _ = self.geometry.joint_jacobian(theta)
-        qpos[self.qpos_index] = self.geometry.joint_coordinates(theta)
+        jq, frames = self.geometry.joint_jacobian(theta)
+        qpos[self.qpos_index] = self.geometry.frame_coordinates(frames)
         qvel[self.dof_index] = jq @ rate
         return qpos, qvel
 
