@@ -148,3 +148,32 @@ def test_column_is_a_scalar_for_one_env_and_a_view_for_a_batch():
     np.testing.assert_array_equal(column(np.zeros((2, 4, 3)) + np.arange(3), 1), np.ones((2, 4)))  # higher ranks: x[..., i]
     assert as_slice([3, 4, 5]) == slice(3, 6)
     np.testing.assert_array_equal(as_slice([0, 2]), [0, 2])
+
+
+def test_weighing_sums_the_weighted_terms_in_order_for_one_env_and_a_batch():
+    """The compiled weighing: each weighted term is weight * term, the reward their sum in term
+    order (what ``info["reward/<term>"]`` adds up to), and a batch's rows are one env's, bit for bit."""
+    from gaitgym.envs.core.contract import RewardComposer
+
+    composer = RewardComposer(AnkleRewardWeights(), BionicAnkleEnv.task_class.reward_terms, "AnkleTask")
+    terms = np.random.default_rng(0).normal(size=(5, len(composer.terms)))
+    batch_reward, batch_weighted = composer.weigh_batch(terms)
+    for row, reward, weighted in zip(terms, batch_reward, batch_weighted):
+        got_reward, info, got_weighted = composer.weigh(row)
+        assert got_reward == reward and np.array_equal(got_weighted, weighted)
+        assert list(info.values()) == [w * t for w, t in zip(composer.weights.tolist(), row.tolist())]
+        total = 0.0
+        for value in info.values():
+            total += value
+        assert got_reward == total
+
+
+def test_actions_are_clipped_to_the_normalized_range_without_touching_the_callers_array():
+    from gaitgym.envs.core.contract import check_action
+
+    action = np.array([1.5, -0.25, -7.0], dtype=np.float32)
+    clipped = check_action(action, (3,), ("a", "b", "c"))
+    assert clipped.dtype == np.float64 and clipped.tolist() == [1.0, -0.25, -1.0]
+    assert action.tolist() == [1.5, -0.25, -7.0]
+    with pytest.raises(ValueError, match=r"must be finite, got \[1.5, nan, -7.0\]"):
+        check_action([1.5, np.nan, -7.0], (3,), ("a", "b", "c"))

@@ -203,3 +203,32 @@ def test_evaluate_is_reward_and_metrics(env_id):
     np.testing.assert_array_equal(batch_terms, np.stack([terms] * 2))
     for key, value in metrics.items():
         np.testing.assert_array_equal(batch_metrics[key], [value, value], err_msg=key)
+
+
+@MUJOCO
+def test_outcome_is_observe_evaluate_and_terminated(env_id):
+    """The one-call ``outcome`` the envs step with (a compiled kernel where a task has one) gives
+    exactly what ``observe``, ``evaluate`` and ``terminated`` give called one by one, for one env and
+    for a batch of two."""
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=5)
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        env.step(rng.uniform(-1, 1, env.action_space.shape))
+    task, state = env._task, env._state
+    a, b = rng.uniform(-1, 1, (2,) + env.action_space.shape)
+    signals = env._signals(env._step_index)
+    obs, terms, metrics, terminated = task.outcome(state, signals, a, b)
+    want_obs = task.observe(state, signals, a)
+    want_terms, want_metrics = task.evaluate(want_obs, a, b, signals, state)
+    np.testing.assert_array_equal(obs, want_obs)
+    np.testing.assert_array_equal(terms, want_terms)
+    assert metrics == {k: float(v) for k, v in want_metrics.items()} and all(type(v) is float for v in metrics.values())
+    assert bool(terminated) == bool(task.terminated(want_obs, state))
+    two = {name: np.stack([np.asarray(v)] * 2) for name, v in state.items()}
+    batch = task.outcome(two, np.stack([signals] * 2), np.stack([a] * 2), np.stack([b] * 2))
+    np.testing.assert_array_equal(batch[0], np.stack([obs] * 2))
+    np.testing.assert_array_equal(batch[1], np.stack([terms] * 2))
+    for key, value in metrics.items():
+        np.testing.assert_array_equal(batch[2][key], [value, value], err_msg=key)
+    np.testing.assert_array_equal(batch[3], [bool(terminated)] * 2)

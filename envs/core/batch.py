@@ -1,4 +1,4 @@
-"""Batched vector envs: N simulations stepped in C by ``mujoco.batch``, task logic in numpy.
+"""Batched vector envs: N simulations stepped in C by ``mujoco.batch``, the task logic over the batch axis.
 
 :class:`BatchedSimulation` keeps the physics of N copies of one gaitgym env in a
 ``mujoco.batch.Batch`` (a thread pool, bit-identical to a loop over MjData) and runs the env's
@@ -35,13 +35,14 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
+from gaitgym.envs.core.kernels import clip_finite, finite_rows, warning_counts
 
 __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
 # rows of MjData.warning that mean MuJoCo reset a diverged simulation; the batch stores (lastinfo, number)
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
-if _BAD_STATE == list(range(_BAD_STATE[0], _BAD_STATE[0] + 3)):  # consecutive rows: a slice reads them without a copy
-    _BAD_STATE = slice(_BAD_STATE[0], _BAD_STATE[0] + 3)
+if _BAD_STATE != list(range(_BAD_STATE[0], _BAD_STATE[0] + 3)):  # the kernel sums consecutive rows
+    raise ImportError(f"gaitgym expects MuJoCo's bad-state warnings in consecutive rows, got {_BAD_STATE}")
 
 
 class BatchedSimulation:
@@ -209,16 +210,15 @@ class BatchedSimulation:
 
         Returns obs, reward, terminated, truncated, weighted terms (N, n_terms), metrics, unstable.
         """
-        a = np.asarray(actions, dtype=float)
+        a = np.array(actions, dtype=float)  # a copy: clipped in place
         if a.shape != (self.num_envs, self.nu):
             raise ValueError(f"actions must have shape {(self.num_envs, self.nu)} (num_envs, actions), got {a.shape}")
-        if not math.isfinite(a.sum()):
-            bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+        if not clip_finite(a):
+            bad = np.flatnonzero(~np.isfinite(np.asarray(actions, dtype=float)).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
-        a = a.clip(-1.0, 1.0)
         applied = np.stack([delay.push(a[i]) for i, delay in enumerate(self.delays)]) if self._delayed else a
         t_min = self._time + 0.5 * self.dt
-        warnings = self.batch.warning[:, _BAD_STATE, 1].sum(axis=1)
+        warnings = self._bad_state_counts()
         ids = np.arange(self.num_envs)
         if self.shared:
             self.task.actuate(self.state, applied, self._signals())
@@ -251,7 +251,9 @@ class BatchedSimulation:
             terms = np.stack([t for _, t, _, _ in per])
             metrics = {k: np.array([m[k] for _, _, m, _ in per]) for k in per[0][2]}
             terminated = np.array([bool(d) for _, _, _, d in per])
-        unstable = (self._time < t_min) | (self.batch.warning[:, _BAD_STATE, 1].sum(axis=1) != warnings) | ~np.isfinite(obs).all(axis=1)
+        finite = np.empty(self.num_envs, dtype=bool)
+        finite_rows(obs, finite)
+        unstable = (self._time < t_min) | (self._bad_state_counts() != warnings) | ~finite
         reward, weighted = self.rewards.weigh_batch(np.asarray(terms, dtype=float))
         truncated = self._time >= self.end_time
         obs = self._sense(obs, ids)
@@ -264,6 +266,12 @@ class BatchedSimulation:
         self.obs, self.metrics = obs, {k: np.array(v, dtype=float) for k, v in metrics.items()}
         self.previous_action = a
         return obs.copy(), reward, terminated, truncated, weighted, self.metrics, unstable
+
+    def _bad_state_counts(self) -> np.ndarray:
+        """Per simulation, how often MuJoCo has reset it for a bad qpos/qvel/qacc (N,)."""
+        counts = np.empty(self.num_envs, dtype=np.int64)
+        warning_counts(self.batch.warning, _BAD_STATE[0], len(_BAD_STATE), counts)
+        return counts
 
     def reset_infos(self, ids) -> dict:
         """Per-simulation draws of ``randomize`` for ``ids``: {"randomized/<field>": array}."""

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["all_finite", "clip_finite", "kernel", "named", "rows", "weigh_rows"]
+__all__ = ["all_finite", "clip_finite", "finite_rows", "kernel", "named", "rows", "warning_counts", "weigh_rows"]
 
 kernel = numba.njit(cache=True, nogil=True)
 
@@ -57,6 +57,28 @@ def all_finite(x):
         if not np.isfinite(v):
             return False
     return True
+
+
+@kernel
+def finite_rows(x, out):
+    """``out[r]``: whether every entry of row ``r`` of the ``(N, k)`` array ``x`` is finite."""
+    for r in range(x.shape[0]):
+        out[r] = True
+        for v in x[r]:
+            if not np.isfinite(v):
+                out[r] = False
+                break
+
+
+@kernel
+def warning_counts(warning, first, count, out):
+    """``out[r]``: the summed counts of the ``count`` MuJoCo warnings from ``first`` of simulation ``r``
+    (a batch's ``warning`` field: (N, mjNWARNING, 2) of (lastinfo, number))."""
+    for r in range(warning.shape[0]):
+        total = 0
+        for w in range(first, first + count):
+            total += warning[r, w, 1]
+        out[r] = total
 
 
 @kernel

@@ -39,7 +39,7 @@ import numpy as np
 
 from gaitgym.envs.core.layout import ActionScale, Layout
 
-__all__ = ["Task", "as_slice", "column", "where"]
+__all__ = ["Task", "as_slice", "column"]
 
 
 def as_slice(index) -> slice | np.ndarray:
@@ -58,14 +58,6 @@ def column(x: np.ndarray, i: int):
     scalars (each operation is a ufunc call); the values are the same bit for bit.
     """
     return x.T[i] if x.ndim <= 2 else x[..., i]
-
-
-def where(condition, x, y):
-    """``np.where(condition, x, y)`` for the scalars of one env (``column``'s) or a batch's arrays:
-    for one env a plain conditional, the same value without a ufunc call."""
-    if isinstance(condition, (bool, np.bool_)):
-        return x if condition else y
-    return np.where(condition, x, y)
 
 
 class Task:
