@@ -13,7 +13,7 @@ import numpy as np
 from gaitgym.envs.ankle.load import FootLoad
 from gaitgym.envs.ankle.model import JOINTS, AnkleDynamics
 from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
-from gaitgym.envs.core.kernels import kernel, named, rows
+from gaitgym.envs.core.kernels import kernel, named, not_terminated, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task
@@ -113,11 +113,10 @@ class AnkleTask(Task):
     def outcome(self, state, signals, action, previous_action):
         q = state["qpos"]
         lead = q.shape[:-1]
-        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
-        values = np.empty(lead + (len(METRICS),))
+        obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(rows(q), rows(state["qvel"]), rows(state["actuator_force"]), rows(state["site_xpos"], 2), rows(signals), rows(action),
               rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
-        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
+        return obs, terms, named(METRICS, values), not_terminated(lead)
 
     def loop_residual(self, state):
         """Distance between the two halves of the welded universal-joint cross (m)."""

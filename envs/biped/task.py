@@ -133,8 +133,7 @@ class BipedTask(Task):
     def outcome(self, state, signals, action, previous_action):
         q = state["qpos"]
         lead = q.shape[:-1]
-        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
-        values, fallen = np.empty(lead + (len(METRICS),)), np.empty(lead, dtype=bool)
+        (obs, terms, values), fallen = self.step_outputs(lead, len(METRICS)), np.empty(lead, dtype=bool)
         _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["actuator_force"]), rows(signals), rows(action),
               rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values), fallen.reshape(-1))  # fmt: skip
         return obs, terms, named(METRICS, values), bool(fallen) if q.ndim == 1 else fallen

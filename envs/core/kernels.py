@@ -21,7 +21,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["all_finite", "clip_finite", "finite_rows", "kernel", "named", "rows", "warning_counts", "weigh_rows"]
+__all__ = ["all_finite", "clip_finite", "finite_rows", "kernel", "named", "not_terminated", "rows", "warning_counts", "weigh_rows"]
 
 kernel = numba.njit(cache=True, nogil=True)
 
@@ -30,6 +30,11 @@ def rows(x: np.ndarray, ndim: int = 1) -> np.ndarray:
     """``x`` as ``(N, ...)`` rows: a one-row view of one env's array of ``ndim`` dimensions (``(k,)``;
     ``(nbody, 6)`` for ``xfrc_applied``: ``ndim=2``), a batch's ``(N, ...)`` as is."""
     return x[None] if x.ndim == ndim else x
+
+
+def not_terminated(lead: tuple[int, ...]):
+    """``terminated`` of a task whose episodes only end by time: False for one env, zeros for a batch."""
+    return False if lead == () else np.zeros(lead, dtype=bool)
 
 
 def named(names: tuple[str, ...], values: np.ndarray) -> dict:

@@ -116,6 +116,12 @@ class Task:
     def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
         return np.zeros(obs.shape[:-1], dtype=bool)
 
+    def step_outputs(self, lead: tuple[int, ...], n_metrics: int):
+        """Fresh (observation, reward terms, metrics) arrays of leading shape ``lead``, for a
+        kernel's :meth:`outcome` to fill."""
+        n_obs, n_terms = self.observation_layout.size, len(self.reward_terms)
+        return np.empty(lead + (n_obs,)), np.empty(lead + (n_terms,)), np.empty(lead + (n_metrics,))
+
     def outcome(self, state, signals, action, previous_action):
         """(observation, reward terms, metrics, terminated) after a step that applied ``action``; one
         env's metrics are floats."""

@@ -48,7 +48,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from gaitgym.envs.core.kernels import kernel, named
+from gaitgym.envs.core.kernels import kernel, named, not_terminated
 from gaitgym.envs.core.kernels import rows as as_rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
@@ -281,11 +281,10 @@ class SwingTask(Task):
     def outcome(self, state, signals, action, previous_action):
         q = state["qpos"]
         lead = q.shape[:-1]
-        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
-        values = np.empty(lead + (len(METRICS),))
+        obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]), as_rows(signals),
               as_rows(action), as_rows(previous_action), self._k, self._kp, as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
-        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
+        return obs, terms, named(METRICS, values), not_terminated(lead)
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):

@@ -38,7 +38,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from gaitgym.envs.core.kernels import kernel, named, rows
+from gaitgym.envs.core.kernels import kernel, named, not_terminated, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task
@@ -246,11 +246,10 @@ class ProsthesisTask(Task):
     def outcome(self, state, signals, action, previous_action):
         q = state["qpos"]
         lead = q.shape[:-1]
-        obs, terms = np.empty(lead + (self.observation_layout.size,)), np.empty(lead + (len(self.reward_terms),))
-        values = np.empty(lead + (len(METRICS),))
+        obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]), rows(signals), rows(action),
               rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
-        return obs, terms, named(METRICS, values), False if q.ndim == 1 else np.zeros(lead, dtype=bool)
+        return obs, terms, named(METRICS, values), not_terminated(lead)
 
     def belt_force(self, state):
         """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
