@@ -168,3 +168,15 @@ def test_envs_without_a_batch_task_fall_back_to_dummy_vec_env(capsys):
     venv = make_venv(resolve("gaitgym/CompassGait-v0", "ppo", vec_env="batch"), 2, seed=0)
     assert isinstance(venv.unwrapped, DummyVecEnv)  # (under the YAML's residual wrapper)
     assert "no batch-ready task" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("env_id", BATCHABLE)
+def test_one_signals_call_gives_every_envs_table(env_id):
+    """A reset's tables come from one ``signals`` call over all reset simulations: each row is,
+    bit for bit, the table the single env computes for its own start phase."""
+    sim = BatchedSimulation(env_class(env_id), 16, short(env_id))
+    sim.phase0[:] = np.random.default_rng(3).uniform(0.0, 1.0, 16)
+    length = sim._table.shape[1]
+    tables = sim._shared_tables(sim._all, length)
+    for i in range(16):
+        np.testing.assert_array_equal(tables[i], sim._episode_table(i, length), err_msg=f"simulation {i}")

@@ -60,6 +60,8 @@ from functools import cached_property
 import mujoco
 import numpy as np
 
+from gaitgym.envs.core.kernels import kernel
+
 __all__ = [
     "AnkleDynamics",
     "AnkleGeometry",
@@ -169,14 +171,11 @@ class AnkleGeometry:
     # -- position kinematics ------------------------------------------------------------------
     def rod_anchor(self, theta) -> np.ndarray:
         """P, the plate-side rod joint centre in OXYZ (..., 3)."""
-        theta = np.asarray(theta, dtype=float)
-        return _mv(rot_x(theta[..., 0]) @ rot_y(theta[..., 1]), np.broadcast_to([self.platform_radius, 0, 0], theta.shape[:-1] + (3,)))
+        return self._frames(theta)["p"]
 
     def slider_position(self, theta) -> np.ndarray:
         """Inverse kinematics: slider height l (m) for ankle angles theta (rad)."""
-        p = self.rod_anchor(theta)
-        horizontal = (p[..., 0] - self.slider_offset) ** 2 + p[..., 1] ** 2
-        return p[..., 2] + np.sqrt(self.rod_length**2 - horizontal)
+        return self._frames(theta)["l"]
 
     def inverse(self, theta) -> np.ndarray:
         """Actuator coordinates q = [alpha, l] for theta."""
@@ -196,25 +195,17 @@ class AnkleGeometry:
         return np.stack([alpha, np.arcsin(arg) + np.arctan2(r2, a)], -1)
 
     def _frames(self, theta):
-        """Rotations and points of the loop at theta: dict of arrays."""
+        """Rotations and points of the loop at theta: dict of arrays (compiled, :func:`_loop_frames`)."""
         theta = np.asarray(theta, dtype=float)
-        rx = rot_x(theta[..., 0])
-        rp = rx @ rot_y(theta[..., 1])
-        p = _mv(rp, np.broadcast_to([self.platform_radius, 0, 0], theta.shape[:-1] + (3,)))
-        l = self.slider_position(theta)
-        s = np.stack([np.full_like(l, self.slider_offset), np.zeros_like(l), l], -1)
-        n = (p - s) / self.rod_length
-        u2 = np.arcsin(-n[..., 0])
-        u1 = np.arctan2(n[..., 1], -n[..., 2])
-        ruc = rot_x(u1)
-        ru = ruc @ rot_y(u2)
-        b = np.einsum("...ji,...j->...i", ru, rp[..., :, 0])  # plate X axis in the upper-rod frame
-        u3 = np.arctan2(b[..., 1], b[..., 0])
-        rl = ru @ rot_z(u3)
-        qm = np.swapaxes(rl, -1, -2) @ rp  # = Rot(y, w2) Rot(x, -w1)
-        w2 = np.arctan2(-qm[..., 2, 0], qm[..., 0, 0])
-        w1 = np.arctan2(qm[..., 1, 2], qm[..., 1, 1])
-        return dict(theta=theta, rx=rx, rp=rp, p=p, s=s, l=l, u1=u1, u2=u2, u3=u3, w1=w1, w2=w2, ruc=ruc, ru=ru, rl=rl)
+        lead = theta.shape[:-1]
+        rows = np.ascontiguousarray(theta.reshape(-1, 2))
+        rotations, points, angles = np.empty((len(rows), 5, 3, 3)), np.empty((len(rows), 2, 3)), np.empty((len(rows), 6))
+        _loop_frames(rows, self.platform_radius, self.slider_offset, self.rod_length, rotations, points, angles)
+        f = {name: rotations[:, k].reshape(lead + (3, 3)) for k, name in enumerate(_ROTATIONS)}
+        f.update({name: points[:, k].reshape(lead + (3,)) for k, name in enumerate(("p", "s"))})
+        f.update({name: angles[:, k].reshape(lead) for k, name in enumerate(_ANGLES)})
+        f.update(theta=theta, rows=(rotations, points))
+        return f
 
     def branch_angles(self, theta) -> np.ndarray:
         """u1, u2 (upper universal joint) and u3 (rod revolute), rad, (..., 3)."""
@@ -275,22 +266,87 @@ class AnkleGeometry:
         return self._joint_jacobian(f), f
 
     def _joint_jacobian(self, f):
-        shape = f["l"].shape
-        ex = np.broadcast_to(_EX, shape + (3,))
-        ez = np.broadcast_to(_EZ, shape + (3,))
-        d = f["p"] - f["s"]
-        a2 = f["ruc"][..., :, 1]
-        omega_p = np.stack([ex, f["rx"][..., :, 1]], -1)  # (..., 3, 2)
-        vp = np.stack([np.cross(omega_p[..., 0], f["p"]), np.cross(omega_p[..., 1], f["p"])], -1)
-        trans = np.stack([ez, np.cross(ex, d), np.cross(a2, d)], -1)
-        l_u1_u2 = np.linalg.solve(trans, vp)  # (..., 3, 2)
-        omega_rod = ex[..., :, None] * l_u1_u2[..., 1:2, :] + a2[..., :, None] * l_u1_u2[..., 2:3, :]
-        rot = np.stack([f["ru"][..., :, 2], f["rl"][..., :, 1], -f["rp"][..., :, 0]], -1)
-        u3_w2_w1 = np.linalg.solve(rot, omega_p - omega_rod)
-        eye = np.broadcast_to(np.eye(2), shape + (2, 2))
-        rows = [eye[..., 0, :], eye[..., 1, :], u3_w2_w1[..., 2, :], l_u1_u2[..., 0, :], l_u1_u2[..., 1, :],
-                l_u1_u2[..., 2, :], u3_w2_w1[..., 0, :], u3_w2_w1[..., 1, :]]  # fmt: skip
-        return np.stack(rows, -2)
+        jacobian = np.empty((len(f["rows"][0]), 8, 2))
+        _loop_jacobian(*f["rows"], jacobian)
+        return jacobian.reshape(f["l"].shape + (8, 2))
+
+
+# -- the loop's kinematics, compiled (envs/core/kernels.py): one theta per row --------------------
+_ROTATIONS = ("rx", "rp", "ruc", "ru", "rl")  # Rot(x, theta_x); plate; upper cross Rot(x, u1); upper rod; lower rod
+_ANGLES = ("l", "u1", "u2", "u3", "w1", "w2")
+
+
+@kernel
+def _rotation(axis, a):
+    c, s = np.cos(a), np.sin(a)
+    m = np.zeros((3, 3))
+    i, j = (axis + 1) % 3, (axis + 2) % 3  # Rot about x: (y, z); y: (z, x); z: (x, y)
+    m[axis, axis] = 1.0
+    m[i, i], m[i, j], m[j, i], m[j, j] = c, -s, s, c
+    return m
+
+
+@kernel
+def _matmul(a, b):
+    m = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            m[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
+    return m
+
+
+@kernel
+def _cross(a, b):
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+@kernel
+def _loop_frames(theta, r, r2, length, rotations, points, angles):
+    """Closed-form loop closure per row of theta (N, 2): rotations (N, 5, 3, 3) in _ROTATIONS order,
+    points P and S (N, 2, 3), angles (N, 6) in _ANGLES order (module docstring, "Kinematics")."""
+    for k in range(theta.shape[0]):
+        rx = _rotation(0, theta[k, 0])
+        rp = _matmul(rx, _rotation(1, theta[k, 1]))
+        p = rp[:, 0] * r  # P = R (r, 0, 0)
+        l = p[2] + np.sqrt(length**2 - ((p[0] - r2) ** 2 + p[1] ** 2))  # IK
+        n = (p - np.array([r2, 0.0, l])) / length  # the rod's axis, S to P
+        u2, u1 = np.arcsin(-n[0]), np.arctan2(n[1], -n[2])
+        ruc = _rotation(0, u1)
+        ru = _matmul(ruc, _rotation(1, u2))
+        b = ru.T @ np.ascontiguousarray(rp[:, 0])  # the plate's X axis in the upper-rod frame
+        u3 = np.arctan2(b[1], b[0])
+        rl = _matmul(ru, _rotation(2, u3))
+        qm = _matmul(np.ascontiguousarray(rl.T), rp)  # = Rot(y, w2) Rot(x, -w1)
+        w2, w1 = np.arctan2(-qm[2, 0], qm[0, 0]), np.arctan2(qm[1, 2], qm[1, 1])
+        rotations[k, 0], rotations[k, 1], rotations[k, 2], rotations[k, 3], rotations[k, 4] = rx, rp, ruc, ru, rl
+        points[k, 0] = p
+        points[k, 1, 0], points[k, 1, 1], points[k, 1, 2] = r2, 0.0, l
+        angles[k, 0], angles[k, 1], angles[k, 2], angles[k, 3], angles[k, 4], angles[k, 5] = l, u1, u2, u3, w1, w2
+
+
+@kernel
+def _loop_jacobian(rotations, points, jacobian):
+    """d(joint coordinates)/d theta (N, 8, 2) per row, from the loop-closure velocity equations
+    (AnkleGeometry.joint_jacobian)."""
+    ex, ez = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    for k in range(points.shape[0]):
+        rx, rp, ruc, ru, rl = rotations[k, 0], rotations[k, 1], rotations[k, 2], rotations[k, 3], rotations[k, 4]
+        p, s = points[k, 0], points[k, 1]
+        d, a2, ay = p - s, np.ascontiguousarray(ruc[:, 1]), np.ascontiguousarray(rx[:, 1])
+        omega_p, vp, trans, rot = np.empty((3, 2)), np.empty((3, 2)), np.empty((3, 3)), np.empty((3, 3))
+        omega_p[:, 0], omega_p[:, 1] = ex, ay  # the plate's angular velocity per unit theta rate
+        vp[:, 0], vp[:, 1] = _cross(ex, p), _cross(ay, p)
+        trans[:, 0], trans[:, 1], trans[:, 2] = ez, _cross(ex, d), _cross(a2, d)
+        l_u1_u2 = np.linalg.solve(trans, vp)  # translation at P: e_z l' + (e_x x d) u1' + (a2 x d) u2' = omega_p x P
+        omega_rod = np.empty((3, 2))
+        for i in range(3):
+            for j in range(2):
+                omega_rod[i, j] = ex[i] * l_u1_u2[1, j] + a2[i] * l_u1_u2[2, j]
+        rot[:, 0], rot[:, 1], rot[:, 2] = ru[:, 2], rl[:, 1], -rp[:, 0]
+        u3_w2_w1 = np.linalg.solve(rot, omega_p - omega_rod)  # the lower cross's rotation
+        jacobian[k, 0, 0], jacobian[k, 0, 1], jacobian[k, 1, 0], jacobian[k, 1, 1] = 1.0, 0.0, 0.0, 1.0
+        jacobian[k, 2], jacobian[k, 3], jacobian[k, 4] = u3_w2_w1[2], l_u1_u2[0], l_u1_u2[1]
+        jacobian[k, 5], jacobian[k, 6], jacobian[k, 7] = l_u1_u2[2], u3_w2_w1[0], u3_w2_w1[1]
 
 
 def _inertia_about(mass, com, inertia_world):

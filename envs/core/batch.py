@@ -112,7 +112,7 @@ class BatchedSimulation:
         if self.shared:
             k = self.steps[ids]
             if k.max() >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
-                self._table = np.stack([self._episode_table(i, int(k.max()) + self._episode_steps + 1) for i in self._all])
+                self._table = self._shared_tables(self._all, int(k.max()) + self._episode_steps + 1)
             return self._table[ids, k]
         return [self._schedule(i, self.steps[i]) for i in ids]
 
@@ -120,6 +120,13 @@ class BatchedSimulation:
         """Simulation ``i``'s time-only signals for steps ``0 .. length - 1`` of its episode."""
         task = self.tasks[i]
         return task.signals(task.phase(self.phase0[i], np.arange(length)))
+
+    def _shared_tables(self, ids, length: int) -> np.ndarray:
+        """The shared task's tables of ``ids`` (len(ids), length, n_signals): one ``signals`` call
+        for all of them, each row what :meth:`_episode_table` gives (the task's signals are
+        batch-ready; tested bit for bit against single envs)."""
+        task = self.task
+        return task.signals(task.phase(self.phase0[ids][:, None], np.arange(length)))
 
     def _schedule(self, i: int, k: int) -> np.ndarray:
         """Simulation ``i``'s time-only signals at step ``k``, from a per-episode table computed as
@@ -164,12 +171,13 @@ class BatchedSimulation:
             self._use_configs(ids)
         qpos = np.empty((len(ids), self.model.nq))
         qvel = np.empty((len(ids), self.model.nv))
+        for i in ids:  # each generator draws in the single env's order: the start phase, then the initial state
+            self.phase0[i] = self.tasks[i].start_phase(self.rngs[i])
+        if self.shared:  # one table for all: at least one step longer than the episode (next-step autoreset)
+            self._table[ids] = self._shared_tables(ids, self._table.shape[1])
         for j, i in enumerate(ids):
             task = self.tasks[i]
-            self.phase0[i] = task.start_phase(self.rngs[i])
-            if self.shared:  # one table for all: at least one step longer than the episode (next-step autoreset)
-                self._table[i] = self._episode_table(i, self._table.shape[1])
-            else:
+            if not self.shared:
                 duration = task.episode_duration
                 steps = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000
                 self.schedules[i] = self._episode_table(i, steps + 1)
