@@ -13,7 +13,7 @@ import numpy as np
 from gaitgym.envs.ankle.load import FootLoad
 from gaitgym.envs.ankle.model import JOINTS, AnkleDynamics
 from gaitgym.envs.ankle.reference import SOURCE_STRIDE_FREQUENCY, ankle_reference
-from gaitgym.envs.core.kernels import kernel, named, not_terminated, rows
+from gaitgym.envs.core.kernels import kernel, named, not_terminated, put, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task
@@ -169,12 +169,12 @@ def _actuate_row(ctrl, xfrc, q, signals, action, k, p):
 @kernel
 def _observe_row(q, v, signals, previous_action, k, obs):
     """theta, theta rate, actuator position and velocity (arc angle, slider), the signals, previous action."""
-    obs[0:2] = q[0:2]
-    obs[2:4] = v[0:2]
+    put(obs, 0, q, 0, 2)
+    put(obs, 2, v, 0, 2)
     obs[4], obs[5], obs[6], obs[7] = q[0], q[k[_SLIDER_Q]], v[0], v[k[_SLIDER_V]]
     n = k[_N_SIGNALS]
-    obs[8 : 8 + n] = signals[:n]
-    obs[8 + n :] = previous_action
+    put(obs, 8, signals, 0, n)
+    put(obs, 8 + n, previous_action, 0, previous_action.size)
 
 
 @kernel
@@ -191,10 +191,11 @@ def _reward_row(obs, action, previous_action, k, p, terms):
 
 @kernel
 def _metrics_row(obs, force, sites, k, m):
-    d = sites[k[_ANCHOR_ROD]] - sites[k[_ANCHOR_PLATE]]  # the loop residual: the welded cross's two halves apart
+    rod, plate = sites[k[_ANCHOR_ROD]], sites[k[_ANCHOR_PLATE]]  # the loop residual: the welded cross's two halves apart
+    dx, dy, dz = rod[0] - plate[0], rod[1] - plate[1], rod[2] - plate[2]
     m[0], m[1] = obs[0] - obs[k[_REF]], obs[1] - obs[k[_REF] + 1]
     m[2], m[3] = force[0], force[1]
-    m[4] = np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    m[4] = np.sqrt(dx * dx + dy * dy + dz * dz)
     m[5] = obs[k[_LOAD]]
 
 

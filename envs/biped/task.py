@@ -14,7 +14,7 @@ import numpy as np
 
 from gaitgym.envs.biped.gait import WalkingParameters, WalkingPattern
 from gaitgym.envs.biped.kinematics import JOINTS, BipedKinematics
-from gaitgym.envs.core.kernels import kernel, named, rows
+from gaitgym.envs.core.kernels import kernel, named, put, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.task import Task, as_slice
 
@@ -173,18 +173,18 @@ def _actuate_row(ctrl, signals, action, k, p):
 @kernel
 def _observe_row(q, v, s, signals, previous_action, k, obs):
     """Joint angles, rates, gravity (world -z) in the torso frame, gyro, velocity, contacts, signals, previous action."""
-    obs[0:NJ] = q[k[_QPOS] : k[_QPOS] + NJ]
-    obs[NJ : 2 * NJ] = v[k[_DOF] : k[_DOF] + NJ]
+    put(obs, 0, q, k[_QPOS], NJ)
+    put(obs, NJ, v, k[_DOF], NJ)
     w, x, y, z = s[k[_QUAT]], s[k[_QUAT] + 1], s[k[_QUAT] + 2], s[k[_QUAT] + 3]
     g = 2 * NJ
     obs[g], obs[g + 1], obs[g + 2] = -2 * (x * z - w * y), -2 * (y * z + w * x), -(1 - 2 * (x * x + y * y))
-    obs[g + 3 : g + 6] = s[k[_GYRO] : k[_GYRO] + 3]
-    obs[g + 6 : g + 9] = s[k[_VEL] : k[_VEL] + 3]
+    put(obs, g + 3, s, k[_GYRO], 3)
+    put(obs, g + 6, s, k[_VEL], 3)
     obs[g + 9] = 1.0 if s[k[_LEFT_TOUCH]] > 0.5 else 0.0
     obs[g + 10] = 1.0 if s[k[_RIGHT_TOUCH]] > 0.5 else 0.0
     n = k[_N_SIGNALS]
-    obs[g + 11 : g + 11 + n] = signals[:n]
-    obs[g + 11 + n :] = previous_action
+    put(obs, g + 11, signals, 0, n)
+    put(obs, g + 11 + n, previous_action, 0, previous_action.size)
 
 
 @kernel

@@ -35,7 +35,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
-from gaitgym.envs.core.kernels import clip_finite, finite_rows, warning_counts
+from gaitgym.envs.core.kernels import clip_finite, gather_steps, unstable_rows, warning_counts
 
 __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
@@ -72,6 +72,8 @@ class BatchedSimulation:
         self.rngs = [seeding.np_random()[0] for _ in range(n)]
         self.phase0 = np.zeros(n)
         self.steps = np.zeros(n, dtype=np.int64)
+        self._last_step = 0  # steps.max(), kept up to date (a NumPy reduction per lookup costs microseconds)
+        self._current: np.ndarray | None = None  # shared task: every simulation's signals at its current step
         self.nu = env.action_space.shape[0]
         self.previous_action = np.zeros((n, self.nu))
         self.obs = np.zeros((n, env.observation_layout.size))
@@ -110,10 +112,14 @@ class BatchedSimulation:
         per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
         ids = self._all if ids is None else ids
         if self.shared:
-            k = self.steps[ids]
-            if k.max() >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
-                self._table = self._shared_tables(self._all, int(k.max()) + self._episode_steps + 1)
-            return self._table[ids, k]
+            if self._last_step >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
+                self._table = self._shared_tables(self._all, self._last_step + self._episode_steps + 1)
+                self._current = None
+            if ids is self._all:
+                out = np.empty((self.num_envs, self._table.shape[2]))
+                gather_steps(self._table, self.steps, out)
+                return out
+            return self._table[ids, self.steps[ids]]
         return [self._schedule(i, self.steps[i]) for i in ids]
 
     def _episode_table(self, i: int, length: int) -> np.ndarray:
@@ -188,6 +194,8 @@ class BatchedSimulation:
         self.batch.qvel[ids] = qvel
         self.batch.forward(ids)
         self.steps[ids] = 0
+        self._current = None
+        self._last_step = int(self.steps.max())
         self.previous_action[ids] = 0.0
         if self.shared:
             sub = {name: value[ids] for name, value in self.state.items()}
@@ -225,11 +233,10 @@ class BatchedSimulation:
             bad = np.flatnonzero(~np.isfinite(np.asarray(actions, dtype=float)).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
         applied = np.stack([delay.push(a[i]) for i, delay in enumerate(self.delays)]) if self._delayed else a
-        t_min = self._time + 0.5 * self.dt
-        warnings = self._bad_state_counts()
-        ids = np.arange(self.num_envs)
-        if self.shared:
-            self.task.actuate(self.state, applied, self._signals())
+        time_before, warnings = self._time.copy(), self._bad_state_counts()
+        ids = self._all
+        if self.shared:  # the signals the last step ended on, unless a reset or an extension came since
+            self.task.actuate(self.state, applied, self._signals() if self._current is None else self._current)
         else:
             for i, sig in zip(ids, self._signals()):
                 self.tasks[i].actuate(self._row(self.state, i), applied[i], sig)
@@ -249,7 +256,9 @@ class BatchedSimulation:
         else:
             self.batch.step(nstep=self.frame_skip)
         self.steps += 1
+        self._last_step += 1
         signals = self._signals()
+        self._current = signals if self.shared else None
         if self.shared:
             obs, terms, metrics, terminated = self.task.outcome(self.state, signals, a, self.previous_action)
             terminated = np.asarray(terminated, dtype=bool)
@@ -259,19 +268,19 @@ class BatchedSimulation:
             terms = np.stack([t for _, t, _, _ in per])
             metrics = {k: np.array([m[k] for _, _, m, _ in per]) for k in per[0][2]}
             terminated = np.array([bool(d) for _, _, _, d in per])
-        finite = np.empty(self.num_envs, dtype=bool)
-        finite_rows(obs, finite)
-        unstable = (self._time < t_min) | (self._bad_state_counts() != warnings) | ~finite
+        unstable = np.empty(self.num_envs, dtype=bool)
+        n_unstable = unstable_rows(self._time, time_before, 0.5 * self.dt, warnings, self.batch.warning, _BAD_STATE[0], len(_BAD_STATE),
+                                   obs, unstable)  # fmt: skip
         reward, weighted = self.rewards.weigh_batch(np.asarray(terms, dtype=float))
         truncated = self._time >= self.end_time
         obs = self._sense(obs, ids)
-        if unstable.any():  # as the single env: last finite observation, no reward, truncated
+        if n_unstable:  # as the single env: last finite observation, no reward, truncated
             obs[unstable] = self.obs[unstable]
             weighted[unstable], reward[unstable] = 0.0, 0.0
             terminated = terminated & ~unstable
             truncated = truncated | unstable
             metrics = {k: np.where(unstable, self.metrics[k], v) for k, v in metrics.items()}
-        self.obs, self.metrics = obs, {k: np.array(v, dtype=float) for k, v in metrics.items()}
+        self.obs, self.metrics = obs, {k: np.asarray(v, dtype=float) for k, v in metrics.items()}  # (fresh arrays or views of one)
         self.previous_action = a
         return obs.copy(), reward, terminated, truncated, weighted, self.metrics, unstable
 
@@ -288,13 +297,9 @@ class BatchedSimulation:
 
     def infos(self, weighted, unstable) -> list[dict]:
         """Per-env info dicts as the single env returns them (built in one pass)."""
-        keys = self.reward_keys + tuple(self.metrics)
+        keys = (*self.reward_keys, *self.metrics, "sim_unstable")
         rows = np.column_stack([weighted, *self.metrics.values()]).tolist()
-        out = [dict(zip(keys, row)) for row in rows]
-        flags = unstable.tolist()
-        for info, flag in zip(out, flags):
-            info["sim_unstable"] = flag
-        return out
+        return [dict(zip(keys, row + [flag])) for row, flag in zip(rows, unstable.tolist())]
 
     def render(self, i: int = 0):
         """Render simulation ``i`` through the prototype env's renderer."""

@@ -21,7 +21,10 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["all_finite", "clip_finite", "finite_rows", "kernel", "named", "not_terminated", "rows", "warning_counts", "weigh_rows"]
+__all__ = [
+    "all_finite", "clip_finite", "gather_steps", "kernel", "named", "not_terminated", "put", "rows", "unstable_rows",
+    "warning_counts", "weigh_rows",
+]  # fmt: skip
 
 kernel = numba.njit(cache=True, nogil=True)
 
@@ -41,6 +44,14 @@ def named(names: tuple[str, ...], values: np.ndarray) -> dict:
     """Metrics ``{name: value}`` from a kernel's ``(..., len(names))`` output: floats for one env's
     ``(k,)`` row, ``(N,)`` column views for a batch's."""
     return dict(zip(names, values.tolist() if values.ndim == 1 else values.T))
+
+
+@kernel
+def put(out, at, values, start, count):
+    """``out[at : at + count] = values[start : start + count]`` in a kernel, element by element (a
+    slice assignment there costs several times more)."""
+    for j in range(count):
+        out[at + j] = values[start + j]
 
 
 @kernel
@@ -65,14 +76,31 @@ def all_finite(x):
 
 
 @kernel
-def finite_rows(x, out):
-    """``out[r]``: whether every entry of row ``r`` of the ``(N, k)`` array ``x`` is finite."""
-    for r in range(x.shape[0]):
-        out[r] = True
-        for v in x[r]:
-            if not np.isfinite(v):
-                out[r] = False
-                break
+def gather_steps(tables, steps, out):
+    """``out[r] = tables[r, steps[r]]``: each simulation's row of its per-episode table."""
+    for r in range(out.shape[0]):
+        out[r] = tables[r, steps[r]]
+
+
+@kernel
+def unstable_rows(time, time_before, half_dt, counts_before, warning, first, count, obs, out):
+    """``out[r]``: simulation ``r``'s step diverged -- MuJoCo reset it (time ran backwards, or it
+    warned of a bad qpos/qvel/qacc: :func:`warning_counts` rose) or its observation is not finite.
+    Returns how many did."""
+    n = 0
+    for r in range(out.shape[0]):
+        total = 0
+        for w in range(first, first + count):
+            total += warning[r, w, 1]
+        bad = time[r] < time_before[r] + half_dt or total != counts_before[r]
+        if not bad:
+            for v in obs[r]:
+                if not np.isfinite(v):
+                    bad = True
+                    break
+        out[r] = bad
+        n += bad
+    return n
 
 
 @kernel

@@ -48,7 +48,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from gaitgym.envs.core.kernels import kernel, named, not_terminated
+from gaitgym.envs.core.kernels import kernel, named, not_terminated, put
 from gaitgym.envs.core.kernels import rows as as_rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
@@ -378,15 +378,15 @@ def _clearance(s, k, p, i):
 @kernel
 def _observe_row(q, v, s, signals, previous_action, k, p, obs):
     """Angles, rates, stance hip, progress .. reference rates, target, heel error, clearance, previous action."""
-    obs[0:7] = q[k[_ANGLE_Q] : k[_ANGLE_Q] + 7]
-    obs[7:14] = v[k[_ANGLE_V] : k[_ANGLE_V] + 7]
-    obs[14:17] = q[k[_SLIDE_Q] : k[_SLIDE_Q] + 3]
-    obs[17:_TARGET_OBS] = signals[:_OBSERVED_SIGNALS]
-    obs[_TARGET_OBS:_HEEL_OBS] = p[_TARGET : _TARGET + 7]
+    put(obs, 0, q, k[_ANGLE_Q], 7)
+    put(obs, 7, v, k[_ANGLE_V], 7)
+    put(obs, 14, q, k[_SLIDE_Q], 3)
+    put(obs, _PROGRESS_OBS, signals, 0, _OBSERVED_SIGNALS)
+    put(obs, _TARGET_OBS, p, _TARGET, 7)
     for i in range(3):
         obs[_HEEL_OBS + i] = s[k[_HEEL] + i] - p[_HEEL_TARGET + i]
     obs[_CLEARANCE_OBS] = min(_clearance(s, k, p, 0), _clearance(s, k, p, 1))
-    obs[_PREVIOUS_OBS:] = previous_action
+    put(obs, _PREVIOUS_OBS, previous_action, 0, previous_action.size)
 
 
 @kernel

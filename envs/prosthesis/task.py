@@ -38,7 +38,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from gaitgym.envs.core.kernels import kernel, named, not_terminated, rows
+from gaitgym.envs.core.kernels import kernel, named, not_terminated, put, rows
 from gaitgym.envs.core.layout import Layout
 from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task
@@ -302,12 +302,12 @@ def _actuate_row(ctrl, v, action, k, p):
 @kernel
 def _observe_row(q, v, s, signals, previous_action, k, obs):
     """q (3), q_rate (3), load cell x and z, phase .. reference preview, previous action."""
-    obs[0:3] = q[0:3]
-    obs[3:6] = v[0:3]
+    put(obs, 0, q, 0, 3)
+    put(obs, 3, v, 0, 3)
     obs[6], obs[7] = s[k[_LOAD_CELL]], s[k[_LOAD_CELL] + 2]
     n = k[_N_SIGNALS]
-    obs[8 : 8 + n] = signals[:n]
-    obs[8 + n :] = previous_action
+    put(obs, 8, signals, 0, n)
+    put(obs, 8 + n, previous_action, 0, previous_action.size)
 
 
 @kernel
