@@ -126,22 +126,32 @@ class AnkleTask(Task):
 
     # -- reset -------------------------------------------------------------------------------------
     def closed_state(self, theta, rate):
-        """Loop-closed (qpos, qvel) for ankle angles and rates (inverse kinematics)."""
-        qpos = self.qpos0.copy()
-        qvel = np.zeros(self.nv)
+        """Loop-closed (qpos, qvel) for ankle angles and rates (..., 2) (inverse kinematics)."""
+        theta, rate = np.asarray(theta, dtype=float), np.asarray(rate, dtype=float)
+        lead = theta.shape[:-1]
+        qpos, qvel = np.broadcast_to(self.qpos0, lead + self.qpos0.shape).copy(), np.zeros(lead + (self.nv,))
         jq, frames = self.geometry.joint_jacobian(theta)
-        qpos[self.qpos_index] = self.geometry.frame_coordinates(frames)
-        qvel[self.dof_index] = jq @ rate
+        qpos[..., self.qpos_index] = self.geometry.frame_coordinates(frames)
+        qvel[..., self.dof_index] = jq[..., 0] * rate[..., None, 0] + jq[..., 1] * rate[..., None, 1]  # (the same arithmetic per row)
         return qpos, qvel
 
-    def initial_state(self, rng, noise_scale, phase0):
-        """On the reference at ``phase0``; noise in the independent coordinates keeps the loop closed."""
+    def _start(self, rng, noise_scale, phase0):
+        """(theta, rate) on the reference at ``phase0``, with the noise of the independent coordinates."""
         theta = self.reference.evaluate(phase0, 0)
         rate = self.reference.evaluate(phase0, 1) * self.stride_frequency
         if noise_scale > 0:
             theta = theta + rng.uniform(-noise_scale, noise_scale, 2)
             rate = rate + rng.uniform(-noise_scale, noise_scale, 2)
-        return self.closed_state(theta, rate)
+        return theta, rate
+
+    def initial_state(self, rng, noise_scale, phase0):
+        """On the reference at ``phase0``; noise in the independent coordinates keeps the loop closed."""
+        return self.closed_state(*self._start(rng, noise_scale, phase0))
+
+    def initial_states(self, rngs, noise_scale, phase0):
+        """:meth:`initial_state` of each (generator, start phase), the loop closed for all of them at once."""
+        theta, rate = zip(*(self._start(rng, noise_scale, p) for rng, p in zip(rngs, phase0)))
+        return self.closed_state(np.array(theta), np.array(rate))
 
 
 # -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------

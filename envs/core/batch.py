@@ -181,13 +181,15 @@ class BatchedSimulation:
             self.phase0[i] = self.tasks[i].start_phase(self.rngs[i])
         if self.shared:  # one table for all: at least one step longer than the episode (next-step autoreset)
             self._table[ids] = self._shared_tables(ids, self._table.shape[1])
+        if self.shared:
+            qpos, qvel = self.task.initial_states([self.rngs[i] for i in ids], self.env.config.reset_noise_scale, self.phase0[ids])
         for j, i in enumerate(ids):
             task = self.tasks[i]
             if not self.shared:
                 duration = task.episode_duration
                 steps = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000
                 self.schedules[i] = self._episode_table(i, steps + 1)
-            qpos[j], qvel[j] = task.initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
+                qpos[j], qvel[j] = task.initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
             self.delays[i].reset()
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         self.batch.qpos[ids] = qpos

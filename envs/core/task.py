@@ -19,7 +19,8 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   terminated)`` of a step: what the envs call after the physics (default: :meth:`observe`, then
   :meth:`evaluate` and :meth:`terminated`; a task with compiled kernels does it in one call,
   ``envs/core/kernels.py``);
-* ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``;
+* ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``; ``initial_states``
+  the same for a batch's resets (default: one call each);
 * ``substep(state, time, rows=None)`` (only where ``has_substep``, and only in the control steps
   for which ``needs_substeps(state)`` is true): inputs that must follow the state or the time at
   every physics step (e.g. stiff passive joint moments), written before each ``mj_step``; ``time``
@@ -133,3 +134,9 @@ class Task:
 
     def initial_state(self, rng: np.random.Generator, noise_scale: float, phase0: float) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError
+
+    def initial_states(self, rngs, noise_scale: float, phase0) -> tuple[np.ndarray, np.ndarray]:
+        """(qpos (n, nq), qvel (n, nv)): :meth:`initial_state` of each generator and start phase, as
+        n single envs draw them (a task may compute them together, bit for bit)."""
+        states = [self.initial_state(rng, noise_scale, p) for rng, p in zip(rngs, phase0)]
+        return np.array([q for q, _ in states]), np.array([v for _, v in states])
