@@ -232,3 +232,9 @@ def test_outcome_is_observe_evaluate_and_terminated(env_id):
     for key, value in metrics.items():
         np.testing.assert_array_equal(batch[2][key], [value, value], err_msg=key)
     np.testing.assert_array_equal(batch[3], [bool(terminated)] * 2)
+    grid = task.outcome({name: v[:, None] for name, v in two.items()}, np.stack([signals] * 2)[:, None], np.stack([a] * 2)[:, None],
+                        np.stack([b] * 2)[:, None])  # any leading batch shape: (2, 1) here  # fmt: skip
+    np.testing.assert_array_equal(grid[0], batch[0][:, None])
+    np.testing.assert_array_equal(grid[1], batch[1][:, None])
+    assert all(np.array_equal(grid[2][k], batch[2][k][:, None]) for k in metrics)
+    np.testing.assert_array_equal(np.asarray(grid[3]), np.asarray(batch[3])[:, None])

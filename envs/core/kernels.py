@@ -31,8 +31,11 @@ kernel = numba.njit(cache=True, nogil=True)
 
 def rows(x: np.ndarray, ndim: int = 1) -> np.ndarray:
     """``x`` as ``(N, ...)`` rows: a one-row view of one env's array of ``ndim`` dimensions (``(k,)``;
-    ``(nbody, 6)`` for ``xfrc_applied``: ``ndim=2``), a batch's ``(N, ...)`` as is."""
-    return x[None] if x.ndim == ndim else x
+    ``(nbody, 6)`` for ``xfrc_applied``: ``ndim=2``), a batch's ``(N, ...)`` as is, more leading
+    axes flattened into one (a view where the array's layout allows, else a copy: for inputs)."""
+    if x.ndim == ndim:
+        return x[None]
+    return x if x.ndim == ndim + 1 else x.reshape((-1,) + x.shape[x.ndim - ndim :])
 
 
 def not_terminated(lead: tuple[int, ...]):
@@ -43,7 +46,7 @@ def not_terminated(lead: tuple[int, ...]):
 def named(names: tuple[str, ...], values: np.ndarray) -> dict:
     """Metrics ``{name: value}`` from a kernel's ``(..., len(names))`` output: floats for one env's
     ``(k,)`` row, ``(N,)`` column views for a batch's."""
-    return dict(zip(names, values.tolist() if values.ndim == 1 else values.T))
+    return dict(zip(names, values.tolist() if values.ndim == 1 else np.moveaxis(values, -1, 0)))
 
 
 @kernel
