@@ -25,6 +25,7 @@ fields, e.g. ``vec.batch.body("foot_plate").mass = masses`` or ``vec.batch.expan
 from __future__ import annotations
 
 import copy
+import functools
 import math
 
 import mujoco
@@ -43,6 +44,18 @@ __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQACC)]
 if _BAD_STATE != list(range(_BAD_STATE[0], _BAD_STATE[0] + 3)):  # the kernel sums consecutive rows
     raise ImportError(f"gaitgym expects MuJoCo's bad-state warnings in consecutive rows, got {_BAD_STATE}")
+
+
+@functools.cache
+def _info_builder(keys: tuple[str, ...]):
+    """``(row, flag) -> {keys[0]: row[0], ..., "sim_unstable": flag}``, compiled once per key tuple
+    (as ``collections.namedtuple`` compiles its class): a dict display with constant keys builds a
+    step's N info dicts in about half the time of ``dict(zip(keys, row))``.  The keys are the env's
+    own reward-term and metric names, written into the source as string literals (``repr``)."""
+    if not all(type(k) is str for k in keys):
+        raise TypeError(f"info keys must be strings, got {keys!r}")
+    items = ", ".join(f"{key!r}: row[{i}]" for i, key in enumerate(keys))
+    return eval(f"lambda row, flag: {{{items}, 'sim_unstable': flag}}", {"__builtins__": {}})  # noqa: S307
 
 
 class BatchedSimulation:
@@ -299,9 +312,8 @@ class BatchedSimulation:
 
     def infos(self, weighted, unstable) -> list[dict]:
         """Per-env info dicts as the single env returns them (built in one pass)."""
-        keys = (*self.reward_keys, *self.metrics, "sim_unstable")
-        rows = np.column_stack([weighted, *self.metrics.values()]).tolist()
-        return [dict(zip(keys, row + [flag])) for row, flag in zip(rows, unstable.tolist())]
+        build = _info_builder((*self.reward_keys, *self.metrics))
+        return list(map(build, np.column_stack([weighted, *self.metrics.values()]).tolist(), unstable.tolist()))
 
     def render(self, i: int = 0):
         """Render simulation ``i`` through the prototype env's renderer."""
