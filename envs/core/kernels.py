@@ -46,7 +46,9 @@ def not_terminated(lead: tuple[int, ...]):
 def named(names: tuple[str, ...], values: np.ndarray) -> dict:
     """Metrics ``{name: value}`` from a kernel's ``(..., len(names))`` output: floats for one env's
     ``(k,)`` row, ``(N,)`` column views for a batch's."""
-    return dict(zip(names, values.tolist() if values.ndim == 1 else np.moveaxis(values, -1, 0)))
+    if values.ndim == 1:
+        return dict(zip(names, values.tolist()))
+    return dict(zip(names, values.T if values.ndim == 2 else np.moveaxis(values, -1, 0)))
 
 
 @kernel
