@@ -149,19 +149,3 @@ def test_gait_reference_select():
 def test_gait_reference_bad_input_raises(phase, values, message):
     with pytest.raises(ValueError, match=message):
         GaitReference(("x",), ("rad",), phase, values)
-
-
-@pytest.mark.parametrize("order", [0, 1, 2])
-def test_fourier_recurrence_matches_direct_evaluation_of_every_harmonic(order):
-    """The compiled series builds cos(k x), sin(k x) by angle addition; against cos and sin of
-    every harmonic directly, for the normative gait model's 7 harmonics, values and derivatives."""
-    from gaitgym.envs.core.normative import normative_gait
-
-    ref = normative_gait().reference()
-    p = np.random.default_rng(4).uniform(-1.0, 2.0, (40, 5))
-    arg = (p[..., None] + ref.phase_shift) * (2 * np.pi * np.arange(1, ref.harmonics + 1))
-    k = 2 * np.pi * np.arange(1, ref.harmonics + 1)
-    c, s = np.cos(arg) * k**order, np.sin(arg) * k**order
-    want = [ref.mean + c @ ref.cos + s @ ref.sin, c @ ref.sin - s @ ref.cos, -(c @ ref.cos) - s @ ref.sin][order]
-    assert ref.harmonics == 7
-    np.testing.assert_allclose(ref.evaluate(p, order), want, rtol=0, atol=1e-14 * np.abs(want).max())

@@ -22,8 +22,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gaitgym.envs.core.kernels import kernel
-
 __all__ = ["FourierReference", "GaitReference", "PeriodicReference"]
 
 
@@ -104,11 +102,13 @@ class FourierReference(PeriodicReference):
     def evaluate(self, phase, order: int = 0) -> np.ndarray:
         if order not in (0, 1, 2):
             raise ValueError(f"derivative order must be 0, 1 or 2, got {order}")
-        phase = np.asarray(phase, dtype=float)
-        out = np.empty(phase.shape + self.mean.shape)
-        _fourier(np.ascontiguousarray(phase).reshape(-1), self.phase_shift, self._k, self.mean, self.cos, self.sin, order,
-                 out.reshape(-1, self.mean.size))  # fmt: skip
-        return out
+        arg = (np.asarray(phase, dtype=float)[..., None] + self.phase_shift) * self._k  # (..., K)
+        c, s = np.cos(arg), np.sin(arg)
+        if order == 0:
+            return self.mean + c @ self.cos + s @ self.sin
+        if order == 1:
+            return (c * self._k) @ self.sin - (s * self._k) @ self.cos
+        return -(c * self._k**2) @ self.cos - (s * self._k**2) @ self.sin
 
     def select(self, names) -> FourierReference:
         idx = [self.index(n) for n in names]
@@ -133,39 +133,6 @@ class FourierReference(PeriodicReference):
         basis = np.hstack([np.ones((len(phase), 1)), np.cos(arg), np.sin(arg)])
         coef, *_ = np.linalg.lstsq(basis, values, rcond=None)
         return cls(columns, units, coef[0], coef[1 : harmonics + 1], coef[harmonics + 1 :], source)
-
-
-@kernel
-def _fourier(phase, shift, k, mean, cos, sin, order, out):
-    """FourierReference.evaluate per phase, compiled: a reset evaluates whole episode tables.  The
-    harmonics' cos(h x), sin(h x) come from cos x, sin x by the angle-addition recurrence (one
-    cos/sin pair per phase instead of one per harmonic; within 1e-15 of direct evaluation for the
-    few harmonics of a gait reference, tested)."""
-    n = mean.size
-    a, b = np.empty(n), np.empty(n)  # the cosine and sine terms' sums, harmonic by harmonic
-    for r in range(phase.size):
-        x = (phase[r] + shift) * k[0]
-        c1, s1 = np.cos(x), np.sin(x)
-        ch, sh = c1, s1
-        a[:] = 0.0
-        b[:] = 0.0
-        for h in range(k.size):
-            if h > 0:
-                ch, sh = ch * c1 - sh * s1, sh * c1 + ch * s1
-            c, s = ch, sh
-            if order == 1:
-                c, s = c * k[h], s * k[h]
-            elif order == 2:
-                c, s = -(c * k[h] ** 2), s * k[h] ** 2
-            for j in range(n):
-                if order == 1:
-                    a[j] += c * sin[h, j]
-                    b[j] += s * cos[h, j]
-                else:
-                    a[j] += c * cos[h, j]
-                    b[j] += s * sin[h, j]
-        for j in range(n):
-            out[r, j] = mean[j] + a[j] + b[j] if order == 0 else a[j] - b[j]
 
 
 @dataclass(frozen=True, eq=False)
