@@ -181,9 +181,8 @@ def test_config_is_frozen_and_pickles(env_id):
 
 @MUJOCO
 def test_evaluate_is_reward_and_metrics(env_id):
-    """A task's one-pass ``evaluate`` (what the envs call: ``shared`` once, handed on) gives exactly
-    what ``reward`` and ``metrics`` give called alone (each computing ``shared`` itself), for one
-    env (NumPy scalars) and for a batch of two (arrays)."""
+    """A task's ``evaluate`` gives exactly what ``reward`` and ``metrics`` give called alone, for one
+    env (floats) and for a batch of two (arrays)."""
     env = gym.make(env_id).unwrapped
     env.reset(seed=4)
     rng = np.random.default_rng(0)

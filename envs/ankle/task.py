@@ -100,12 +100,12 @@ class AnkleTask(Task):
         _observe(rows(q), rows(state["qvel"]), rows(signals), rows(previous_action), self._k, rows(obs))
         return obs
 
-    def reward(self, obs, action, previous_action, signals, state, shared=None):
+    def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(rows(obs), rows(action), rows(previous_action), self._k, self._kp, rows(terms))
         return terms
 
-    def metrics(self, obs, state, shared=None):
+    def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(rows(obs), rows(state["actuator_force"]), rows(state["site_xpos"], 2), self._k, rows(values))
         return named(METRICS, values)

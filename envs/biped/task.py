@@ -113,7 +113,7 @@ class BipedTask(Task):
         _observe(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(signals), rows(previous_action), self._k, rows(obs))
         return obs
 
-    def reward(self, obs, action, previous_action, signals, state, shared=None):
+    def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qvel"]), rows(state["actuator_force"]),
                 self._k, self._kp, rows(terms))  # fmt: skip
@@ -124,7 +124,7 @@ class BipedTask(Task):
         _terminated(rows(obs), rows(state["qpos"]), self._k, self._kp, fallen.reshape(-1))
         return fallen if obs.ndim > 1 else bool(fallen)
 
-    def metrics(self, obs, state, shared=None):
+    def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(rows(obs), rows(state["qpos"]), rows(state["qvel"]), rows(state["sensordata"]), rows(state["actuator_force"]),
                  self._k, rows(values))  # fmt: skip

@@ -272,13 +272,13 @@ class GaitEnv(MujocoEnv):
 
     def step(self, action):
         a = check_action(action, self.action_space.shape, self.action_scale.names)
-        data, k, schedule = self.data, self._step_index, self._schedule
+        data, k = self.data, self._step_index
         t_min = data.time + 0.5 * self._dt
         # MuJoCo resets the data (time -> 0) on a bad qpos/qvel/qacc and warns; a reset shows as
         # time running backwards, except in a first step, where the warning counters are read
         warnings = self._bad_state_warnings() if t_min < self._dt else None
         task = self._task
-        task.actuate(self._state, self._delay.push(a), schedule[k] if k < len(schedule) else self._signals(k))
+        task.actuate(self._state, self._delay.push(a), self._signals(k))
         if task.has_substep and task.needs_substeps(self._state):
             self._substeps()
         else:
@@ -286,7 +286,7 @@ class GaitEnv(MujocoEnv):
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
             return self._unstable_step()
         self._step_index = k = k + 1
-        signals = schedule[k] if k < len(schedule) else self._signals(k)
+        signals = self._signals(k)
         obs, terms, metrics, terminated = task.outcome(self._state, signals, a, self._prev_action)  # of the true state
         if not all_finite(obs):  # the last substep's integration is not checked by MuJoCo
             return self._unstable_step()

@@ -94,10 +94,7 @@ def unstable_rows(time, time_before, half_dt, counts_before, warning, first, cou
     Returns how many did."""
     n = 0
     for r in range(out.shape[0]):
-        total = 0
-        for w in range(first, first + count):
-            total += warning[r, w, 1]
-        bad = time[r] < time_before[r] + half_dt or total != counts_before[r]
+        bad = time[r] < time_before[r] + half_dt or _warning_count(warning[r], first, count) != counts_before[r]
         if not bad:
             for v in obs[r]:
                 if not np.isfinite(v):
@@ -113,10 +110,16 @@ def warning_counts(warning, first, count, out):
     """``out[r]``: the summed counts of the ``count`` MuJoCo warnings from ``first`` of simulation ``r``
     (a batch's ``warning`` field: (N, mjNWARNING, 2) of (lastinfo, number))."""
     for r in range(warning.shape[0]):
-        total = 0
-        for w in range(first, first + count):
-            total += warning[r, w, 1]
-        out[r] = total
+        out[r] = _warning_count(warning[r], first, count)
+
+
+@kernel
+def _warning_count(warning, first, count):
+    """One simulation's summed counts of ``count`` warnings from ``first`` (its (mjNWARNING, 2) rows)."""
+    total = 0
+    for w in range(first, first + count):
+        total += warning[w, 1]
+    return total
 
 
 @kernel

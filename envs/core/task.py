@@ -11,9 +11,7 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
 * ``observe(state, signals, previous_action)`` -> ``(..., n_obs)``;
 * ``reward(obs, action, previous_action, signals, state)`` -> unweighted terms ``(..., n_terms)``;
 * ``metrics(obs, state)`` -> dict of physical metrics ``(...)`` in SI units;
-* ``evaluate(obs, action, previous_action, signals, state)`` -> ``(reward terms, metrics)`` of a
-  step, what the envs call: ``shared(obs, state)`` -- what the two both use -- once, handed to
-  ``reward(..., shared)`` and ``metrics(..., shared)`` (called alone, they compute it themselves);
+* ``evaluate(obs, action, previous_action, signals, state)`` -> ``(reward terms, metrics)`` of a step;
 * ``terminated(obs, state)`` -> ``(...)`` bool;
 * ``outcome(state, signals, action, previous_action)`` -> ``(obs, reward terms, metrics,
   terminated)`` of a step: what the envs call after the physics (default: :meth:`observe`, then
@@ -99,20 +97,15 @@ class Task:
     def observe(self, state: dict, signals: np.ndarray, previous_action: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def shared(self, obs: np.ndarray, state: dict):
-        """What :meth:`reward` and :meth:`metrics` both use at a step (``None``: nothing)."""
-        return None
-
-    def reward(self, obs, action, previous_action, signals, state, shared=None) -> np.ndarray:
+    def reward(self, obs, action, previous_action, signals, state) -> np.ndarray:
         raise NotImplementedError
 
-    def metrics(self, obs: np.ndarray, state: dict, shared=None) -> dict[str, np.ndarray]:
+    def metrics(self, obs: np.ndarray, state: dict) -> dict[str, np.ndarray]:
         return {}
 
     def evaluate(self, obs, action, previous_action, signals, state) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """(:meth:`reward`, :meth:`metrics`) of a step, with :meth:`shared` computed once."""
-        shared = self.shared(obs, state)
-        return self.reward(obs, action, previous_action, signals, state, shared), self.metrics(obs, state, shared)
+        """(:meth:`reward`, :meth:`metrics`) of a step (a task may compute what they share once)."""
+        return self.reward(obs, action, previous_action, signals, state), self.metrics(obs, state)
 
     def terminated(self, obs: np.ndarray, state: dict) -> np.ndarray:
         return np.zeros(obs.shape[:-1], dtype=bool)

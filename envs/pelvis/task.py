@@ -248,10 +248,6 @@ class SwingTask(Task):
         s = sensordata
         return s[..., self._sole_z] - self.sole_radius - self.belt_height
 
-    def clearance(self, state):
-        """The foot's clearance above the belt (m): the lower of heel and toe."""
-        return np.minimum.reduce(self.sole_clearance(state["sensordata"]), -1)
-
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
         obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
@@ -266,13 +262,13 @@ class SwingTask(Task):
         _terminal_errors(as_rows(obs), self._kp, error.reshape(-1))
         return error if obs.ndim > 1 else float(error)
 
-    def reward(self, obs, action, previous_action, signals, state, shared=None):
+    def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(as_rows(obs), as_rows(action), as_rows(previous_action), as_rows(signals), as_rows(state["sensordata"]),
                 self._k, self._kp, as_rows(terms))  # fmt: skip
         return terms
 
-    def metrics(self, obs, state, shared=None):
+    def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(as_rows(obs), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]),
                  self._k, self._kp, as_rows(values))  # fmt: skip

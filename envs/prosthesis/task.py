@@ -231,13 +231,13 @@ class ProsthesisTask(Task):
         _observe(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(signals), rows(previous_action), self._k, rows(obs))
         return obs
 
-    def reward(self, obs, action, previous_action, signals, state, shared=None):
+    def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qpos"]), rows(state["qvel"]),
                 rows(state["sensordata"]), self._k, self._kp, rows(terms))  # fmt: skip
         return terms
 
-    def metrics(self, obs, state, shared=None):
+    def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(rows(obs), rows(state["qpos"]), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]),
                  self._k, self._kp, rows(values))  # fmt: skip
@@ -250,10 +250,6 @@ class ProsthesisTask(Task):
         _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]), rows(signals), rows(action),
               rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
-
-    def belt_force(self, state):
-        """Vertical force the foot puts on the belt, as the deck's support (a force-plate treadmill) reads it (N)."""
-        return self.treadmill.deck_support_force(state["qpos"], state["qvel"])
 
     # -- reset -------------------------------------------------------------------------------------
     def initial_state(self, rng, noise_scale, phase0):
