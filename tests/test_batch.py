@@ -177,6 +177,24 @@ def test_one_signals_call_gives_every_envs_table(env_id):
     sim = BatchedSimulation(env_class(env_id), 16, short(env_id))
     sim.phase0[:] = np.random.default_rng(3).uniform(0.0, 1.0, 16)
     length = sim._table.shape[1]
-    tables = sim._shared_tables(sim._all, length)
+    tables = sim._shared_tables(sim.phase0, length)
     for i in range(16):
         np.testing.assert_array_equal(tables[i], sim._episode_table(i, length), err_msg=f"simulation {i}")
+
+
+def test_simulations_that_start_at_one_phase_share_its_table():
+    """A reset computes each distinct start phase's table once, or reuses a row that holds it; every
+    row stays, bit for bit, the table the single env computes for the simulation's start phase."""
+    env_id = "gaitgym/BionicAnkle-v0"
+    sim = BatchedSimulation(env_class(env_id), 6, {"random_start_phase": True, "n_cycles": 1})
+    sim.reset(seeds=[1, 1, 2, 2, 3, 3])
+    length = sim._table.shape[1]
+    assert sim.phase0[0] == sim.phase0[1] != sim.phase0[2] == sim.phase0[3]
+    calls = []
+    signals = sim.task.signals
+    sim.task.signals = lambda phase: calls.append(np.shape(phase)) or signals(phase)
+    sim.reset([0, 5], seeds=[3, 1])  # swapped start phases: both tables are held by other rows
+    sim.reset([2, 3], seeds=[2, 7])  # env 2: its own row holds its table; env 3: a new phase
+    assert calls == [(1, length)], "only the one new start phase is computed"
+    for i in range(6):
+        np.testing.assert_array_equal(sim._table[i], sim._episode_table(i, length), err_msg=f"simulation {i}")

@@ -102,6 +102,7 @@ class BatchedSimulation:
         self._episode_steps = env._episode_steps
         n_signals = np.shape(self.task.signals(0.0))[-1]
         self._table = np.zeros((n, self._episode_steps + 2, n_signals))  # the shared task's tables (N, steps, signals)
+        self._table_start = np.full(n, -1, dtype=np.int64)  # the start phase each row of _table is for (its float64 bits; -1: none)
         self.delays = [ActionDelay(env.config.action_latency, self.nu) for _ in range(n)]
         self.end_time = np.full(n, env.episode_duration - 0.5 * self.dt)
         self._flags()
@@ -126,7 +127,8 @@ class BatchedSimulation:
         ids = self._all if ids is None else ids
         if self.shared:
             if self._last_step >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
-                self._table = self._shared_tables(self._all, self._last_step + self._episode_steps + 1)
+                self._table = self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1)
+                self._table_start[:] = self.phase0.view(np.int64)
                 self._current = None
             if ids is self._all:
                 out = np.empty((self.num_envs, self._table.shape[2]))
@@ -140,12 +142,28 @@ class BatchedSimulation:
         task = self.tasks[i]
         return task.signals(task.phase(self.phase0[i], np.arange(length)))
 
-    def _shared_tables(self, ids, length: int) -> np.ndarray:
-        """The shared task's tables of ``ids`` (len(ids), length, n_signals): one ``signals`` call
-        for all of them, each row what :meth:`_episode_table` gives (the task's signals are
-        batch-ready; tested bit for bit against single envs)."""
+    def _shared_tables(self, phase0: np.ndarray, length: int) -> np.ndarray:
+        """The shared task's tables for the start phases ``phase0`` (len(phase0), length, n_signals):
+        one ``signals`` call for all of them, each row what :meth:`_episode_table` gives for a
+        simulation that starts at that phase (the task's signals are batch-ready; tested bit for bit
+        against single envs)."""
         task = self.task
-        return task.signals(task.phase(self.phase0[ids][:, None], np.arange(length)))
+        return task.signals(task.phase(phase0[:, None], np.arange(length)))
+
+    def _reset_tables(self, ids) -> None:
+        """Fill the tables of the reset simulations ``ids``.  Simulations that start at the same
+        phase share a table (a task's start phase is often fixed): each distinct start phase is
+        computed once, and not at all where a row of ``_table`` already holds it."""
+        start = self.phase0[ids].view(np.int64)
+        distinct, inverse = np.unique(start, return_inverse=True)
+        held = distinct[:, None] == self._table_start[None, :]  # (distinct, N): rows that already hold each
+        found = held.any(axis=1)
+        tables = np.empty((len(distinct),) + self._table.shape[1:])
+        tables[found] = self._table[held[found].argmax(axis=1)]
+        if not found.all():
+            tables[~found] = self._shared_tables(distinct[~found].view(np.float64), self._table.shape[1])
+        self._table[ids] = tables[inverse.reshape(-1)]
+        self._table_start[ids] = start
 
     def _schedule(self, i: int, k: int) -> np.ndarray:
         """Simulation ``i``'s time-only signals at step ``k``, from a per-episode table computed as
@@ -192,8 +210,8 @@ class BatchedSimulation:
         qvel = np.empty((len(ids), self.model.nv))
         for i in ids:  # each generator draws in the single env's order: the start phase, then the initial state
             self.phase0[i] = self.tasks[i].start_phase(self.rngs[i])
-        if self.shared:  # one table for all: at least one step longer than the episode (next-step autoreset)
-            self._table[ids] = self._shared_tables(ids, self._table.shape[1])
+        if self.shared:  # tables at least one step longer than the episode (next-step autoreset)
+            self._reset_tables(ids)
         if self.shared:
             qpos, qvel = self.task.initial_states([self.rngs[i] for i in ids], self.env.config.reset_noise_scale, self.phase0[ids])
         for j, i in enumerate(ids):
