@@ -176,7 +176,7 @@ def test_one_signals_call_gives_every_envs_table(env_id):
     bit for bit, the table the single env computes for its own start phase."""
     sim = BatchedSimulation(env_class(env_id), 16, short(env_id))
     sim.phase0[:] = np.random.default_rng(3).uniform(0.0, 1.0, 16)
-    length = sim._table.shape[1]
+    length = len(sim._table)
     tables = sim._shared_tables(sim.phase0, length)
     for i in range(16):
         np.testing.assert_array_equal(tables[i], sim._episode_table(i, length), err_msg=f"simulation {i}")
@@ -188,7 +188,7 @@ def test_simulations_that_start_at_one_phase_share_its_table():
     env_id = "gaitgym/BionicAnkle-v0"
     sim = BatchedSimulation(env_class(env_id), 6, {"random_start_phase": True, "n_cycles": 1})
     sim.reset(seeds=[1, 1, 2, 2, 3, 3])
-    length = sim._table.shape[1]
+    length = len(sim._table)
     assert sim.phase0[0] == sim.phase0[1] != sim.phase0[2] == sim.phase0[3]
     calls = []
     signals = sim.task.signals
@@ -197,4 +197,25 @@ def test_simulations_that_start_at_one_phase_share_its_table():
     sim.reset([2, 3], seeds=[2, 7])  # env 2: its own row holds its table; env 3: a new phase
     assert calls == [(1, length)], "only the one new start phase is computed"
     for i in range(6):
-        np.testing.assert_array_equal(sim._table[i], sim._episode_table(i, length), err_msg=f"simulation {i}")
+        np.testing.assert_array_equal(sim._table[:, i], sim._episode_table(i, length), err_msg=f"simulation {i}")
+
+
+def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
+    """Without a reset the batch's step-major tables are extended past the episode's end, and every
+    step stays bit-identical to single envs that are stepped past their truncation the same way."""
+    env_id = "gaitgym/BionicAnkle-v0"
+    kw = {"n_cycles": 1, "random_start_phase": True}
+    sim = BatchedSimulation(env_class(env_id), 2, kw)
+    obs = sim.reset(seeds=[0, 1])
+    singles = [env_class(env_id)(**kw) for _ in range(2)]
+    np.testing.assert_array_equal(obs, [env.reset(seed=i)[0] for i, env in enumerate(singles)])
+    rng = np.random.default_rng(0)
+    length = len(sim._table)
+    for _ in range(int(1.5 * sim._episode_steps)):
+        actions = rng.uniform(-1, 1, (2, sim.nu))
+        obs, reward, *_ = sim.step(actions)
+        for i, env in enumerate(singles):
+            single_obs, single_reward, *_ = env.step(actions[i])
+            np.testing.assert_array_equal(obs[i], single_obs)
+            assert reward[i] == single_reward
+    assert len(sim._table) > length

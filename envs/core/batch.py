@@ -101,8 +101,9 @@ class BatchedSimulation:
         self._all = np.arange(n)
         self._episode_steps = env._episode_steps
         n_signals = np.shape(self.task.signals(0.0))[-1]
-        self._table = np.zeros((n, self._episode_steps + 2, n_signals))  # the shared task's tables (N, steps, signals)
-        self._table_start = np.full(n, -1, dtype=np.int64)  # the start phase each row of _table is for (its float64 bits; -1: none)
+        # the shared task's tables, step-major (steps, N, signals): a step's lookups read one contiguous block
+        self._table = np.zeros((self._episode_steps + 2, n, n_signals))
+        self._table_start = np.full(n, -1, dtype=np.int64)  # the start phase each simulation's table is for (float64 bits; -1: none)
         self.delays = [ActionDelay(env.config.action_latency, self.nu) for _ in range(n)]
         self.end_time = np.full(n, env.episode_duration - 0.5 * self.dt)
         self._flags()
@@ -126,15 +127,17 @@ class BatchedSimulation:
         per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
         ids = self._all if ids is None else ids
         if self.shared:
-            if self._last_step >= self._table.shape[1]:  # stepping past an episode's end: extend, as the single env does
-                self._table = self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1)
+            if self._last_step >= len(self._table):  # stepping past an episode's end: extend, as the single env does
+                self._table = np.ascontiguousarray(
+                    self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1).swapaxes(0, 1)
+                )
                 self._table_start[:] = self.phase0.view(np.int64)
                 self._current = None
             if ids is self._all:
                 out = np.empty((self.num_envs, self._table.shape[2]))
                 gather_steps(self._table, self.steps, out)
                 return out
-            return self._table[ids, self.steps[ids]]
+            return self._table[self.steps[ids], ids]
         return [self._schedule(i, self.steps[i]) for i in ids]
 
     def _episode_table(self, i: int, length: int) -> np.ndarray:
@@ -153,16 +156,16 @@ class BatchedSimulation:
     def _reset_tables(self, ids) -> None:
         """Fill the tables of the reset simulations ``ids``.  Simulations that start at the same
         phase share a table (a task's start phase is often fixed): each distinct start phase is
-        computed once, and not at all where a row of ``_table`` already holds it."""
+        computed once, and not at all where ``_table`` already holds it for another simulation."""
         start = self.phase0[ids].view(np.int64)
         distinct, inverse = np.unique(start, return_inverse=True)
-        held = distinct[:, None] == self._table_start[None, :]  # (distinct, N): rows that already hold each
+        held = distinct[:, None] == self._table_start[None, :]  # (distinct, N): simulations whose table is each one's
         found = held.any(axis=1)
-        tables = np.empty((len(distinct),) + self._table.shape[1:])
-        tables[found] = self._table[held[found].argmax(axis=1)]
+        tables = np.empty((len(self._table), len(distinct), self._table.shape[2]))
+        tables[:, found] = self._table[:, held[found].argmax(axis=1)]
         if not found.all():
-            tables[~found] = self._shared_tables(distinct[~found].view(np.float64), self._table.shape[1])
-        self._table[ids] = tables[inverse.reshape(-1)]
+            tables[:, ~found] = self._shared_tables(distinct[~found].view(np.float64), len(self._table)).swapaxes(0, 1)
+        self._table[:, ids] = tables[:, inverse.reshape(-1)]
         self._table_start[ids] = start
 
     def _schedule(self, i: int, k: int) -> np.ndarray:

@@ -82,9 +82,10 @@ def all_finite(x):
 
 @kernel
 def gather_steps(tables, steps, out):
-    """``out[r] = tables[r, steps[r]]``: each simulation's row of its per-episode table."""
+    """``out[r] = tables[steps[r], r]``: each simulation's row of its per-episode table, from the
+    step-major ``(steps, N, k)`` tables."""
     for r in range(out.shape[0]):
-        out[r] = tables[r, steps[r]]
+        out[r] = tables[steps[r], r]
 
 
 @kernel
