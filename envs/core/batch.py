@@ -36,7 +36,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
-from gaitgym.envs.core.kernels import clip_finite, gather_steps, unstable_rows, warning_counts
+from gaitgym.envs.core.kernels import before_physics, gather_steps, settle
 
 __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
@@ -48,14 +48,16 @@ if _BAD_STATE != list(range(_BAD_STATE[0], _BAD_STATE[0] + 3)):  # the kernel su
 
 @functools.cache
 def _info_builder(keys: tuple[str, ...]):
-    """``(row, flag) -> {keys[0]: row[0], ..., "sim_unstable": flag}``, compiled once per key tuple
-    (as ``collections.namedtuple`` compiles its class): a dict display with constant keys builds a
-    step's N info dicts in about half the time of ``dict(zip(keys, row))``.  The keys are the env's
-    own reward-term and metric names, written into the source as string literals (``repr``)."""
+    """``(v0, v1, ..., flag) -> {keys[0]: v0, keys[1]: v1, ..., "sim_unstable": flag}``, compiled
+    once per key tuple (as ``collections.namedtuple`` compiles its class): a dict display with
+    constant keys, mapped over the columns' lists, builds a step's N info dicts in about half the
+    time of ``dict(zip(keys, row))``.  The keys are the env's own reward-term and metric names,
+    written into the source as string literals (``repr``)."""
     if not all(type(k) is str for k in keys):
         raise TypeError(f"info keys must be strings, got {keys!r}")
-    items = ", ".join(f"{key!r}: row[{i}]" for i, key in enumerate(keys))
-    return eval(f"lambda row, flag: {{{items}, 'sim_unstable': flag}}", {"__builtins__": {}})  # noqa: S307
+    args = ", ".join(f"v{i}" for i in range(len(keys)))
+    items = ", ".join(f"{key!r}: v{i}" for i, key in enumerate(keys))
+    return eval(f"lambda {args}, flag: {{{items}, 'sim_unstable': flag}}", {"__builtins__": {}})  # noqa: S307
 
 
 class BatchedSimulation:
@@ -79,6 +81,7 @@ class BatchedSimulation:
         self.state = {name: self.batch.bind(name) for name in self.task.state_fields}
         self.state.update({name: self.batch.expand(name) for name in self.task.model_fields})
         self._time = self.batch.bind("time")
+        self._time_before, self._warnings_before = np.empty(n), np.empty(n, dtype=np.int64)  # before_physics' notes for settle
         self.rewards = env._rewards
         self.reward_keys = env._reward_keys
         self.dt = env.dt
@@ -127,18 +130,32 @@ class BatchedSimulation:
         per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
         ids = self._all if ids is None else ids
         if self.shared:
-            if self._last_step >= len(self._table):  # stepping past an episode's end: extend, as the single env does
-                self._table = np.ascontiguousarray(
-                    self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1).swapaxes(0, 1)
-                )
-                self._table_start[:] = self.phase0.view(np.int64)
-                self._current = None
+            self._extend_tables()
             if ids is self._all:
                 out = np.empty((self.num_envs, self._table.shape[2]))
-                gather_steps(self._table, self.steps, out)
+                gather_steps(self._table, self.steps, 0, out)
                 return out
             return self._table[self.steps[ids], ids]
         return [self._schedule(i, self.steps[i]) for i in ids]
+
+    def _advance(self):
+        """Move every simulation one step on; their signals at the new step (as :meth:`_signals`)."""
+        self._last_step += 1
+        if not self.shared:
+            self.steps += 1
+            return self._signals()
+        self._extend_tables()
+        out = np.empty((self.num_envs, self._table.shape[2]))
+        gather_steps(self._table, self.steps, 1, out)  # steps += 1 and the lookups in one call
+        return out
+
+    def _extend_tables(self) -> None:
+        """Stepping past an episode's end: the shared tables grow, as the single env's does."""
+        if self._last_step >= len(self._table):
+            tables = self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1)
+            self._table = np.ascontiguousarray(tables.swapaxes(0, 1))
+            self._table_start[:] = self.phase0.view(np.int64)
+            self._current = None
 
     def _episode_table(self, i: int, length: int) -> np.ndarray:
         """Simulation ``i``'s time-only signals for steps ``0 .. length - 1`` of its episode."""
@@ -265,11 +282,11 @@ class BatchedSimulation:
         a = np.array(actions, dtype=float)  # a copy: clipped in place
         if a.shape != (self.num_envs, self.nu):
             raise ValueError(f"actions must have shape {(self.num_envs, self.nu)} (num_envs, actions), got {a.shape}")
-        if not clip_finite(a):
+        time_before, warnings = self._time_before, self._warnings_before
+        if not before_physics(a, self._time, self.batch.warning, _BAD_STATE[0], len(_BAD_STATE), time_before, warnings):  # clips a
             bad = np.flatnonzero(~np.isfinite(np.asarray(actions, dtype=float)).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
         applied = np.stack([delay.push(a[i]) for i, delay in enumerate(self.delays)]) if self._delayed else a
-        time_before, warnings = self._time.copy(), self._bad_state_counts()
         ids = self._all
         if self.shared:  # the signals the last step ended on, unless a reset or an extension came since
             self.task.actuate(self.state, applied, self._signals() if self._current is None else self._current)
@@ -291,9 +308,7 @@ class BatchedSimulation:
                 self.batch.step(nstep=1)
         else:
             self.batch.step(nstep=self.frame_skip)
-        self.steps += 1
-        self._last_step += 1
-        signals = self._signals()
+        signals = self._advance()
         self._current = signals if self.shared else None
         if self.shared:
             obs, terms, metrics, terminated = self.task.outcome(self.state, signals, a, self.previous_action)
@@ -304,11 +319,11 @@ class BatchedSimulation:
             terms = np.stack([t for _, t, _, _ in per])
             metrics = {k: np.array([m[k] for _, _, m, _ in per]) for k in per[0][2]}
             terminated = np.array([bool(d) for _, _, _, d in per])
-        unstable = np.empty(self.num_envs, dtype=bool)
-        n_unstable = unstable_rows(self._time, time_before, 0.5 * self.dt, warnings, self.batch.warning, _BAD_STATE[0], len(_BAD_STATE),
-                                   obs, unstable)  # fmt: skip
-        reward, weighted = self.rewards.weigh_batch(np.asarray(terms, dtype=float))
-        truncated = self._time >= self.end_time
+        n = self.num_envs
+        reward, weighted, truncated, unstable = np.empty(n), np.empty((n, len(self.reward_keys))), np.empty(n, bool), np.empty(n, bool)
+        terms = np.asarray(terms, dtype=float)
+        n_unstable = settle(self._time, time_before, 0.5 * self.dt, warnings, self.batch.warning, _BAD_STATE[0], len(_BAD_STATE), obs,
+                            self.rewards.weights, terms, self.end_time, weighted, reward, truncated, unstable)  # fmt: skip
         obs = self._sense(obs, ids)
         if n_unstable:  # as the single env: last finite observation, no reward, truncated
             obs[unstable] = self.obs[unstable]
@@ -320,12 +335,6 @@ class BatchedSimulation:
         self.previous_action = a
         return obs.copy(), reward, terminated, truncated, weighted, self.metrics, unstable
 
-    def _bad_state_counts(self) -> np.ndarray:
-        """Per simulation, how often MuJoCo has reset it for a bad qpos/qvel/qacc (N,)."""
-        counts = np.empty(self.num_envs, dtype=np.int64)
-        warning_counts(self.batch.warning, _BAD_STATE[0], len(_BAD_STATE), counts)
-        return counts
-
     def reset_infos(self, ids) -> dict:
         """Per-simulation draws of ``randomize`` for ``ids``: {"randomized/<field>": array}."""
         keys = sorted({k for i in ids for k in self.draws[i]})
@@ -334,7 +343,7 @@ class BatchedSimulation:
     def infos(self, weighted, unstable) -> list[dict]:
         """Per-env info dicts as the single env returns them (built in one pass)."""
         build = _info_builder((*self.reward_keys, *self.metrics))
-        return list(map(build, np.column_stack([weighted, *self.metrics.values()]).tolist(), unstable.tolist()))
+        return list(map(build, *weighted.T.tolist(), *(m.tolist() for m in self.metrics.values()), unstable.tolist()))
 
     def render(self, i: int = 0):
         """Render simulation ``i`` through the prototype env's renderer."""

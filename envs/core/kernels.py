@@ -22,8 +22,8 @@ import numba
 import numpy as np
 
 __all__ = [
-    "all_finite", "clip_finite", "gather_steps", "kernel", "named", "not_terminated", "put", "rows", "unstable_rows",
-    "warning_counts", "weigh_rows",
+    "all_finite", "before_physics", "clip_finite", "gather_steps", "kernel", "named", "not_terminated", "put", "rows", "settle",
+    "weigh_rows",
 ]  # fmt: skip
 
 kernel = numba.njit(cache=True, nogil=True)
@@ -63,12 +63,17 @@ def put(out, at, values, start, count):
 def weigh_rows(weights, terms, weighted, reward):
     """``weighted = weights * terms`` per row of ``(N, n_terms)`` terms, ``reward`` (N,) their sum in term order."""
     for r in range(terms.shape[0]):
-        total = 0.0
-        for i in range(weights.size):
-            w = weights[i] * terms[r, i]
-            weighted[r, i] = w
-            total += w
-        reward[r] = total
+        reward[r] = _weigh_row(weights, terms[r], weighted[r])
+
+
+@kernel
+def _weigh_row(weights, terms, weighted):
+    total = 0.0
+    for i in range(weights.size):
+        w = weights[i] * terms[i]
+        weighted[i] = w
+        total += w
+    return total
 
 
 @kernel
@@ -81,18 +86,41 @@ def all_finite(x):
 
 
 @kernel
-def gather_steps(tables, steps, out):
-    """``out[r] = tables[steps[r], r]``: each simulation's row of its per-episode table, from the
-    step-major ``(steps, N, k)`` tables."""
+def gather_steps(tables, steps, advance, out):
+    """``steps[r] += advance``, then ``out[r] = tables[steps[r], r]``: each simulation's row of its
+    per-episode table, from the step-major ``(steps, N, k)`` tables."""
     for r in range(out.shape[0]):
+        steps[r] += advance
         out[r] = tables[steps[r], r]
 
 
 @kernel
-def unstable_rows(time, time_before, half_dt, counts_before, warning, first, count, obs, out):
-    """``out[r]``: simulation ``r``'s step diverged -- MuJoCo reset it (time ran backwards, or it
-    warned of a bad qpos/qvel/qacc: :func:`warning_counts` rose) or its observation is not finite.
-    Returns how many did."""
+def before_physics(actions, time, warning, first, count, time_before, counts_before):
+    """Before a batch's physics: clip the C-contiguous ``(N, nu)`` actions to [-1, 1] in place (as
+    :func:`clip_finite`) and note each simulation's time and bad-state warning count (for
+    :func:`settle`).  False if an action is not finite."""
+    for r in range(time.shape[0]):
+        time_before[r] = time[r]
+        counts_before[r] = _warning_count(warning[r], first, count)
+    return _clip_finite(actions.reshape(-1))
+
+
+@kernel
+def settle(time, time_before, half_dt, counts_before, warning, first, count, obs, weights, terms, end_time,
+           weighted, reward, truncated, unstable):  # fmt: skip
+    """After a batch's physics: each simulation's weighted reward terms and reward (as
+    :func:`weigh_rows`), whether its episode's time is up, and whether its step diverged (as
+    :func:`_unstable_rows`).  Returns how many diverged."""
+    for r in range(time.shape[0]):
+        reward[r] = _weigh_row(weights, terms[r], weighted[r])
+        truncated[r] = time[r] >= end_time[r]
+    return _unstable_rows(time, time_before, half_dt, counts_before, warning, first, count, obs, unstable)
+
+
+@kernel
+def _unstable_rows(time, time_before, half_dt, counts_before, warning, first, count, obs, out):
+    """``out[r]``: simulation ``r``'s step diverged -- MuJoCo reset it (time ran backwards, or its
+    count of bad qpos/qvel/qacc warnings rose) or its observation is not finite.  Returns how many did."""
     n = 0
     for r in range(out.shape[0]):
         bad = time[r] < time_before[r] + half_dt or _warning_count(warning[r], first, count) != counts_before[r]
@@ -107,16 +135,9 @@ def unstable_rows(time, time_before, half_dt, counts_before, warning, first, cou
 
 
 @kernel
-def warning_counts(warning, first, count, out):
-    """``out[r]``: the summed counts of the ``count`` MuJoCo warnings from ``first`` of simulation ``r``
-    (a batch's ``warning`` field: (N, mjNWARNING, 2) of (lastinfo, number))."""
-    for r in range(warning.shape[0]):
-        out[r] = _warning_count(warning[r], first, count)
-
-
-@kernel
 def _warning_count(warning, first, count):
-    """One simulation's summed counts of ``count`` warnings from ``first`` (its (mjNWARNING, 2) rows)."""
+    """One simulation's summed counts of the ``count`` MuJoCo warnings from ``first`` (its rows of a
+    batch's ``warning`` field, (mjNWARNING, 2) of (lastinfo, number))."""
     total = 0
     for w in range(first, first + count):
         total += warning[w, 1]
