@@ -4,9 +4,10 @@ Env steps per second (all envs together) for N = 1 ... 256 of one env id, in one
 machine: the batched env, its raw batch physics alone (the ceiling), SB3 DummyVecEnv and
 SubprocVecEnv, Gymnasium SyncVectorEnv; then PPO end to end with ``--vec-env batch`` and
 ``dummy`` (same hyperparameters).  SubprocVecEnv is measured up to ``--max-subproc`` envs (one
-process each).
+process each).  The batched env and its raw physics run in short alternating chunks, paired, so
+that a busy neighbour on a shared machine slows both alike; their ratio is the median pair's.
 
-    python benchmarks/vec_env.py [--env ID] [--sizes 1 4 16 64 256] [--seconds 1.0] [--ppo-steps 16384]
+    python benchmarks/vec_env.py [--env ID] [--sizes 1 4 16 64 256] [--seconds 3.0] [--chunk 0.05] [--ppo-steps 16384]
 """
 
 from __future__ import annotations
@@ -33,7 +34,14 @@ def rate(step, n_envs: int, seconds: float) -> float:
     return calls * n_envs / elapsed
 
 
-def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int, repeats: int = 3) -> dict[str, float]:
+def timed(step, calls: int) -> float:
+    start = time.perf_counter()
+    for _ in range(calls):
+        step()
+    return time.perf_counter() - start
+
+
+def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int, chunk: float = 0.05) -> dict[str, float]:
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
@@ -46,27 +54,37 @@ def vec_rates(env_id: str, n: int, seconds: float, max_subproc: int, repeats: in
     batch = BatchVecEnv(env_class, n, seed=0)
     batch.reset()
     b, fs = batch.sim.batch, batch.sim.frame_skip
-    start = b.state.copy()
-    episode, counter = batch.sim.env._episode_steps, [0]
-    env_state = b.state.copy()
 
-    def physics():  # raw physics of the same simulations, restarted like the env's episodes (same controls and loads)
-        counter[0] += 1
-        if counter[0] % episode == 0:
-            b.state[:] = start
-        b.step(nstep=fs)
-
-    # the batch and its raw physics in alternating passes, the fastest of each: on a shared machine
-    # a busy neighbour slows a pass, not the code
-    best = {"batch": 0.0, "raw batch physics": 0.0}
-    for _ in range(repeats):
-        b.state[:] = env_state
-        best["batch"] = max(best["batch"], rate(lambda: batch.step(actions), n, seconds))
-        env_state = b.state.copy()
-        b.state[:] = start
-        best["raw batch physics"] = max(best["raw batch physics"], rate(physics, n, seconds))
-    out.update(best)
+    # The batch and its raw physics in short alternating chunks, paired: on a shared machine a busy
+    # neighbour slows both of a pair alike (passes of a second each were often slowed unequally).
+    # The raw physics replays the states the batch chunk stepped from (the same controls and loads).
+    # The ratio is the median of the pairs' ratios, the rates those of the median chunks.
+    batch.step(actions)  # (loads the kernels)
+    calls = max(1, round(chunk / (timed(lambda: batch.step(actions), 5) / 5)))
+    states = np.empty((calls,) + b.state.shape)
+    batch_times, physics_times = [], []
+    deadline = time.perf_counter() + 2 * seconds
+    while time.perf_counter() < deadline or len(batch_times) < 5:
+        elapsed = 0.0
+        for i in range(calls):
+            states[i] = b.state
+            start = time.perf_counter()
+            batch.step(actions)
+            elapsed += time.perf_counter() - start
+        batch_times.append(elapsed)
+        after, elapsed = b.state.copy(), 0.0
+        for i in range(calls):
+            b.state[:] = states[i]
+            start = time.perf_counter()
+            b.step(nstep=fs)
+            elapsed += time.perf_counter() - start
+        physics_times.append(elapsed)
+        b.state[:] = after
+    batch_times, physics_times = np.array(batch_times), np.array(physics_times)
+    out["batch"], out["raw batch physics"] = n * calls / np.median(batch_times), n * calls / np.median(physics_times)
+    out["ratio"] = float(np.median(physics_times / batch_times))
     batch.close()
+    seconds = min(seconds, 1.0)  # the other vector envs: one pass each
     dummy = make_vec_env(f"gaitgym:{env_id}", n_envs=n, seed=0)
     dummy.reset()
     out["DummyVecEnv"] = rate(lambda: dummy.step(actions), n, seconds)
@@ -105,8 +123,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--env", default="gaitgym/BionicAnkle-v0")
     parser.add_argument("--sizes", nargs="+", type=int, default=[1, 4, 16, 64, 256])
-    parser.add_argument("--seconds", type=float, default=1.0)
-    parser.add_argument("--repeats", type=int, default=3, help="alternating passes of the batch and its raw physics; the fastest counts")
+    parser.add_argument(
+        "--seconds", type=float, default=3.0, help="time per kind and N for the batch and its raw physics; 1 s for the others"
+    )
+    parser.add_argument("--chunk", type=float, default=0.05, help="seconds per alternating chunk of the batch and its raw physics")
     parser.add_argument("--max-subproc", type=int, default=16)
     parser.add_argument("--ppo-steps", type=int, default=16384)
     args = parser.parse_args(argv)
@@ -116,11 +136,9 @@ def main(argv=None):
     report.line("| N | " + " | ".join(names) + " | batch / raw physics | batch / DummyVecEnv |")
     report.line("|---|" + "---|" * (len(names) + 2))
     for n in args.sizes:
-        r = vec_rates(args.env, n, args.seconds, args.max_subproc, args.repeats)
+        r = vec_rates(args.env, n, args.seconds, args.max_subproc, args.chunk)
         cells = [f"{r[k]:,.0f}" if k in r else "–" for k in names]
-        report.line(
-            f"| {n} | " + " | ".join(cells) + f" | {r['batch'] / r['raw batch physics']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |"
-        )
+        report.line(f"| {n} | " + " | ".join(cells) + f" | {r['ratio']:.2f} | {r['batch'] / r['DummyVecEnv']:.2f} |")
     if args.ppo_steps:
         batch, dummy = ppo_rate(args.env, "batch", args.ppo_steps), ppo_rate(args.env, "dummy", args.ppo_steps)
         report.line(f"\nPPO ({args.ppo_steps} steps, YAML hyperparameters): batch {batch:,.0f} steps/s, dummy {dummy:,.0f} steps/s, "
