@@ -198,7 +198,7 @@ class BionicAnkleEnv(GaitEnv):
 
     def loop_residual(self) -> float:
         """Position error of the closed rod loop (m), at the last physics substep."""
-        return float(self.task.loop_residual(self._state))
+        return self.task.metrics(self._last_obs, self._state)["loop_residual"]  # (the step's metrics kernel; it reads only the sites)
 
 
 def vector_env(num_envs: int, **kwargs):

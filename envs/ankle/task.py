@@ -118,12 +118,6 @@ class AnkleTask(Task):
               rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
 
-    def loop_residual(self, state):
-        """Distance between the two halves of the welded universal-joint cross (m)."""
-        a, b = self.anchor_sites
-        d = state["site_xpos"][..., a, :] - state["site_xpos"][..., b, :]
-        return np.sqrt(np.vecdot(d, d))
-
     # -- reset -------------------------------------------------------------------------------------
     def closed_state(self, theta, rate):
         """Loop-closed (qpos, qvel) for ankle angles and rates (..., 2) (inverse kinematics)."""

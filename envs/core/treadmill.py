@@ -20,8 +20,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from gaitgym.envs.core.task import column
 
 __all__ = ["Treadmill"]
@@ -72,13 +70,6 @@ class Treadmill:
     def normal_force(self, sensordata):
         """Sum of the contact normal forces on the belt (N)."""
         return column(sensordata, self.force)
-
-    def deck_support_force(self, qpos, qvel):
-        """The force on the deck's support (N, as a force plate under the deck reads it): the belt's
-        contact load plus the deck's own dynamics; 0 without a deck."""
-        if self.deck_q is None:
-            return np.zeros(np.shape(qpos)[:-1])
-        return -self.deck_stiffness * (column(qpos, self.deck_q) - self.deck_rest) - self.deck_damping * column(qvel, self.deck_v)
 
     def start(self, qvel, speed: float) -> None:
         """An episode's start: the belt already running at ``speed``."""

@@ -131,8 +131,7 @@ class SwingTask(Task):
         # the running surface, where the reference's heel sphere lands and its toe sphere leaves
         heel_low, toe_low = self.heel_target[2] - self.sole_radius[0], self.site_reference(0.0, "toe")[2] - self.sole_radius[1]
         self.belt_height = min(heel_low, toe_low)
-        # sensordata columns: the sole spheres' heights and horizontal velocities (heel, toe)
-        self._sole_z = np.array([self._heel.start + 2, self._toe.start + 2])
+        # sensordata columns: the sole spheres' horizontal velocities (heel, toe)
         self._sole_vx, self._sole_vy = (
             np.array([self._heel_vel.start, self._toe_vel.start]),
             np.array([self._heel_vel.start + 1, self._toe_vel.start + 1]),
@@ -243,10 +242,11 @@ class SwingTask(Task):
         _substep(as_rows(q), as_rows(state["jnt_stiffness"]), as_rows(state["qfrc_applied"]), as_rows(state["dof_damping"]),
                  mask.reshape(-1), self._k, self._kp)  # fmt: skip
 
-    def sole_clearance(self, sensordata):
-        """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (..., 2)."""
-        s = sensordata
-        return s[..., self._sole_z] - self.sole_radius - self.belt_height
+    def sole_clearance(self, sensordata) -> np.ndarray:
+        """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (2,), from
+        one env's ``sensordata`` (the kernel the observation's foot clearance uses)."""
+        s = np.asarray(sensordata, dtype=float)
+        return np.array([_clearance(s, self._k, self._kp, 0), _clearance(s, self._k, self._kp, 1)])
 
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
