@@ -211,7 +211,7 @@ def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
     np.testing.assert_array_equal(obs, [env.reset(seed=i)[0] for i, env in enumerate(singles)])
     rng = np.random.default_rng(0)
     length = len(sim._table)
-    for _ in range(int(1.5 * sim._episode_steps)):
+    for _ in range(int(1.5 * sim.env._episode_steps)):
         actions = rng.uniform(-1, 1, (2, sim.nu))
         obs, reward, *_ = sim.step(actions)
         for i, env in enumerate(singles):
@@ -219,3 +219,21 @@ def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
             np.testing.assert_array_equal(obs[i], single_obs)
             assert reward[i] == single_reward
     assert len(sim._table) > length
+
+
+def test_only_tasks_with_the_same_kernel_addresses_stack():
+    """``Task.stacked`` runs per-simulation tasks in one call only where their kernels agree on the
+    addresses: one row of constants per task; another layout (here a longer preview) or a task
+    without kernels gives None, and the batch then runs each task on its row."""
+    from gaitgym.envs.core.task import Task
+
+    ankle = env_class("gaitgym/BionicAnkle-v0")
+    sharp, broad, longer = (
+        ankle(**kw).task for kw in ({"tracking_scale": 0.05}, {"tracking_scale": 0.2}, {"preview_times": (0.05, 0.1, 0.2)})
+    )
+    stacked = sharp.stacked([sharp, broad, sharp])
+    assert stacked is not sharp and stacked._p.shape == (3, sharp._p.shape[1]) and sharp._p.shape[0] == 1
+    np.testing.assert_array_equal(stacked._p, [sharp._kp, broad._kp, sharp._kp])
+    assert not np.array_equal(sharp._kp, broad._kp)
+    assert sharp.stacked([sharp, longer]) is None
+    assert Task.stacked(Task.__new__(Task), [sharp]) is None

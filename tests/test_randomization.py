@@ -80,19 +80,26 @@ def test_controllers_read_the_nominal_model():
     assert smc.dynamics.armature[3] == 100.0 and make_policy("smc", ankle).dynamics.armature[3] == 100.0
 
 
+@pytest.mark.parametrize("stacked", [True, False], ids=["stacked", "per-simulation"])
 @pytest.mark.parametrize("env_id", list(SUITES))
-def test_batched_envs_equal_single_envs_under_randomization(env_id):
-    """Per-simulation draws, model fields and episode lengths: N batched = N single, bit for bit."""
+def test_batched_envs_equal_single_envs_under_randomization(env_id, stacked, monkeypatch):
+    """Per-simulation draws, model fields and episode lengths: N batched = N single, bit for bit,
+    whether one stacked task runs every simulation (its kernels reading each one's constants) or
+    each simulation's own task runs on its row (as for a task in NumPy)."""
     kwargs, randomize = SUITES[env_id]
     kw = {**kwargs, "randomize": randomize}
     n = 3
-    sim = BatchedSimulation(load_env_creator(gym.spec(env_id).entry_point), n, kw)
+    env_class = load_env_creator(gym.spec(env_id).entry_point)
+    if not stacked:
+        monkeypatch.setattr(env_class.task_class, "stacked", lambda self, tasks: None)
+    sim = BatchedSimulation(env_class, n, kw)
     singles = [gym.make(env_id, **kw) for _ in range(n)]
     obs = sim.reset(seeds=[5, 6, 7])
     for i, single in enumerate(singles):
         o, info = single.reset(seed=5 + i)
         np.testing.assert_array_equal(o, obs[i])
         assert draws(info) == sim.draws[i]
+    assert (sim._batched is not None) == stacked
     rng = np.random.default_rng(0)
     resets = 0
     for _ in range(max(s.unwrapped._episode_steps for s in singles) + 3):

@@ -64,6 +64,7 @@ class AnkleTask(Task):
         self._k = np.array([*ctrl, self.plate, self._force, self._arm.start, self.slider_q, self.slider_v, self._n_obs_signals,
                             self._ref.start, *self.anchor_sites, self._load.start], dtype=np.int64)  # fmt: skip
         self._kp = np.array([*self._centre, *self._gain, self.tracking_scale])
+        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
 
     # -- time-only signals -----------------------------------------------------------------------
     def start_phase(self, rng):
@@ -92,7 +93,7 @@ class AnkleTask(Task):
     def actuate(self, state, action, signals):
         """Motor commands, and the foot load as a wrench on the plate: the vertical force at the
         lever arm turned by the plate's rotation Rot(x) Rot(y), held over the control step."""
-        _actuate(rows(state["ctrl"]), rows(state["xfrc_applied"], 2), rows(state["qpos"]), rows(signals), rows(action), self._k, self._kp)
+        _actuate(rows(state["ctrl"]), rows(state["xfrc_applied"], 2), rows(state["qpos"]), rows(signals), rows(action), self._k, self._p)
 
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
@@ -102,7 +103,7 @@ class AnkleTask(Task):
 
     def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
-        _reward(rows(obs), rows(action), rows(previous_action), self._k, self._kp, rows(terms))
+        _reward(rows(obs), rows(action), rows(previous_action), self._k, self._p, rows(terms))
         return terms
 
     def metrics(self, obs, state):
@@ -115,7 +116,7 @@ class AnkleTask(Task):
         lead = q.shape[:-1]
         obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(rows(q), rows(state["qvel"]), rows(state["actuator_force"]), rows(state["site_xpos"], 2), rows(signals), rows(action),
-              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
+              rows(previous_action), self._k, self._p, rows(obs), rows(terms), rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
 
     # -- reset -------------------------------------------------------------------------------------
@@ -206,7 +207,8 @@ def _metrics_row(obs, force, sites, k, m):
 @kernel
 def _actuate(ctrl, xfrc, q, signals, action, k, p):
     for r in range(ctrl.shape[0]):
-        _actuate_row(ctrl[r], xfrc[r], q[r], signals[r], action[r], k, p)
+        pr = p[r % p.shape[0]]
+        _actuate_row(ctrl[r], xfrc[r], q[r], signals[r], action[r], k, pr)
 
 
 @kernel
@@ -218,7 +220,8 @@ def _observe(q, v, signals, previous_action, k, obs):
 @kernel
 def _reward(obs, action, previous_action, k, p, terms):
     for r in range(obs.shape[0]):
-        _reward_row(obs[r], action[r], previous_action[r], k, p, terms[r])
+        pr = p[r % p.shape[0]]
+        _reward_row(obs[r], action[r], previous_action[r], k, pr, terms[r])
 
 
 @kernel
@@ -230,6 +233,7 @@ def _metrics(obs, force, sites, k, m):
 @kernel
 def _step(q, v, force, sites, signals, action, previous_action, k, p, obs, terms, m):
     for r in range(obs.shape[0]):
+        pr = p[r % p.shape[0]]
         _observe_row(q[r], v[r], signals[r], action[r], k, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], k, p, terms[r])
+        _reward_row(obs[r], action[r], previous_action[r], k, pr, terms[r])
         _metrics_row(obs[r], force[r], sites[r], k, m[r])

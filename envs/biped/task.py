@@ -81,6 +81,7 @@ class BipedTask(Task):
                             int(config.action_mode == "residual")], dtype=np.int64)  # fmt: skip
         scalars = [self.velocity_scale, self._joint_scale, self.force_limit, self.fall_height, np.cos(np.pi / 4)]
         self._kp = np.concatenate([action_scale.centre, action_scale.half_range, self.ctrl_low, self.ctrl_high, scalars])
+        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
 
     # -- time-only signals -----------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -105,7 +106,7 @@ class BipedTask(Task):
     def actuate(self, state, action, signals):
         """Servo targets: the normalized action mapped to the joint range, or (``residual``) added to
         the pattern's joint angles (waist at 0) and clipped to the range."""
-        _actuate(rows(state["ctrl"]), rows(signals), rows(action), self._k, self._kp)
+        _actuate(rows(state["ctrl"]), rows(signals), rows(action), self._k, self._p)
 
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
@@ -116,12 +117,12 @@ class BipedTask(Task):
     def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qvel"]), rows(state["actuator_force"]),
-                self._k, self._kp, rows(terms))  # fmt: skip
+                self._k, self._p, rows(terms))  # fmt: skip
         return terms
 
     def terminated(self, obs, state):
         fallen = np.empty(obs.shape[:-1], dtype=bool)
-        _terminated(rows(obs), rows(state["qpos"]), self._k, self._kp, fallen.reshape(-1))
+        _terminated(rows(obs), rows(state["qpos"]), self._k, self._p, fallen.reshape(-1))
         return fallen if obs.ndim > 1 else bool(fallen)
 
     def metrics(self, obs, state):
@@ -135,7 +136,7 @@ class BipedTask(Task):
         lead = q.shape[:-1]
         (obs, terms, values), fallen = self.step_outputs(lead, len(METRICS)), np.empty(lead, dtype=bool)
         _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["actuator_force"]), rows(signals), rows(action),
-              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values), fallen.reshape(-1))  # fmt: skip
+              rows(previous_action), self._k, self._p, rows(obs), rows(terms), rows(values), fallen.reshape(-1))  # fmt: skip
         return obs, terms, named(METRICS, values), bool(fallen) if q.ndim == 1 else fallen
 
     # -- reset ---------------------------------------------------------------------------------------
@@ -229,7 +230,8 @@ def _metrics_row(obs, q, v, s, force, k, m):
 @kernel
 def _actuate(ctrl, signals, action, k, p):
     for r in range(ctrl.shape[0]):
-        _actuate_row(ctrl[r], signals[r], action[r], k, p)
+        pr = p[r % p.shape[0]]
+        _actuate_row(ctrl[r], signals[r], action[r], k, pr)
 
 
 @kernel
@@ -241,13 +243,15 @@ def _observe(q, v, s, signals, previous_action, k, obs):
 @kernel
 def _reward(obs, action, previous_action, signals, v, force, k, p, terms):
     for r in range(obs.shape[0]):
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, p, terms[r])
+        pr = p[r % p.shape[0]]
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, pr, terms[r])
 
 
 @kernel
 def _terminated(obs, q, k, p, fallen):
     for r in range(obs.shape[0]):
-        fallen[r] = _fallen(obs[r], q[r], k, p)
+        pr = p[r % p.shape[0]]
+        fallen[r] = _fallen(obs[r], q[r], k, pr)
 
 
 @kernel
@@ -259,7 +263,8 @@ def _metrics(obs, q, v, s, force, k, m):
 @kernel
 def _step(q, v, s, force, signals, action, previous_action, k, p, obs, terms, m, fallen):
     for r in range(obs.shape[0]):
+        pr = p[r % p.shape[0]]
         _observe_row(q[r], v[r], s[r], signals[r], action[r], k, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, p, terms[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], v[r], force[r], k, pr, terms[r])
         _metrics_row(obs[r], q[r], v[r], s[r], force[r], k, m[r])
-        fallen[r] = _fallen(obs[r], q[r], k, p)
+        fallen[r] = _fallen(obs[r], q[r], k, pr)

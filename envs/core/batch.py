@@ -66,8 +66,13 @@ class BatchedSimulation:
     With ``randomize`` every simulation draws its own episode config at its reset, from its own
     generator, as N single envs would: model-level fields go into the batch's per-simulation
     model arrays (``Batch.expand``, then ``set_const``), and each simulation runs the task built
-    for its draw -- the task logic then runs per simulation (a Python loop; the physics stays
-    batched), which keeps the batch bit-identical to single envs.
+    for its draw.  A compiled task runs them all in one call per method (``Task.stacked``: its
+    kernels take one row of constants per simulation); a task in NumPy runs per simulation (a
+    Python loop; the physics stays batched).  Either way the batch stays bit-identical to single
+    envs.
+
+    Every simulation's time-only signals come from its per-episode table, computed as the single
+    env computes its own and held step-major in one ``(steps, N, n_signals)`` array.
     """
 
     def __init__(self, env_class, num_envs: int, env_kwargs: dict | None = None, nthread: int = 0):
@@ -88,8 +93,7 @@ class BatchedSimulation:
         self.rngs = [seeding.np_random()[0] for _ in range(n)]
         self.phase0 = np.zeros(n)
         self.steps = np.zeros(n, dtype=np.int64)
-        self._last_step = 0  # steps.max(), kept up to date (a NumPy reduction per lookup costs microseconds)
-        self._current: np.ndarray | None = None  # shared task: every simulation's signals at its current step
+        self._current: np.ndarray | None = None  # every simulation's signals at its current step (None: look them up)
         self.nu = env.action_space.shape[0]
         self.previous_action = np.zeros((n, self.nu))
         self.obs = np.zeros((n, env.observation_layout.size))
@@ -100,13 +104,14 @@ class BatchedSimulation:
         self.tasks = [self.task] * n
         self.draws: list[dict] = [{} for _ in range(n)]
         self.sensing = [env._sensing] * n
-        self.schedules: list[np.ndarray | None] = [None] * n  # per-simulation signal tables (randomized)
         self._all = np.arange(n)
-        self._episode_steps = env._episode_steps
+        self._episode_steps = np.full(n, env._episode_steps)  # each simulation's episode length in control steps
         n_signals = np.shape(self.task.signals(0.0))[-1]
-        # the shared task's tables, step-major (steps, N, signals): a step's lookups read one contiguous block
-        self._table = np.zeros((self._episode_steps + 2, n, n_signals))
+        # the per-episode tables, step-major (steps, N, signals): a step's lookups read one contiguous block
+        self._table = np.zeros((env._episode_steps + 2, n, n_signals))
+        self._lengths = np.zeros(n, dtype=np.int64)  # the steps each simulation's table holds
         self._table_start = np.full(n, -1, dtype=np.int64)  # the start phase each simulation's table is for (float64 bits; -1: none)
+        self._batched = None if self.randomized else self.task  # the task that runs every simulation in one call (None: one each)
         self.delays = [ActionDelay(env.config.action_latency, self.nu) for _ in range(n)]
         self.end_time = np.full(n, env.episode_duration - 0.5 * self.dt)
         self._flags()
@@ -119,7 +124,8 @@ class BatchedSimulation:
 
     @property
     def shared(self) -> bool:
-        """Whether one task serves every simulation (no randomization): task logic batched."""
+        """Whether every simulation runs the nominal episode config (no randomization): one task, and
+        one ``signals`` call for the tables of a reset's simulations."""
         return not self.randomized
 
     def _row(self, state: dict, i: int) -> dict:
@@ -128,34 +134,40 @@ class BatchedSimulation:
     def _signals(self, ids=None):
         """The time-only signals of ``ids`` (default all) at their current steps, looked up in the
         per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
-        ids = self._all if ids is None else ids
-        if self.shared:
-            self._extend_tables()
-            if ids is self._all:
-                out = np.empty((self.num_envs, self._table.shape[2]))
-                gather_steps(self._table, self.steps, 0, out)
-                return out
-            return self._table[self.steps[ids], ids]
-        return [self._schedule(i, self.steps[i]) for i in ids]
+        if ids is None:
+            return self._gather(0)
+        self._extend_tables(ids[self.steps[ids] >= self._lengths[ids]])
+        return self._table[self.steps[ids], ids]
 
-    def _advance(self):
-        """Move every simulation one step on; their signals at the new step (as :meth:`_signals`)."""
-        self._last_step += 1
-        if not self.shared:
-            self.steps += 1
-            return self._signals()
-        self._extend_tables()
+    def _gather(self, advance: int) -> np.ndarray:
+        """Every simulation's signals after moving it ``advance`` steps on (one kernel call)."""
         out = np.empty((self.num_envs, self._table.shape[2]))
-        gather_steps(self._table, self.steps, 1, out)  # steps += 1 and the lookups in one call
+        if gather_steps(self._table, self.steps, self._lengths, advance, out) >= 0:  # a simulation stepped past its table
+            self._extend_tables(np.flatnonzero(self.steps >= self._lengths))
+            gather_steps(self._table, self.steps, self._lengths, 0, out)
         return out
 
-    def _extend_tables(self) -> None:
-        """Stepping past an episode's end: the shared tables grow, as the single env's does."""
-        if self._last_step >= len(self._table):
-            tables = self._shared_tables(self.phase0, self._last_step + self._episode_steps + 1)
-            self._table = np.ascontiguousarray(tables.swapaxes(0, 1))
-            self._table_start[:] = self.phase0.view(np.int64)
-            self._current = None
+    def _extend_tables(self, ids) -> None:
+        """Simulations ``ids`` stepped past their episode's end: their tables grow, as the single
+        env's does (to the current step plus an episode)."""
+        if len(ids) == 0:
+            return
+        length = int(np.max(self.steps[ids] + self._episode_steps[ids])) + 1
+        self._grow(length)
+        if self.shared:  # one signals call for all of them
+            self._table[:length, ids] = self._shared_tables(self.phase0[ids], length).swapaxes(0, 1)
+        else:
+            for i in ids:
+                self._table[:length, i] = self._episode_table(i, length)
+        self._lengths[ids] = length
+        self._current = None
+
+    def _grow(self, length: int) -> None:
+        """Room for ``length`` steps in every simulation's table (the tables held are kept)."""
+        if length > len(self._table):
+            table = np.zeros((length,) + self._table.shape[1:])
+            table[: len(self._table)] = self._table
+            self._table = table
 
     def _episode_table(self, i: int, length: int) -> np.ndarray:
         """Simulation ``i``'s time-only signals for steps ``0 .. length - 1`` of its episode."""
@@ -171,28 +183,29 @@ class BatchedSimulation:
         return task.signals(task.phase(phase0[:, None], np.arange(length)))
 
     def _reset_tables(self, ids) -> None:
-        """Fill the tables of the reset simulations ``ids``.  Simulations that start at the same
-        phase share a table (a task's start phase is often fixed): each distinct start phase is
-        computed once, and not at all where ``_table`` already holds it for another simulation."""
+        """Fill the tables of the reset simulations ``ids``, at least one step longer than their
+        episodes (a next-step autoreset steps once past the end).  With the shared task,
+        simulations that start at the same phase share a table (a task's start phase is often
+        fixed): each distinct start phase is computed once, and not at all where another
+        simulation's table already holds it; per-simulation tasks compute their own."""
+        if not self.shared:
+            for i in ids:
+                length = int(self._episode_steps[i]) + 1
+                self._grow(length)
+                self._table[:length, i] = self._episode_table(i, length)
+                self._lengths[i], self._table_start[i] = length, -1
+            return
+        length = len(self._table)
         start = self.phase0[ids].view(np.int64)
         distinct, inverse = np.unique(start, return_inverse=True)
-        held = distinct[:, None] == self._table_start[None, :]  # (distinct, N): simulations whose table is each one's
+        held = (distinct[:, None] == self._table_start[None, :]) & (self._lengths == length)  # (distinct, N): tables that are each one's
         found = held.any(axis=1)
-        tables = np.empty((len(self._table), len(distinct), self._table.shape[2]))
+        tables = np.empty((length, len(distinct), self._table.shape[2]))
         tables[:, found] = self._table[:, held[found].argmax(axis=1)]
         if not found.all():
-            tables[:, ~found] = self._shared_tables(distinct[~found].view(np.float64), len(self._table)).swapaxes(0, 1)
+            tables[:, ~found] = self._shared_tables(distinct[~found].view(np.float64), length).swapaxes(0, 1)
         self._table[:, ids] = tables[:, inverse.reshape(-1)]
-        self._table_start[ids] = start
-
-    def _schedule(self, i: int, k: int) -> np.ndarray:
-        """Simulation ``i``'s time-only signals at step ``k``, from a per-episode table computed as
-        the single env computes it (bit for bit)."""
-        table = self.schedules[i]
-        if k >= len(table):  # past the episode's end: extend, as the single env does
-            steps = int(math.ceil((self.end_time[i] + 0.5 * self.dt) / self.dt - 0.5))
-            self.schedules[i] = table = self._episode_table(i, k + steps + 1)
-        return table[k]
+        self._table_start[ids], self._lengths[ids] = start, length
 
     def _use_configs(self, ids) -> None:
         """Draw each reset simulation's episode config and set up its model, task and sensing."""
@@ -211,8 +224,11 @@ class BatchedSimulation:
             self.configs[i], self.tasks[i] = cfg, env.task_for(cfg, model)
             self.sensing[i] = Sensing(cfg, env.observation_layout)
             self.delays[i] = ActionDelay(cfg.action_latency, self.nu)
-            self.end_time[i] = self.tasks[i].episode_duration - 0.5 * self.dt
+            duration = self.tasks[i].episode_duration
+            self.end_time[i] = duration - 0.5 * self.dt
+            self._episode_steps[i] = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000  # as the single env's
         self._flags()
+        self._batched = self.task.stacked(self.tasks)
         if changed:
             self.batch.set_const(ids)
 
@@ -230,17 +246,12 @@ class BatchedSimulation:
         qvel = np.empty((len(ids), self.model.nv))
         for i in ids:  # each generator draws in the single env's order: the start phase, then the initial state
             self.phase0[i] = self.tasks[i].start_phase(self.rngs[i])
-        if self.shared:  # tables at least one step longer than the episode (next-step autoreset)
-            self._reset_tables(ids)
+        self._reset_tables(ids)
         if self.shared:
             qpos, qvel = self.task.initial_states([self.rngs[i] for i in ids], self.env.config.reset_noise_scale, self.phase0[ids])
         for j, i in enumerate(ids):
-            task = self.tasks[i]
             if not self.shared:
-                duration = task.episode_duration
-                steps = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000
-                self.schedules[i] = self._episode_table(i, steps + 1)
-                qpos[j], qvel[j] = task.initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
+                qpos[j], qvel[j] = self.tasks[i].initial_state(self.rngs[i], self.configs[i].reset_noise_scale, self.phase0[i])
             self.delays[i].reset()
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         self.batch.qpos[ids] = qpos
@@ -248,12 +259,12 @@ class BatchedSimulation:
         self.batch.forward(ids)
         self.steps[ids] = 0
         self._current = None
-        self._last_step = int(self.steps.max())
         self.previous_action[ids] = 0.0
-        if self.shared:
+        task = self.task if self.shared else self.task.stacked([self.tasks[i] for i in ids])
+        if task is not None:
             sub = {name: value[ids] for name, value in self.state.items()}
-            true = self.task.observe(sub, self._signals(ids), self.previous_action[ids])
-            metrics = self.task.metrics(true, sub)
+            true = task.observe(sub, self._signals(ids), self.previous_action[ids])
+            metrics = task.metrics(true, sub)
         else:
             rows = [(self.tasks[i], self._row(self.state, i), sig) for i, sig in zip(ids, self._signals(ids))]
             true = np.stack([task.observe(st, sig, self.previous_action[i]) for (task, st, sig), i in zip(rows, ids)])
@@ -287,31 +298,31 @@ class BatchedSimulation:
             bad = np.flatnonzero(~np.isfinite(np.asarray(actions, dtype=float)).all(axis=1))
             raise ValueError(f"actions must be finite; non-finite rows for envs {bad.tolist()}")
         applied = np.stack([delay.push(a[i]) for i, delay in enumerate(self.delays)]) if self._delayed else a
-        ids = self._all
-        if self.shared:  # the signals the last step ended on, unless a reset or an extension came since
-            self.task.actuate(self.state, applied, self._signals() if self._current is None else self._current)
+        ids, task = self._all, self._batched
+        signals = self._signals() if self._current is None else self._current  # the signals the last step ended on
+        if task is not None:
+            task.actuate(self.state, applied, signals)
         else:
-            for i, sig in zip(ids, self._signals()):
+            for i, sig in zip(ids, signals):
                 self.tasks[i].actuate(self._row(self.state, i), applied[i], sig)
         if self.task.has_substep:  # simulations that need per-physics-step inputs get them; the others step as they are
-            if self.shared:
-                need = np.asarray(self.task.needs_substeps(self.state), dtype=bool)
+            if task is not None:
+                need = np.asarray(task.needs_substeps(self.state), dtype=bool)
             else:
                 need = np.array([bool(self.tasks[i].needs_substeps(self._row(self.state, i))) for i in ids])
         if self.task.has_substep and need.any():
             for _ in range(self.frame_skip):
-                if self.shared:
-                    self.task.substep(self.state, self._time, need)
+                if task is not None:
+                    task.substep(self.state, self._time, need)
                 else:
                     for i in np.flatnonzero(need):
                         self.tasks[i].substep(self._row(self.state, i), self._time[i])
                 self.batch.step(nstep=1)
         else:
             self.batch.step(nstep=self.frame_skip)
-        signals = self._advance()
-        self._current = signals if self.shared else None
-        if self.shared:
-            obs, terms, metrics, terminated = self.task.outcome(self.state, signals, a, self.previous_action)
+        self._current = signals = self._gather(1)  # steps += 1, and the new step's signals
+        if task is not None:
+            obs, terms, metrics, terminated = task.outcome(self.state, signals, a, self.previous_action)
             terminated = np.asarray(terminated, dtype=bool)
         else:
             per = [self.tasks[i].outcome(self._row(self.state, i), signals[i], a[i], self.previous_action[i]) for i in ids]

@@ -12,8 +12,10 @@ a read-only install falls back to the user's cache directory), so a fresh proces
 milliseconds.  They use strict IEEE arithmetic (no ``fastmath``): sums and products round as
 NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
 
-Constants reach a kernel as one float64 array and one int64 array (cheaper to pass than many
-scalars or a tuple), read through index names declared beside the kernel.
+Constants reach a kernel as one int64 array of addresses (``k``) and float64 rows of values
+(``p``: one row for every env, or one per env of a batch whose envs run different episode
+configs, ``Task.stacked``; a row loop reads ``p[r % len(p)]``), read through index names
+declared beside the kernel (cheaper to pass than many scalars or a tuple).
 """
 
 from __future__ import annotations
@@ -86,12 +88,19 @@ def all_finite(x):
 
 
 @kernel
-def gather_steps(tables, steps, advance, out):
+def gather_steps(tables, steps, lengths, advance, out):
     """``steps[r] += advance``, then ``out[r] = tables[steps[r], r]``: each simulation's row of its
-    per-episode table, from the step-major ``(steps, N, k)`` tables."""
-    for r in range(out.shape[0]):
+    per-episode table, from the step-major ``(steps, N, k)`` tables, of which simulation ``r``'s
+    holds ``lengths[r]`` steps.  Returns -1, or (with nothing gathered) a simulation whose step
+    is past its table."""
+    for r in range(steps.shape[0]):
         steps[r] += advance
+    for r in range(steps.shape[0]):
+        if steps[r] >= lengths[r]:
+            return r
+    for r in range(out.shape[0]):
         out[r] = tables[steps[r], r]
+    return -1
 
 
 @kernel

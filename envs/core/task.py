@@ -19,6 +19,9 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   ``envs/core/kernels.py``);
 * ``initial_state(rng, noise_scale, phase0)`` -> one env's ``(qpos, qvel)``; ``initial_states``
   the same for a batch's resets (default: one call each);
+* ``stacked(tasks)`` -> one task that runs a batch's per-simulation tasks (each built for its own
+  episode config: ``randomize``) in one call per method, or None (the default, and for a task in
+  NumPy: the batch then calls each simulation's task on its row);
 * ``substep(state, time, rows=None)`` (only where ``has_substep``, and only in the control steps
   for which ``needs_substeps(state)`` is true): inputs that must follow the state or the time at
   every physics step (e.g. stiff passive joint moments), written before each ``mj_step``; ``time``
@@ -33,6 +36,8 @@ single env's model arrays or the batch's per-simulation copies (``Batch.expand``
 """
 
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 
@@ -67,6 +72,9 @@ class Task:
     observation_layout: Layout
     stride_frequency: float = 1.0  # Hz
     episode_duration: float = np.inf  # s
+    # a compiled task's kernel constants (envs/core/kernels.py): addresses, and values as rows (one for all)
+    _k: np.ndarray | None = None
+    _p: np.ndarray | None = None
 
     def __init__(self, config, model, dt: float, action_scale: ActionScale):
         self.config = config
@@ -127,6 +135,20 @@ class Task:
 
     def initial_state(self, rng: np.random.Generator, noise_scale: float, phase0: float) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError
+
+    def stacked(self, tasks) -> Task | None:
+        """This task running ``tasks`` -- one per simulation of a batch, each of this class and built
+        for its own episode config -- in one call per method: its kernels read simulation ``r``'s
+        constants from row ``r`` of ``_p`` (the tasks' own values), which needs their addresses
+        (``_k``) to agree.  Everything else the per-step methods use must not depend on the episode
+        config (tested: a randomized batch equals single envs).  None where that cannot be (a task in
+        NumPy, tasks of another class or other addresses)."""
+        if self._p is None or any(type(t) is not type(self) or not np.array_equal(t._k, self._k) or t._p.shape != self._p.shape
+                                  for t in tasks):  # fmt: skip
+            return None
+        out = copy.copy(self)
+        out._p = np.concatenate([t._p for t in tasks])
+        return out
 
     def initial_states(self, rngs, noise_scale: float, phase0) -> tuple[np.ndarray, np.ndarray]:
         """(qpos (n, nq), qvel (n, nv)): :meth:`initial_state` of each generator and start phase, as

@@ -159,6 +159,7 @@ class SwingTask(Task):
             self.effort_weights, self._effort_root, self.bounds,
             [self.belt_speed, self.dt, self.belt_height, *self.scales, self.leg_weight],
         ])  # fmt: skip
+        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
 
     # -- references ------------------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -216,7 +217,7 @@ class SwingTask(Task):
         """
         _actuate(as_rows(state["ctrl"]), as_rows(state["act"]), as_rows(state["qpos"]), as_rows(state["qvel"]),
                  as_rows(state["qfrc_applied"]), as_rows(state["jnt_stiffness"]), as_rows(state["qpos_spring"]),
-                 as_rows(state["dof_damping"]), as_rows(signals), as_rows(action), self._k, self._kp)  # fmt: skip
+                 as_rows(state["dof_damping"]), as_rows(signals), as_rows(action), self._k, self._p)  # fmt: skip
 
     def near_bounds(self, state):
         """The leg joints simulated exactly this control step, (..., 5) bool (a list for one env):
@@ -224,7 +225,7 @@ class SwingTask(Task):
         step (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
         q = state["qpos"]
         near = np.empty(q.shape[:-1] + (len(LEG_JOINTS),), dtype=bool)
-        _near_bounds(as_rows(q), as_rows(state["qvel"]), self._k, self._kp, as_rows(near))
+        _near_bounds(as_rows(q), as_rows(state["qvel"]), self._k, self._p, as_rows(near))
         return near.tolist() if q.ndim == 1 else near
 
     def needs_substeps(self, state):
@@ -240,7 +241,7 @@ class SwingTask(Task):
         q = state["qpos"]
         mask = np.ones(q.shape[:-1], dtype=bool) if rows is None else np.asarray(rows, dtype=bool)
         _substep(as_rows(q), as_rows(state["jnt_stiffness"]), as_rows(state["qfrc_applied"]), as_rows(state["dof_damping"]),
-                 mask.reshape(-1), self._k, self._kp)  # fmt: skip
+                 mask.reshape(-1), self._k, self._p)  # fmt: skip
 
     def sole_clearance(self, sensordata) -> np.ndarray:
         """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (2,), from
@@ -252,26 +253,26 @@ class SwingTask(Task):
         q = state["qpos"]
         obs = np.empty(q.shape[:-1] + (self.observation_layout.size,))
         _observe(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(signals), as_rows(previous_action),
-                 self._k, self._kp, as_rows(obs))  # fmt: skip
+                 self._k, self._p, as_rows(obs))  # fmt: skip
         return obs
 
     def terminal_error(self, obs):
         """Heel-strike error of ``obs``: mean squared angle error over ``terminal_angle_scale`` plus
         squared heel position error over ``terminal_position_scale`` (dimensionless)."""
         error = np.empty(obs.shape[:-1])
-        _terminal_errors(as_rows(obs), self._kp, error.reshape(-1))
+        _terminal_errors(as_rows(obs), self._p, error.reshape(-1))
         return error if obs.ndim > 1 else float(error)
 
     def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(as_rows(obs), as_rows(action), as_rows(previous_action), as_rows(signals), as_rows(state["sensordata"]),
-                self._k, self._kp, as_rows(terms))  # fmt: skip
+                self._k, self._p, as_rows(terms))  # fmt: skip
         return terms
 
     def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(as_rows(obs), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]),
-                 self._k, self._kp, as_rows(values))  # fmt: skip
+                 self._k, self._p, as_rows(values))  # fmt: skip
         return named(METRICS, values)
 
     def outcome(self, state, signals, action, previous_action):
@@ -279,7 +280,7 @@ class SwingTask(Task):
         lead = q.shape[:-1]
         obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]), as_rows(signals),
-              as_rows(action), as_rows(previous_action), self._k, self._kp, as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
+              as_rows(action), as_rows(previous_action), self._k, self._p, as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
 
     # -- reset -------------------------------------------------------------------------------------
@@ -462,50 +463,58 @@ def _metrics_row(obs, v, s, force, k, p, m):
 @kernel
 def _actuate(ctrl, act, q, v, applied, stiffness, spring, damping, signals, action, k, p):
     for r in range(ctrl.shape[0]):
-        _actuate_row(ctrl[r], act[r], q[r], v[r], applied[r], stiffness[r], spring[r], damping[r], signals[r], action[r], k, p)
+        pr = p[r % p.shape[0]]
+        _actuate_row(ctrl[r], act[r], q[r], v[r], applied[r], stiffness[r], spring[r], damping[r], signals[r], action[r], k, pr)
 
 
 @kernel
 def _near_bounds(q, v, k, p, near):
     for r in range(q.shape[0]):
+        pr = p[r % p.shape[0]]
         for j in range(NL):
-            near[r, j] = _near_row(q[r], v[r], k, p, j)
+            near[r, j] = _near_row(q[r], v[r], k, pr, j)
 
 
 @kernel
 def _substep(q, stiffness, applied, damping, mask, k, p):
     for r in range(q.shape[0]):
+        pr = p[r % p.shape[0]]
         if mask[r]:
-            _substep_row(q[r], stiffness[r], applied[r], damping[r], k, p)
+            _substep_row(q[r], stiffness[r], applied[r], damping[r], k, pr)
 
 
 @kernel
 def _observe(q, v, s, signals, previous_action, k, p, obs):
     for r in range(obs.shape[0]):
-        _observe_row(q[r], v[r], s[r], signals[r], previous_action[r], k, p, obs[r])
+        pr = p[r % p.shape[0]]
+        _observe_row(q[r], v[r], s[r], signals[r], previous_action[r], k, pr, obs[r])
 
 
 @kernel
 def _terminal_errors(obs, p, error):
     for r in range(obs.shape[0]):
-        error[r] = _terminal_error(obs[r], p)
+        pr = p[r % p.shape[0]]
+        error[r] = _terminal_error(obs[r], pr)
 
 
 @kernel
 def _reward(obs, action, previous_action, signals, s, k, p, terms):
     for r in range(obs.shape[0]):
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, p, terms[r])
+        pr = p[r % p.shape[0]]
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, pr, terms[r])
 
 
 @kernel
 def _metrics(obs, v, s, force, k, p, m):
     for r in range(obs.shape[0]):
-        _metrics_row(obs[r], v[r], s[r], force[r], k, p, m[r])
+        pr = p[r % p.shape[0]]
+        _metrics_row(obs[r], v[r], s[r], force[r], k, pr, m[r])
 
 
 @kernel
 def _step(q, v, s, force, signals, action, previous_action, k, p, obs, terms, m):
     for r in range(obs.shape[0]):
-        _observe_row(q[r], v[r], s[r], signals[r], action[r], k, p, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, p, terms[r])
-        _metrics_row(obs[r], v[r], s[r], force[r], k, p, m[r])
+        pr = p[r % p.shape[0]]
+        _observe_row(q[r], v[r], s[r], signals[r], action[r], k, pr, obs[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, pr, terms[r])
+        _metrics_row(obs[r], v[r], s[r], force[r], k, pr, m[r])

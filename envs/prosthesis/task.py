@@ -110,6 +110,7 @@ class ProsthesisTask(Task):
                             tm.deck_q, tm.deck_v, tm.force, self._foot_vx, tm.belt_v], dtype=np.int64)  # fmt: skip
         self._kp = np.array([*self._centre, *self._gain, *self._rail, self.flexion_gain, self.extension_gain, self.belt_speed,
                              *self.scales, tm.deck_stiffness, tm.deck_rest, tm.deck_damping])  # fmt: skip
+        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
 
     # -- no-slip stance (belt speed and landing) --------------------------------------------------
     def _place_rig(self, config, grid, values):
@@ -223,7 +224,7 @@ class ProsthesisTask(Task):
 
     # -- the per-step logic: compiled kernels over rows (module end; envs/core/kernels.py) ----------
     def actuate(self, state, action, signals):
-        _actuate(rows(state["ctrl"]), rows(state["qvel"]), rows(action), self._k, self._kp)
+        _actuate(rows(state["ctrl"]), rows(state["qvel"]), rows(action), self._k, self._p)
 
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
@@ -234,13 +235,13 @@ class ProsthesisTask(Task):
     def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
         _reward(rows(obs), rows(action), rows(previous_action), rows(signals), rows(state["qpos"]), rows(state["qvel"]),
-                rows(state["sensordata"]), self._k, self._kp, rows(terms))  # fmt: skip
+                rows(state["sensordata"]), self._k, self._p, rows(terms))  # fmt: skip
         return terms
 
     def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
         _metrics(rows(obs), rows(state["qpos"]), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]),
-                 self._k, self._kp, rows(values))  # fmt: skip
+                 self._k, self._p, rows(values))  # fmt: skip
         return named(METRICS, values)
 
     def outcome(self, state, signals, action, previous_action):
@@ -248,7 +249,7 @@ class ProsthesisTask(Task):
         lead = q.shape[:-1]
         obs, terms, values = self.step_outputs(lead, len(METRICS))
         _step(rows(q), rows(state["qvel"]), rows(state["sensordata"]), rows(state["ctrl"]), rows(signals), rows(action),
-              rows(previous_action), self._k, self._kp, rows(obs), rows(terms), rows(values))  # fmt: skip
+              rows(previous_action), self._k, self._p, rows(obs), rows(terms), rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
 
     # -- reset -------------------------------------------------------------------------------------
@@ -343,7 +344,8 @@ def _metrics_row(obs, q, v, s, ctrl, k, p, m):
 @kernel
 def _actuate(ctrl, v, action, k, p):
     for r in range(ctrl.shape[0]):
-        _actuate_row(ctrl[r], v[r], action[r], k, p)
+        pr = p[r % p.shape[0]]
+        _actuate_row(ctrl[r], v[r], action[r], k, pr)
 
 
 @kernel
@@ -355,18 +357,21 @@ def _observe(q, v, s, signals, previous_action, k, obs):
 @kernel
 def _reward(obs, action, previous_action, signals, q, v, s, k, p, terms):
     for r in range(obs.shape[0]):
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, p, terms[r])
+        pr = p[r % p.shape[0]]
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, pr, terms[r])
 
 
 @kernel
 def _metrics(obs, q, v, s, ctrl, k, p, m):
     for r in range(obs.shape[0]):
-        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, p, m[r])
+        pr = p[r % p.shape[0]]
+        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, pr, m[r])
 
 
 @kernel
 def _step(q, v, s, ctrl, signals, action, previous_action, k, p, obs, terms, m):
     for r in range(obs.shape[0]):
+        pr = p[r % p.shape[0]]
         _observe_row(q[r], v[r], s[r], signals[r], action[r], k, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, p, terms[r])
-        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, p, m[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], q[r], v[r], s[r], k, pr, terms[r])
+        _metrics_row(obs[r], q[r], v[r], s[r], ctrl[r], k, pr, m[r])
