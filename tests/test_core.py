@@ -177,3 +177,26 @@ def test_actions_are_clipped_to_the_normalized_range_without_touching_the_caller
     assert action.tolist() == [1.5, -0.25, -7.0]
     with pytest.raises(ValueError, match=r"must be finite, got \[1.5, nan, -7.0\]"):
         check_action([1.5, np.nan, -7.0], (3,), ("a", "b", "c"))
+
+
+def test_kernels_compile_uncached_with_a_warning_where_no_cache_is_writable(monkeypatch):
+    """A read-only install with no writable cache directory: Numba refuses ``cache=True`` at
+    decoration, and the kernel compiles in the process instead (one warning naming
+    NUMBA_CACHE_DIR); another error is not swallowed."""
+    from gaitgym.envs.core import kernels
+
+    def refuse(function):
+        raise RuntimeError(f"cannot cache function {function.__name__!r}: no locator available for file 'site-packages/x.py'")
+
+    monkeypatch.setattr(kernels, "_cached", refuse)
+    monkeypatch.setattr(kernels, "_warned", False)
+
+    def twice(x):
+        return 2.0 * x
+
+    with pytest.warns(RuntimeWarning, match="NUMBA_CACHE_DIR"):
+        compiled = kernels.kernel(twice)
+    assert compiled(1.5) == 3.0 and compiled.signatures  # compiled by Numba, not the Python function
+    monkeypatch.setattr(kernels, "_cached", lambda f: (_ for _ in ()).throw(RuntimeError("something else")))
+    with pytest.raises(RuntimeError, match="something else"):
+        kernels.kernel(twice)

@@ -8,8 +8,9 @@ Python layer cost more than the physics (issue 18).  A task may instead write th
 ``(N, k)`` fields, so both run the same compiled code and stay bit-identical by construction.
 
 Kernels are compiled on first use and cached on disk next to the source (Numba's ``cache=True``;
-a read-only install falls back to the user's cache directory), so a fresh process loads them in
-milliseconds.  They use strict IEEE arithmetic (no ``fastmath``): sums and products round as
+a read-only install falls back to the user's cache directory, or to ``NUMBA_CACHE_DIR``), so a
+fresh process loads them in milliseconds.  Where none of those is writable they compile in every
+process instead (a warning says so).  They use strict IEEE arithmetic (no ``fastmath``): sums and products round as
 NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
 
 Constants reach a kernel as one int64 array of addresses (``k``) and float64 rows of values
@@ -20,6 +21,8 @@ declared beside the kernel (cheaper to pass than many scalars or a tuple).
 
 from __future__ import annotations
 
+import warnings
+
 import numba
 import numpy as np
 
@@ -28,7 +31,24 @@ __all__ = [
     "weigh_rows",
 ]  # fmt: skip
 
-kernel = numba.njit(cache=True, nogil=True)
+_cached, _compiled = numba.njit(cache=True, nogil=True), numba.njit(nogil=True)
+_warned = False  # that the kernels cannot be cached
+
+
+def kernel(function):
+    """``function`` compiled by Numba (no GIL), its machine code cached on disk where Numba finds a
+    writable place; else compiled anew in every process, with a warning naming ``NUMBA_CACHE_DIR``."""
+    try:
+        return _cached(function)
+    except RuntimeError as error:  # Numba: "cannot cache function ...: no locator available for file ..."
+        if "no locator available" not in str(error):
+            raise
+        global _warned
+        if not _warned:
+            _warned = True
+            warnings.warn(f"gaitgym's kernels cannot be cached on disk ({error}); they compile in every process (about 15 s). "
+                          "Set NUMBA_CACHE_DIR to a writable directory to cache them.", RuntimeWarning, stacklevel=2)  # fmt: skip
+        return _compiled(function)
 
 
 def rows(x: np.ndarray, ndim: int = 1) -> np.ndarray:
