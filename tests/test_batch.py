@@ -237,3 +237,25 @@ def test_only_tasks_with_the_same_kernel_addresses_stack():
     assert not np.array_equal(sharp._kp, broad._kp)
     assert sharp.stacked([sharp, longer]) is None
     assert Task.stacked(Task.__new__(Task), [sharp]) is None
+
+
+def test_the_per_step_methods_of_compiled_tasks_read_their_constants_only_from_k_and_p():
+    """What lets ``Task.stacked`` run per-simulation tasks as one: every episode-config value the
+    per-step methods use reaches the kernels through ``_p`` (one row per simulation); the rest is
+    the model's structure, which equal ``_k`` implies.  A new ``self.<value>`` read in a per-step
+    method would give every simulation of a randomized batch the first one's value."""
+    import ast
+    import inspect
+
+    per_step = {"actuate", "observe", "reward", "metrics", "outcome", "terminated", "needs_substeps", "substep", "near_bounds",
+                "terminal_error"}  # fmt: skip
+    structure = {"_k", "_p", "observation_layout", "reward_terms", "step_outputs", "_leg_joints"}
+    for env_id in BATCHABLE:
+        task_class = env_class(env_id).task_class
+        tree = ast.parse(inspect.getsource(inspect.getmodule(task_class)))
+        (cls,) = [n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == task_class.__name__]
+        for method in (f for f in cls.body if isinstance(f, ast.FunctionDef) and f.name in per_step):
+            read = {
+                n.attr for n in ast.walk(method) if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name) and n.value.id == "self"
+            }
+            assert read <= structure, f"{task_class.__name__}.{method.name} reads {sorted(read - structure)} outside _p"
