@@ -233,8 +233,8 @@ def test_only_tasks_with_the_same_kernel_addresses_stack():
     )
     stacked = sharp.stacked([sharp, broad, sharp])
     assert stacked is not sharp and stacked._p.shape == (3, sharp._p.shape[1]) and sharp._p.shape[0] == 1
-    np.testing.assert_array_equal(stacked._p, [sharp._kp, broad._kp, sharp._kp])
-    assert not np.array_equal(sharp._kp, broad._kp)
+    np.testing.assert_array_equal(stacked._p, [sharp._p[0], broad._p[0], sharp._p[0]])
+    assert not np.array_equal(sharp._p, broad._p)
     assert sharp.stacked([sharp, longer]) is None
     assert Task.stacked(Task.__new__(Task), [sharp]) is None
 

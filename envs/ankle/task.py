@@ -63,8 +63,7 @@ class AnkleTask(Task):
         ctrl = np.arange(model.nu)[self.ctrl_index]
         self._k = np.array([*ctrl, self.plate, self._force, self._arm.start, self.slider_q, self.slider_v, self._n_obs_signals,
                             self._ref.start, *self.anchor_sites, self._load.start], dtype=np.int64)  # fmt: skip
-        self._kp = np.array([*self._centre, *self._gain, self.tracking_scale])
-        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
+        self._p = np.array([*self._centre, *self._gain, self.tracking_scale])[None]
 
     # -- time-only signals -----------------------------------------------------------------------
     def start_phase(self, rng):
@@ -153,7 +152,7 @@ class AnkleTask(Task):
 METRICS = ("tracking_error_x", "tracking_error_y", "arc_torque", "slider_force", "loop_residual", "foot_load")
 # AnkleTask._k: actuator ids, the plate's body id, signal/state/observation addresses, the loop's sites
 _ARC_CTRL, _SLIDER_CTRL, _PLATE, _FORCE, _ARM, _SLIDER_Q, _SLIDER_V, _N_SIGNALS, _REF, _ANCHOR_ROD, _ANCHOR_PLATE, _LOAD = range(12)
-# AnkleTask._kp: motor command centre (2), gain (2), tracking kernel scale
+# AnkleTask._p, one row: motor command centre (2), gain (2), tracking kernel scale
 _CENTRE, _GAIN, _TRACKING_SCALE = 0, 2, 4
 
 

@@ -80,8 +80,7 @@ class BipedTask(Task):
                             self._vel.start, *self._touch, *self._sole_x, self._n_signals, self._ref.start,
                             int(config.action_mode == "residual")], dtype=np.int64)  # fmt: skip
         scalars = [self.velocity_scale, self._joint_scale, self.force_limit, self.fall_height, np.cos(np.pi / 4)]
-        self._kp = np.concatenate([action_scale.centre, action_scale.half_range, self.ctrl_low, self.ctrl_high, scalars])
-        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
+        self._p = np.concatenate([action_scale.centre, action_scale.half_range, self.ctrl_low, self.ctrl_high, scalars])[None]
 
     # -- time-only signals -----------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -156,7 +155,7 @@ METRICS = ("speed", "torso_x", "torso_height", "tracking_error", "power", "left_
 NJ = len(JOINTS)  # 11 servos: waist, then the legs
 # BipedTask._k: first actuator, qpos and dof of the joints; sensordata addresses; signals; reference; residual mode
 _CTRL, _QPOS, _DOF, _QUAT, _GYRO, _VEL, _LEFT_TOUCH, _RIGHT_TOUCH, _LEFT_SOLE, _RIGHT_SOLE, _N_SIGNALS, _REF, _RESIDUAL = range(13)
-# BipedTask._kp: action centre, half range, ctrl low, ctrl high (NJ each); scales, force limit, fall height, cos 45 deg
+# BipedTask._p, one row: action centre, half range, ctrl low, ctrl high (NJ each); scales, force limit, fall height, cos 45 deg
 _CENTRE, _HALF, _LOW, _HIGH = 0, NJ, 2 * NJ, 3 * NJ
 _VELOCITY_SCALE, _JOINT_SCALE, _FORCE_LIMIT, _FALL_HEIGHT, _COS_TILT = range(4 * NJ, 4 * NJ + 5)
 

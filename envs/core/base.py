@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import math
 from typing import Any, ClassVar
 
 import mujoco
@@ -137,7 +136,7 @@ class GaitEnv(MujocoEnv):
         self.stride_frequency = self.task.stride_frequency
         self.episode_duration = self.task.episode_duration
         self._dt = self.dt
-        self._episode_steps = int(math.ceil(self.episode_duration / self._dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
+        self._episode_steps = self.task.episode_steps
         self._prev_action = np.zeros(self.action_space.shape[0])
         self._phase0 = 0.0
         self._step_index = 0
@@ -217,7 +216,7 @@ class GaitEnv(MujocoEnv):
         self._delay = ActionDelay(config.action_latency, self.action_space.shape[0])
         self.stride_frequency = self._task.stride_frequency
         self.episode_duration = self._task.episode_duration
-        self._episode_steps = int(math.ceil(self.episode_duration / self._dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
+        self._episode_steps = self._task.episode_steps
         self._episode_config = config
 
     def make_action_scale(self) -> ActionScale:

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import copy
 import functools
-import math
 
 import mujoco
 import mujoco.batch
@@ -142,7 +141,7 @@ class BatchedSimulation:
     def _gather(self, advance: int) -> np.ndarray:
         """Every simulation's signals after moving it ``advance`` steps on (one kernel call)."""
         out = np.empty((self.num_envs, self._table.shape[2]))
-        if gather_steps(self._table, self.steps, self._lengths, advance, out) >= 0:  # a simulation stepped past its table
+        if not gather_steps(self._table, self.steps, self._lengths, advance, out):  # a simulation stepped past its table
             self._extend_tables(np.flatnonzero(self.steps >= self._lengths))
             gather_steps(self._table, self.steps, self._lengths, 0, out)
         return out
@@ -224,11 +223,13 @@ class BatchedSimulation:
             self.configs[i], self.tasks[i] = cfg, env.task_for(cfg, model)
             self.sensing[i] = Sensing(cfg, env.observation_layout)
             self.delays[i] = ActionDelay(cfg.action_latency, self.nu)
-            duration = self.tasks[i].episode_duration
-            self.end_time[i] = duration - 0.5 * self.dt
-            self._episode_steps[i] = int(math.ceil(duration / self.dt - 0.5)) if math.isfinite(duration) else 1000  # as the single env's
+            self.end_time[i] = self.tasks[i].episode_duration - 0.5 * self.dt
+            self._episode_steps[i] = self.tasks[i].episode_steps
         self._flags()
-        self._batched = self.task.stacked(self.tasks)
+        if self._batched is not None and all(self.task.stacks_with(self.tasks[i]) for i in ids):
+            self._batched._p[ids] = np.concatenate([self.tasks[i]._p for i in ids])  # the new episodes' constants
+        else:  # the first draws, or a task that does not stack (then None)
+            self._batched = self.task.stacked(self.tasks)
         if changed:
             self.batch.set_const(ids)
 

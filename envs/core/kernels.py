@@ -10,8 +10,8 @@ Python layer cost more than the physics (issue 18).  A task may instead write th
 Kernels are compiled on first use and cached on disk next to the source (Numba's ``cache=True``;
 a read-only install falls back to the user's cache directory, or to ``NUMBA_CACHE_DIR``), so a
 fresh process loads them in milliseconds.  Where none of those is writable they compile in every
-process instead (a warning says so).  They use strict IEEE arithmetic (no ``fastmath``): sums and products round as
-NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
+process instead (a warning says so).  They use strict IEEE arithmetic (no ``fastmath``): sums and
+products round as NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
 
 Constants reach a kernel as one int64 array of addresses (``k``) and float64 rows of values
 (``p``: one row for every env, or one per env of a batch whose envs run different episode
@@ -111,16 +111,16 @@ def all_finite(x):
 def gather_steps(tables, steps, lengths, advance, out):
     """``steps[r] += advance``, then ``out[r] = tables[steps[r], r]``: each simulation's row of its
     per-episode table, from the step-major ``(steps, N, k)`` tables, of which simulation ``r``'s
-    holds ``lengths[r]`` steps.  Returns -1, or (with nothing gathered) a simulation whose step
-    is past its table."""
+    holds ``lengths[r]`` steps.  False, with nothing gathered, if a simulation's step is past its
+    table."""
     for r in range(steps.shape[0]):
         steps[r] += advance
     for r in range(steps.shape[0]):
         if steps[r] >= lengths[r]:
-            return r
+            return False
     for r in range(out.shape[0]):
         out[r] = tables[steps[r], r]
-    return -1
+    return True
 
 
 @kernel

@@ -38,6 +38,7 @@ single env's model arrays or the batch's per-simulation copies (``Batch.expand``
 from __future__ import annotations
 
 import copy
+import math
 
 import numpy as np
 
@@ -72,7 +73,8 @@ class Task:
     observation_layout: Layout
     stride_frequency: float = 1.0  # Hz
     episode_duration: float = np.inf  # s
-    # a compiled task's kernel constants (envs/core/kernels.py): addresses, and values as rows (one for all)
+    # a compiled task's kernel constants (envs/core/kernels.py): addresses, and values as rows (one
+    # row for every env; a stacked task's, one per simulation)
     _k: np.ndarray | None = None
     _p: np.ndarray | None = None
 
@@ -81,6 +83,11 @@ class Task:
         self.dt = float(dt)
         self.action_scale = action_scale
         self.ctrl_index = as_slice([model.actuator(name).id for name in action_scale.names])
+
+    @property
+    def episode_steps(self) -> int:
+        """Control steps in an episode (the nearest whole number; 1000 for an endless one)."""
+        return int(math.ceil(self.episode_duration / self.dt - 0.5)) if math.isfinite(self.episode_duration) else 1000
 
     def phase(self, phase0, step):
         """Gait phase after ``step`` control steps from ``phase0`` (arrays broadcast)."""
@@ -143,12 +150,17 @@ class Task:
         (``_k``) to agree.  Everything else the per-step methods use must not depend on the episode
         config (tested: a randomized batch equals single envs).  None where that cannot be (a task in
         NumPy, tasks of another class or other addresses)."""
-        if self._p is None or any(type(t) is not type(self) or not np.array_equal(t._k, self._k) or t._p.shape != self._p.shape
-                                  for t in tasks):  # fmt: skip
+        if not all(self.stacks_with(t) for t in tasks):
             return None
         out = copy.copy(self)
         out._p = np.concatenate([t._p for t in tasks])
         return out
+
+    def stacks_with(self, task) -> bool:
+        """Whether :meth:`stacked` can run ``task`` beside this one: compiled, of this class, the
+        same kernel addresses and as many constants."""
+        return (self._p is not None and type(task) is type(self) and np.array_equal(task._k, self._k)
+                and task._p.shape == self._p.shape)  # fmt: skip
 
     def initial_states(self, rngs, noise_scale: float, phase0) -> tuple[np.ndarray, np.ndarray]:
         """(qpos (n, nq), qvel (n, nv)): :meth:`initial_state` of each generator and start phase, as

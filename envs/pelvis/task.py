@@ -154,12 +154,11 @@ class SwingTask(Task):
             self._heel_vel.start, self._toe_vel.start, self.treadmill.force, self.treadmill.belt_v, int(config.passive_substeps),
         ], dtype=np.int64)  # fmt: skip
         assert s["reference"].start == _REF_OBS and s["previous_action"].start == _PREVIOUS_OBS  # the kernels' layout
-        self._kp = np.concatenate([
+        self._p = np.concatenate([
             action_scale.centre, action_scale.half_range, self.base_damping, self.target, self.heel_target, self.sole_radius,
             self.effort_weights, self._effort_root, self.bounds,
             [self.belt_speed, self.dt, self.belt_height, *self.scales, self.leg_weight],
-        ])  # fmt: skip
-        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
+        ])[None]  # fmt: skip
 
     # -- references ------------------------------------------------------------------------------
     def phase(self, phase0, step):
@@ -247,7 +246,7 @@ class SwingTask(Task):
         """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (2,), from
         one env's ``sensordata`` (the kernel the observation's foot clearance uses)."""
         s = np.asarray(sensordata, dtype=float)
-        return np.array([_clearance(s, self._k, self._kp, 0), _clearance(s, self._k, self._kp, 1)])
+        return np.array([_clearance(s, self._k, self._p[0], 0), _clearance(s, self._k, self._p[0], 1)])
 
     def observe(self, state, signals, previous_action):
         q = state["qpos"]
@@ -326,7 +325,7 @@ _PROGRESS_OBS, _REMAINING_OBS, _REF_OBS, _TARGET_OBS, _HEEL_OBS, _CLEARANCE_OBS,
 # joint starts; the angles' qpos and dof and the slides' qpos starts; sensordata starts; the belt; passive_substeps
 _TILT_CTRL, _SWIVEL_CTRL, _DRIVE, _SERVO, _SERVO_ACT = 0, 1, 2, 3, 6
 _LEG_Q, _LEG_V, _LEG_JOINT, _ANGLE_Q, _ANGLE_V, _SLIDE_Q, _HEEL, _TOE, _HEEL_VEL, _TOE_VEL, _TOUCH, _BELT_V, _EVERY = range(9, 22)
-# SwingTask._kp: moment centre (2), half range (2); leg base damping (5); target angles (7), heel (3); sole radii (2);
+# SwingTask._p, one row: moment centre (2), half range (2); leg base damping (5); target angles (7), heel (3); sole radii (2);
 # effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight
 _CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFORT_ROOT, _BOUNDS = 0, 2, 4, 9, 16, 19, 21, 23, 25
 _BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT = range(27, 34)

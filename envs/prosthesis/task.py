@@ -108,9 +108,8 @@ class ProsthesisTask(Task):
         ctrl = np.arange(model.nu)[self.ctrl_index]
         self._k = np.array([*ctrl, self.damper_ctrl, tm.drive, adr["load_cell_force"], self._n_obs_signals, self._ref.start,
                             tm.deck_q, tm.deck_v, tm.force, self._foot_vx, tm.belt_v], dtype=np.int64)  # fmt: skip
-        self._kp = np.array([*self._centre, *self._gain, *self._rail, self.flexion_gain, self.extension_gain, self.belt_speed,
-                             *self.scales, tm.deck_stiffness, tm.deck_rest, tm.deck_damping])  # fmt: skip
-        self._p = self._kp[None]  # the kernels' constants as rows: one for every row (a stacked task: one per row)
+        self._p = np.array([*self._centre, *self._gain, *self._rail, self.flexion_gain, self.extension_gain, self.belt_speed,
+                             *self.scales, tm.deck_stiffness, tm.deck_rest, tm.deck_damping])[None]  # fmt: skip
 
     # -- no-slip stance (belt speed and landing) --------------------------------------------------
     def _place_rig(self, config, grid, values):
@@ -282,7 +281,7 @@ class ProsthesisTask(Task):
 METRICS = ("hip_error", "thigh_error", "knee_flexion", "vertical_grf", "hip_voltage", "thigh_voltage", "foot_slip", "saturated")
 # ProsthesisTask._k: actuator ids, sensordata/observation addresses, joint addresses
 _HIP_CTRL, _THIGH_CTRL, _DAMPER, _DRIVE, _LOAD_CELL, _N_SIGNALS, _REF, _DECK_Q, _DECK_V, _TOUCH, _FOOT_VX, _BELT_V = range(12)
-# ProsthesisTask._kp: amplifier centre (2), gain (2), rail (2); damper gains; belt speed; kernel scales; deck
+# ProsthesisTask._p, one row: amplifier centre (2), gain (2), rail (2); damper gains; belt speed; kernel scales; deck
 _CENTRE, _GAIN, _RAIL, _FLEX_GAIN, _EXT_GAIN, _BELT_SPEED = 0, 2, 4, 6, 7, 8
 _HIP_SCALE, _THIGH_SCALE, _KNEE_SCALE, _GRF_SCALE, _DECK_K, _DECK_REST, _DECK_C = range(9, 16)
 
