@@ -1,8 +1,11 @@
-"""Batched vector envs (mujoco.batch) reproduce single envs exactly, through both interfaces."""
+"""Batched vector envs (mujoco.batch) reproduce single envs, through both interfaces: step for
+step within tests/agreement.py's trajectory tolerance (other code paths: their last bits may differ
+by CPU), episode ends and flags exactly."""
 
 import gymnasium as gym
 import numpy as np
 import pytest
+from agreement import TRAJECTORY, assert_agree, assert_infos_agree
 from gymnasium.envs.registration import load_env_creator
 
 from gaitgym.envs import ALL_ENV_IDS
@@ -28,7 +31,7 @@ def test_sb3_batch_vec_env_equals_single_envs(env_id):
     n, kw = 3, short(env_id)
     vec = BatchVecEnv(env_class(env_id), n, kw, seed=10)
     singles = [gym.make(env_id, **kw) for _ in range(n)]
-    np.testing.assert_array_equal(vec.reset(), [s.reset(seed=10 + i)[0] for i, s in enumerate(singles)])
+    assert_agree(vec.reset(), [s.reset(seed=10 + i)[0] for i, s in enumerate(singles)])
     rng = np.random.default_rng(0)
     episodes = 0
     for _ in range(3 * singles[0].unwrapped._episode_steps // 2):
@@ -37,14 +40,14 @@ def test_sb3_batch_vec_env_equals_single_envs(env_id):
         for i, single in enumerate(singles):
             o, r, terminated, truncated, info = single.step(actions[i])
             assert done[i] == (terminated or truncated)
-            assert reward[i] == np.float32(r)
-            assert {k: info[k] for k in info} == {k: infos[i][k] for k in info}  # reward terms, metrics, flags
+            assert_agree(reward[i], r, rel=1e-6)  # SB3's float32 rewards: within a float32 ulp
+            assert_infos_agree(infos[i], info, TRAJECTORY, keys=info.keys())  # reward terms, metrics, flags
             if done[i]:
                 episodes += 1
-                np.testing.assert_array_equal(infos[i]["terminal_observation"], o)
+                assert_agree(infos[i]["terminal_observation"], o, TRAJECTORY)
                 assert infos[i]["TimeLimit.truncated"] == (truncated and not terminated)
                 o, _ = single.reset()
-            np.testing.assert_array_equal(obs[i], o)
+            assert_agree(obs[i], o, TRAJECTORY)
     assert episodes >= n  # every env went through at least one reset
 
 
@@ -59,19 +62,21 @@ def test_gymnasium_make_vec_equals_sync_vector_env_through_resets(env_id):
     sync = gym.make_vec(env_id, num_envs=n, vectorization_mode="sync", **kw)
     obs, info = vec.reset(seed=5)
     sync_obs, sync_info = sync.reset(seed=5)
-    np.testing.assert_array_equal(obs, sync_obs)
+    assert_agree(obs, sync_obs)
     np.testing.assert_array_equal(info["sim_unstable"], sync_info["sim_unstable"])
     rng = np.random.default_rng(1)
     episode_ends = 0
     for _ in range(vec.unwrapped.sim.env._episode_steps + 5):
         actions = rng.uniform(-0.3, 0.3, vec.action_space.shape)
         out, expected = vec.step(actions), sync.step(actions)
-        for got, want in zip(out[:4], expected[:4]):
+        for got, want in zip(out[:2], expected[:2]):  # observations, rewards
+            assert_agree(got, want, TRAJECTORY)
+        for got, want in zip(out[2:4], expected[2:4]):  # terminated, truncated
             np.testing.assert_array_equal(got, want)
         for key, want in expected[4].items():  # reward terms, metrics, flags, where sync has them
             if not key.startswith("_"):
                 mask = expected[4][f"_{key}"]
-                np.testing.assert_array_equal(out[4][key][mask], want[mask], err_msg=key)
+                assert_agree(out[4][key][mask], want[mask], TRAJECTORY, err_msg=key)
         episode_ends += int(np.sum(expected[2] | expected[3]))
     assert episode_ends >= n  # every env ended an episode and went on with the next one
     assert set(out[4]) >= {f"reward/{t}" for t in vec.unwrapped.sim.task.reward_terms}
@@ -90,7 +95,7 @@ def test_next_step_autoreset_ends_then_restarts():
     assert not np.any(truncated | terminated) and np.all(reward == 0)
     single = gym.make(env_id, **short(env_id))
     single.reset(seed=0)
-    np.testing.assert_array_equal(restart[0], single.reset()[0])  # the next start from the seeded stream
+    assert_agree(restart[0], single.reset()[0])  # the next start from the seeded stream
 
 
 def test_gymnasium_vector_wrappers_accept_the_batched_env():
@@ -172,19 +177,20 @@ def test_envs_without_a_batch_task_fall_back_to_dummy_vec_env(capsys):
 
 @pytest.mark.parametrize("env_id", BATCHABLE)
 def test_one_signals_call_gives_every_envs_table(env_id):
-    """A reset's tables come from one ``signals`` call over all reset simulations: each row is,
-    bit for bit, the table the single env computes for its own start phase."""
+    """A reset's tables come from one ``signals`` call over all reset simulations: each row is the
+    table the single env computes for its own start phase (NumPy on (16, steps) and on (steps,)
+    arrays: within tests/agreement.py's tolerance)."""
     sim = BatchedSimulation(env_class(env_id), 16, short(env_id))
     sim.phase0[:] = np.random.default_rng(3).uniform(0.0, 1.0, 16)
     length = len(sim._table)
     tables = sim._shared_tables(sim.phase0, length)
     for i in range(16):
-        np.testing.assert_array_equal(tables[i], sim._episode_table(i, length), err_msg=f"simulation {i}")
+        assert_agree(tables[i], sim._episode_table(i, length), err_msg=f"simulation {i}")
 
 
 def test_simulations_that_start_at_one_phase_share_its_table():
     """A reset computes each distinct start phase's table once, or reuses a row that holds it; every
-    row stays, bit for bit, the table the single env computes for the simulation's start phase."""
+    row stays the table the single env computes for the simulation's start phase."""
     env_id = "gaitgym/BionicAnkle-v0"
     sim = BatchedSimulation(env_class(env_id), 6, {"random_start_phase": True, "n_cycles": 1})
     sim.reset(seeds=[1, 1, 2, 2, 3, 3])
@@ -197,18 +203,18 @@ def test_simulations_that_start_at_one_phase_share_its_table():
     sim.reset([2, 3], seeds=[2, 7])  # env 2: its own row holds its table; env 3: a new phase
     assert calls == [(1, length)], "only the one new start phase is computed"
     for i in range(6):
-        np.testing.assert_array_equal(sim._table[:, i], sim._episode_table(i, length), err_msg=f"simulation {i}")
+        assert_agree(sim._table[:, i], sim._episode_table(i, length), err_msg=f"simulation {i}")
 
 
 def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
     """Without a reset the batch's step-major tables are extended past the episode's end, and every
-    step stays bit-identical to single envs that are stepped past their truncation the same way."""
+    step stays what single envs give that are stepped past their truncation the same way."""
     env_id = "gaitgym/BionicAnkle-v0"
     kw = {"n_cycles": 1, "random_start_phase": True}
     sim = BatchedSimulation(env_class(env_id), 2, kw)
     obs = sim.reset(seeds=[0, 1])
     singles = [env_class(env_id)(**kw) for _ in range(2)]
-    np.testing.assert_array_equal(obs, [env.reset(seed=i)[0] for i, env in enumerate(singles)])
+    assert_agree(obs, [env.reset(seed=i)[0] for i, env in enumerate(singles)])
     rng = np.random.default_rng(0)
     length = len(sim._table)
     for _ in range(int(1.5 * sim.env._episode_steps)):
@@ -216,8 +222,8 @@ def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
         obs, reward, *_ = sim.step(actions)
         for i, env in enumerate(singles):
             single_obs, single_reward, *_ = env.step(actions[i])
-            np.testing.assert_array_equal(obs[i], single_obs)
-            assert reward[i] == single_reward
+            assert_agree(obs[i], single_obs, TRAJECTORY)
+            assert_agree(reward[i], single_reward, TRAJECTORY)
     assert len(sim._table) > length
 
 

@@ -6,6 +6,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
+from agreement import assert_agree
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
@@ -181,8 +182,9 @@ def test_config_is_frozen_and_pickles(env_id):
 
 @MUJOCO
 def test_evaluate_is_reward_and_metrics(env_id):
-    """A task's ``evaluate`` gives exactly what ``reward`` and ``metrics`` give called alone, for one
-    env (floats) and for a batch of two (arrays)."""
+    """A task's ``evaluate`` gives what ``reward`` and ``metrics`` give called alone, for one env
+    (floats) and for a batch of two (arrays): separate code paths (kernels, or NumPy on rows and on
+    arrays), so within tests/agreement.py's tolerance."""
     env = gym.make(env_id).unwrapped
     env.reset(seed=4)
     rng = np.random.default_rng(0)
@@ -193,22 +195,23 @@ def test_evaluate_is_reward_and_metrics(env_id):
     signals = env._signals(env._step_index)
     obs = task.observe(state, signals, a)
     terms, metrics = task.evaluate(obs, a, b, signals, state)
-    np.testing.assert_array_equal(terms, task.reward(obs, a, b, signals, state))
+    assert_agree(terms, task.reward(obs, a, b, signals, state))
     assert metrics.keys() == task.metrics(obs, state).keys()
     for key, value in task.metrics(obs, state).items():
-        assert np.shape(metrics[key]) == () and float(metrics[key]) == float(value), key
+        assert np.shape(metrics[key]) == (), key
+        assert_agree(float(metrics[key]), float(value), err_msg=key)
     two = {name: np.stack([np.asarray(v)] * 2) for name, v in state.items()}
     batch_terms, batch_metrics = task.evaluate(np.stack([obs] * 2), np.stack([a] * 2), np.stack([b] * 2), np.stack([signals] * 2), two)
-    np.testing.assert_array_equal(batch_terms, np.stack([terms] * 2))
+    assert_agree(batch_terms, np.stack([terms] * 2))
     for key, value in metrics.items():
-        np.testing.assert_array_equal(batch_metrics[key], [value, value], err_msg=key)
+        assert_agree(batch_metrics[key], [value, value], err_msg=key)
 
 
 @MUJOCO
 def test_outcome_is_observe_evaluate_and_terminated(env_id):
     """The one-call ``outcome`` the envs step with (a compiled kernel where a task has one) gives
-    exactly what ``observe``, ``evaluate`` and ``terminated`` give called one by one, for one env and
-    for a batch of two."""
+    what ``observe``, ``evaluate`` and ``terminated`` give called one by one, for one env and for a
+    batch of two (within tests/agreement.py's tolerance: other code paths)."""
     env = gym.make(env_id).unwrapped
     env.reset(seed=5)
     rng = np.random.default_rng(1)
@@ -220,20 +223,23 @@ def test_outcome_is_observe_evaluate_and_terminated(env_id):
     obs, terms, metrics, terminated = task.outcome(state, signals, a, b)
     want_obs = task.observe(state, signals, a)
     want_terms, want_metrics = task.evaluate(want_obs, a, b, signals, state)
-    np.testing.assert_array_equal(obs, want_obs)
-    np.testing.assert_array_equal(terms, want_terms)
-    assert metrics == {k: float(v) for k, v in want_metrics.items()} and all(type(v) is float for v in metrics.values())
+    assert_agree(obs, want_obs)
+    assert_agree(terms, want_terms)
+    assert metrics.keys() == want_metrics.keys() and all(type(v) is float for v in metrics.values())
+    for key, value in want_metrics.items():
+        assert_agree(metrics[key], float(value), err_msg=key)
     assert bool(terminated) == bool(task.terminated(want_obs, state))
     two = {name: np.stack([np.asarray(v)] * 2) for name, v in state.items()}
     batch = task.outcome(two, np.stack([signals] * 2), np.stack([a] * 2), np.stack([b] * 2))
-    np.testing.assert_array_equal(batch[0], np.stack([obs] * 2))
-    np.testing.assert_array_equal(batch[1], np.stack([terms] * 2))
+    assert_agree(batch[0], np.stack([obs] * 2))
+    assert_agree(batch[1], np.stack([terms] * 2))
     for key, value in metrics.items():
-        np.testing.assert_array_equal(batch[2][key], [value, value], err_msg=key)
+        assert_agree(batch[2][key], [value, value], err_msg=key)
     np.testing.assert_array_equal(batch[3], [bool(terminated)] * 2)
     grid = task.outcome({name: v[:, None] for name, v in two.items()}, np.stack([signals] * 2)[:, None], np.stack([a] * 2)[:, None],
                         np.stack([b] * 2)[:, None])  # any leading batch shape: (2, 1) here  # fmt: skip
-    np.testing.assert_array_equal(grid[0], batch[0][:, None])
-    np.testing.assert_array_equal(grid[1], batch[1][:, None])
-    assert all(np.array_equal(grid[2][k], batch[2][k][:, None]) for k in metrics)
+    assert_agree(grid[0], batch[0][:, None])
+    assert_agree(grid[1], batch[1][:, None])
+    for key in metrics:
+        assert_agree(grid[2][key], batch[2][key][:, None], err_msg=key)
     np.testing.assert_array_equal(np.asarray(grid[3]), np.asarray(batch[3])[:, None])

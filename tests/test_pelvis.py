@@ -4,6 +4,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
+from agreement import assert_agree
 
 import gaitgym  # noqa: F401
 from gaitgym.envs.pelvis import passive
@@ -95,14 +96,14 @@ def test_the_linearization_is_the_polynomials_value_and_slope():
     rng = np.random.default_rng(1)
     q = rng.uniform(passive.RANGES[:, 0] - 0.1, passive.RANGES[:, 1] + 0.1, (500, 5))
     moment, stiffness = passive.elastic_linearization(q)
-    np.testing.assert_array_equal(moment, passive.elastic_moment(q))
+    assert_agree(moment, passive.elastic_moment(q))  # Horner with its slope against the plain polynomial
     h = 1e-6
     slope = (passive.elastic_moment(q + h) - passive.elastic_moment(q - h)) / (2 * h)  # central difference, O(h^2) + rounding ~1e-8
     np.testing.assert_allclose(stiffness, -slope, atol=1e-6)
-    for row, m, k in zip(q, moment, stiffness):  # the single env's scalar path, bit for bit
+    for row, m, k in zip(q, moment, stiffness):  # the single env's compiled scalar path (tests/agreement.py)
         got_m, got_k = passive.linearization_scalar(row.tolist())
-        np.testing.assert_array_equal(got_m, m)
-        np.testing.assert_array_equal(got_k, k)
+        assert_agree(got_m, m, err_msg="moment")
+        assert_agree(got_k, k, err_msg="stiffness")
 
 
 def _pd_swing(seed, **config):
@@ -190,8 +191,8 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
         assert stiffness[j] == 0.0 and np.all(np.delete(stiffness, j) > 0)
         t.substep(state, u.data.time)  # the exact moment for that joint, the others' applied moments as linearized
         moment, damping = passive.passive_scalar(q.tolist())
-        assert u.data.qfrc_applied[t.leg_v[j]] == moment[j]
-        np.testing.assert_array_equal(np.delete(u.data.qfrc_applied[t.leg_v], j), np.delete(passive.elastic_moment(q), j))
+        assert_agree(u.data.qfrc_applied[t.leg_v[j]], moment[j])
+        assert_agree(np.delete(u.data.qfrc_applied[t.leg_v], j), np.delete(passive.elastic_moment(q), j))  # kernel vs NumPy
     exact = gym.make(ID, passive_substeps=True).unwrapped
     exact.reset(seed=0)
     exact.task.actuate(exact._state, np.zeros(2), exact._signals(0))
@@ -509,9 +510,10 @@ def test_scuffing_is_penalized_and_reported():
     assert min(terms) < 0 and terms[-1] == 0.0  # scuffs cost; the heel-strike step is not one
 
 
-def test_the_scalar_passive_moments_are_bit_identical_to_the_array_ones():
-    """The single env's fast path (scalar arithmetic) against the batched envs' arrays, over the
-    range and past both bounds (inside the blend and beyond it)."""
+def test_the_scalar_passive_moments_agree_with_the_array_ones():
+    """The single env's fast path (compiled scalar arithmetic) against the NumPy arrays, over the
+    range and past both bounds (inside the blend and beyond it), to a relative 1e-12
+    (tests/agreement.py: NumPy's ``power`` and polynomial sums round differently per CPU)."""
     rng = np.random.default_rng(0)
     low, high = passive.RANGES[:, 0], passive.RANGES[:, 1]
     q = rng.uniform(low - 0.15, high + 0.15, (2000, 5))
@@ -519,8 +521,8 @@ def test_the_scalar_passive_moments_are_bit_identical_to_the_array_ones():
     want = passive.elastic_moment(q) + stiff
     for row, moment, damp in zip(q, want, damping):
         got_moment, got_damping = passive.passive_scalar(row.tolist())
-        np.testing.assert_array_equal(got_moment, moment)
-        np.testing.assert_array_equal(got_damping, damp)
+        assert_agree(got_moment, moment, err_msg="moment")
+        assert_agree(got_damping, damp, err_msg="damping")
     assert (damping > 0).any() and (damping == passive.LIMIT_DAMPING).any()  # both parts of the blend were exercised
 
 

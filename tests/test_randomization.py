@@ -10,6 +10,7 @@ import pickle
 import gymnasium as gym
 import numpy as np
 import pytest
+from agreement import TRAJECTORY, assert_agree
 from gymnasium.envs.registration import load_env_creator
 
 from gaitgym.envs.core.batch import BatchedSimulation
@@ -83,9 +84,10 @@ def test_controllers_read_the_nominal_model():
 @pytest.mark.parametrize("stacked", [True, False], ids=["stacked", "per-simulation"])
 @pytest.mark.parametrize("env_id", list(SUITES))
 def test_batched_envs_equal_single_envs_under_randomization(env_id, stacked, monkeypatch):
-    """Per-simulation draws, model fields and episode lengths: N batched = N single, bit for bit,
-    whether one stacked task runs every simulation (its kernels reading each one's constants) or
-    each simulation's own task runs on its row (as for a task in NumPy)."""
+    """Per-simulation draws, model fields and episode lengths: N batched = N single (within
+    tests/agreement.py's trajectory tolerance; draws, episode ends and flags exactly), whether one
+    stacked task runs every simulation (its kernels reading each one's constants) or each
+    simulation's own task runs on its row (as for a task in NumPy)."""
     kwargs, randomize = SUITES[env_id]
     kw = {**kwargs, "randomize": randomize}
     n = 3
@@ -97,7 +99,7 @@ def test_batched_envs_equal_single_envs_under_randomization(env_id, stacked, mon
     obs = sim.reset(seeds=[5, 6, 7])
     for i, single in enumerate(singles):
         o, info = single.reset(seed=5 + i)
-        np.testing.assert_array_equal(o, obs[i])
+        assert_agree(obs[i], o)
         assert draws(info) == sim.draws[i]
     assert (sim._batched is not None) == stacked
     rng = np.random.default_rng(0)
@@ -107,11 +109,12 @@ def test_batched_envs_equal_single_envs_under_randomization(env_id, stacked, mon
         b_obs, b_reward, b_term, b_trunc, _, b_metrics, _ = sim.step(a)
         for i, single in enumerate(singles):
             o, r, term, trunc, info = single.step(a[i])
-            np.testing.assert_array_equal(o, b_obs[i])
-            assert (r, term, trunc) == (b_reward[i], b_term[i], b_trunc[i])
+            assert_agree(b_obs[i], o, TRAJECTORY)
+            assert_agree(b_reward[i], r, TRAJECTORY)
+            assert (term, trunc) == (b_term[i], b_trunc[i])
             if term or trunc:
                 resets += 1
-                np.testing.assert_array_equal(single.reset()[0], sim.reset([i])[0])
+                assert_agree(sim.reset([i])[0], single.reset()[0])
     assert resets >= n
 
 

@@ -412,7 +412,9 @@ def test_unknown_algorithm_and_bad_resume_are_clear_errors(tmp_path):
 
 def test_batched_training_reproduces_dummy_vec_env_training(tmp_path):
     """``--vec-env batch`` steps the same physics as single envs, so a seeded PPO run learns the
-    same weights bit for bit (2M-step ankle runs agree too: README, Benchmarks)."""
+    same weights: bit for bit on one CPU, and within float32 rounding on any (the two paths'
+    observations agree to 1e-9, tests/agreement.py, so their float32 casts differ by at most an
+    ulp, 6e-8, which a few PPO updates carry into the weights far below 1e-5)."""
     import io
     import zipfile
 
@@ -427,7 +429,7 @@ def test_batched_training_reproduces_dummy_vec_env_training(tmp_path):
             weights.append(torch.load(io.BytesIO(z.read("policy.pth")), weights_only=True))
     assert weights[0].keys() == weights[1].keys()
     for name, value in weights[0].items():
-        assert torch.equal(value, weights[1][name]), name
+        torch.testing.assert_close(value, weights[1][name], rtol=1e-5, atol=1e-6, msg=name)
 
 
 def test_a_residual_run_records_its_base_and_evaluates_as_base_plus_correction(tmp_path):

@@ -122,7 +122,7 @@ _LOW, _HIGH = RANGES[:, 0].copy(), RANGES[:, 1].copy()
 @kernel
 def joint_linearization(j, x):
     """:func:`elastic_linearization` of leg joint ``j`` at angle ``x`` (compiled, the same
-    operations in the same order: bit-identical, tested).  Returns (moment, stiffness)."""
+    operations in the same order; within 1e-12 of it on any CPU, tested).  Returns (moment, stiffness)."""
     m = slope = 0.0
     for c in _HORNER[j]:
         slope = slope * x + m
@@ -133,14 +133,14 @@ def joint_linearization(j, x):
 @kernel
 def joint_passive(j, x):
     """:func:`elastic_moment` + :func:`limit_moment` of leg joint ``j`` at angle ``x`` (compiled,
-    bit-identical, tested).  Returns (moment, damping)."""
+    within 1e-12 on any CPU, tested).  Returns (moment, damping)."""
     m = 0.0
     for c in _HORNER[j]:
         m = m * x + c
     low, high = _LOW[j], _HIGH[j]
     over = x - high
     d = min(max(over, low - x, 0.0), BLEND_WIDTH)
-    beta = 1.0 if d >= BLEND_WIDTH else d**3.0 * (1e4 + d * (-1.5e5 + d * 6e5))  # (pow, as numpy: d * d * d differs in the last bit)
+    beta = 1.0 if d >= BLEND_WIDTH else d**3.0 * (1e4 + d * (-1.5e5 + d * 6e5))  # (pow, as NumPy writes it)
     return m + -beta * LIMIT_STIFFNESS * (x - (high if over > 0 else low)), beta * LIMIT_DAMPING
 
 
