@@ -5,7 +5,16 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.gaitgym-installed
 PYTEST_ARGS ?=
 
-.PHONY: demo test test-slow install lint clean
+# The tests whose numbers come from the compiled kernels, NumPy's SIMD loops or the physics, run as
+# on another CPU: Numba compiling for a generic x86-64 (no AVX, no FMA) into a cache of its own, and
+# NumPy with its AVX2 / AVX-512 loops switched off (`.ci/run` runs it after `make test`).
+CPU_SENSITIVE_TESTS := tests/test_agreement.py tests/test_envs_generic.py tests/test_batch.py tests/test_randomization.py \
+	tests/test_core.py tests/test_pelvis.py tests/test_ankle_model.py tests/test_ankle_env.py tests/test_prosthesis.py \
+	tests/test_biped.py tests/test_compass.py tests/test_residual.py tests/test_references.py tests/test_normative.py \
+	tests/test_pretrained.py
+GENERIC_CPU_CACHE ?= $(CURDIR)/.numba-generic-cpu
+
+.PHONY: demo test test-slow test-generic-cpu install lint clean
 
 $(STAMP): pyproject.toml
 	tools/ensure_headless_gl.sh
@@ -23,6 +32,11 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest $(PYTEST_ARGS)
 
+test-generic-cpu: $(STAMP)
+	rm -rf $(GENERIC_CPU_CACHE)
+	NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=$(GENERIC_CPU_CACHE) NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" \
+		$(BIN)/python -m pytest -p no:cacheprovider $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)
+
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -m slow $(PYTEST_ARGS)
 
@@ -30,4 +44,4 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 
 clean:
-	rm -rf $(VENV) results build dist *.egg-info
+	rm -rf $(VENV) results build dist *.egg-info $(GENERIC_CPU_CACHE)
