@@ -22,6 +22,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet torch==2.13.0
 	$(BIN)/python -m pip install --quiet -e ".[dev,sweep,video,zoo]"
+	$(BIN)/gaitgym compile
 	touch $(STAMP)
 
 install: $(STAMP)

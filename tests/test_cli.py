@@ -162,3 +162,19 @@ def test_two_policies_under_one_label_are_refused_not_pooled():
     assert policy_label("runs/R/best_model.zip") == "R" and policy_label("runs/R/final_model.zip") == "R/final"
     with pytest.raises(ValueError, match="would both be reported as 'R'"):
         evaluate(ID, ["runs/R/model.zip", "runs/R/best_model.zip"])
+
+
+def test_compile_caches_the_kernels_and_a_first_run_says_so_once(tmp_path):
+    """``gaitgym compile`` (what ``make install`` runs) on an empty kernel cache: one line names the
+    env whose kernels compile; the next process finds them cached and says nothing."""
+    import os
+
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    command = [sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/ProsthesisRig-v0", "--single"]
+    first = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
+    assert first.stderr.count("compiling gaitgym kernels for gaitgym/ProsthesisRig-v0 (first run only") == 1, first.stderr
+    assert "gaitgym/ProsthesisRig-v0: kernels cached" in first.stdout
+    again = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
+    assert "compiling" not in again.stderr, again.stderr
+    bad = subprocess.run([sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/Ankle-v0"], env=env, capture_output=True, text=True)
+    assert bad.returncode == 2 and "unknown env id(s) ['gaitgym/Ankle-v0']; gaitgym's ids:" in bad.stderr

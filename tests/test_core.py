@@ -152,7 +152,9 @@ def test_column_is_a_scalar_for_one_env_and_a_view_for_a_batch():
 
 def test_weighing_sums_the_weighted_terms_in_order_for_one_env_and_a_batch():
     """The compiled weighing: each weighted term is weight * term, the reward their sum in term
-    order (what ``info["reward/<term>"]`` adds up to), and a batch's rows are one env's, bit for bit."""
+    order (what ``info["reward/<term>"]`` adds up to), and a batch's rows are one env's.  Exact on
+    any CPU: one kernel, whose products and in-order sums are each a single correctly rounded
+    IEEE operation (no fastmath, so no fused multiply-add), as Python's own ``*`` and ``+`` are."""
     from gaitgym.envs.core.contract import RewardComposer
 
     composer = RewardComposer(AnkleRewardWeights(), BionicAnkleEnv.task_class.reward_terms, "AnkleTask")
@@ -183,12 +185,21 @@ def test_kernels_compile_uncached_with_a_warning_where_no_cache_is_writable(monk
     """A read-only install with no writable cache directory: Numba refuses ``cache=True`` at
     decoration, and the kernel compiles in the process instead (one warning naming
     NUMBA_CACHE_DIR); another error is not swallowed."""
+    import numba
+
     from gaitgym.envs.core import kernels
 
-    def refuse(function):
-        raise RuntimeError(f"cannot cache function {function.__name__!r}: no locator available for file 'site-packages/x.py'")
+    njit = numba.njit
 
-    monkeypatch.setattr(kernels, "_cached", refuse)
+    def refusing(error):
+        def jit(cache=False, **options):
+            if cache:
+                raise RuntimeError(error)
+            return njit(**options)
+
+        return jit
+
+    monkeypatch.setattr(numba, "njit", refusing("cannot cache function 'twice': no locator available for file 'site-packages/x.py'"))
     monkeypatch.setattr(kernels, "_warned", False)
 
     def twice(x):
@@ -197,6 +208,6 @@ def test_kernels_compile_uncached_with_a_warning_where_no_cache_is_writable(monk
     with pytest.warns(RuntimeWarning, match="NUMBA_CACHE_DIR"):
         compiled = kernels.kernel(twice)
     assert compiled(1.5) == 3.0 and compiled.signatures  # compiled by Numba, not the Python function
-    monkeypatch.setattr(kernels, "_cached", lambda f: (_ for _ in ()).throw(RuntimeError("something else")))
+    monkeypatch.setattr(numba, "njit", refusing("something else"))
     with pytest.raises(RuntimeError, match="something else"):
         kernels.kernel(twice)

@@ -10,6 +10,7 @@ Examples::
     gaitgym compare --env gaitgym/BionicAnkle-v0 --policies smc pd "runs/BionicAnkle-v0__sac__*"
     gaitgym hyperparams ppo --path       # the installed YAML (e.g. for rl-zoo3's --conf-file)
     gaitgym demo
+    gaitgym compile                      # compile and cache every env's kernels now (make install does)
 """
 
 from __future__ import annotations
@@ -176,6 +177,33 @@ def _cmd_demo(args) -> int:
             args.suite = True
             _robustness(args, policies, {}, env_id)
     print(f"tables and plots written under {args.out}/")
+    return 0
+
+
+def _cmd_compile(args) -> int:
+    """Compile and cache the kernels a first run of each env would (its single env and, unless
+    ``--single``, its batched env): what ``make install`` runs, so that no later process waits."""
+    import time
+
+    import gymnasium as gym
+
+    from gaitgym.envs import ALL_ENV_IDS
+
+    unknown = [e for e in args.env or () if e not in ALL_ENV_IDS]
+    if unknown:
+        raise ValueError(f"unknown env id(s) {unknown}; gaitgym's ids: {list(ALL_ENV_IDS)}")
+    for env_id in args.env or ALL_ENV_IDS:
+        start = time.process_time()
+        env = gym.make(env_id)
+        env.reset(seed=0)
+        env.step(env.action_space.sample())
+        env.close()
+        if not args.single:
+            vec = gym.make_vec(env_id, num_envs=2)
+            vec.reset(seed=0)
+            vec.step(vec.action_space.sample())
+            vec.close()
+        print(f"{env_id}: kernels cached ({time.process_time() - start:.1f} s CPU)")
     return 0
 
 
@@ -505,6 +533,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
     p.set_defaults(func=_cmd_hyperparams)
+    p = sub.add_parser("compile", help="compile and cache the envs' kernels now (else a first run compiles them, a few s per env)")
+    p.add_argument("--env", nargs="+", help="env ids (default: all)")
+    p.add_argument("--single", action="store_true", help="only the single envs' kernels, not the batched envs'")
+    p.set_defaults(func=_cmd_compile)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env, nominal and on its robustness suite")
     p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2])
     p.add_argument("--episodes", type=positive_int, default=1)

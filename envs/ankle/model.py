@@ -194,17 +194,21 @@ class AnkleGeometry:
             raise ValueError(f"slider position outside the reachable range for alpha: asin argument {arg}")
         return np.stack([alpha, np.arcsin(arg) + np.arctan2(r2, a)], -1)
 
-    def _frames(self, theta):
-        """Rotations and points of the loop at theta: dict of arrays (compiled, :func:`_loop_frames`)."""
+    def _frames(self, theta, with_jacobian: bool = False):
+        """Rotations and points of the loop at theta: dict of arrays (compiled, :func:`_loop_closure`),
+        with the joint Jacobian (..., 8, 2) as ``"jacobian"`` where asked for."""
         theta = np.asarray(theta, dtype=float)
         lead = theta.shape[:-1]
         rows = np.ascontiguousarray(theta.reshape(-1, 2))
         rotations, points, angles = np.empty((len(rows), 5, 3, 3)), np.empty((len(rows), 2, 3)), np.empty((len(rows), 6))
-        _loop_frames(rows, self.platform_radius, self.slider_offset, self.rod_length, rotations, points, angles)
+        jacobian = np.empty((len(rows) if with_jacobian else 0, 8, 2))
+        _loop_closure(rows, self.platform_radius, self.slider_offset, self.rod_length, rotations, points, angles, jacobian)
         f = {name: rotations[:, k].reshape(lead + (3, 3)) for k, name in enumerate(_ROTATIONS)}
         f.update({name: points[:, k].reshape(lead + (3,)) for k, name in enumerate(("p", "s"))})
         f.update({name: angles[:, k].reshape(lead) for k, name in enumerate(_ANGLES)})
-        f.update(theta=theta, rows=(rotations, points))
+        f.update(theta=theta)
+        if with_jacobian:
+            f["jacobian"] = jacobian.reshape(lead + (8, 2))
         return f
 
     def branch_angles(self, theta) -> np.ndarray:
@@ -262,13 +266,8 @@ class AnkleGeometry:
         Translation at P: ``e_z l' + (e_x x d) u1' + (a2 x d) u2' = omega_plate x P``;
         rotation of the lower cross: ``R_u e_z u3' + R_l e_y w2' - R_p e_x w1' = omega_plate - omega_rod``.
         """
-        f = self._frames(theta)
-        return self._joint_jacobian(f), f
-
-    def _joint_jacobian(self, f):
-        jacobian = np.empty((len(f["rows"][0]), 8, 2))
-        _loop_jacobian(*f["rows"], jacobian)
-        return jacobian.reshape(f["l"].shape + (8, 2))
+        f = self._frames(theta, with_jacobian=True)
+        return f["jacobian"], f
 
 
 # -- the loop's kinematics, compiled (envs/core/kernels.py): one theta per row --------------------
@@ -276,77 +275,100 @@ _ROTATIONS = ("rx", "rp", "ruc", "ru", "rl")  # Rot(x, theta_x); plate; upper cr
 _ANGLES = ("l", "u1", "u2", "u3", "w1", "w2")
 
 
-@kernel
-def _rotation(axis, a):
+# Written element by element on scalars (no array temporaries, no LAPACK): Numba compiles these in
+# about a second, where array expressions and np.linalg.solve took ~15 s on a first run (issue 24).
+
+
+@kernel(inline=True)
+def _rot_xy(out, a, b):
+    """``out`` (3, 3) = Rot(x, a) Rot(y, b)."""
+    ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+    out[0, 0], out[0, 1], out[0, 2] = cb, 0.0, sb
+    out[1, 0], out[1, 1], out[1, 2] = sa * sb, ca, -sa * cb
+    out[2, 0], out[2, 1], out[2, 2] = -ca * sb, sa, ca * cb
+
+
+@kernel(inline=True)
+def _rot_x(out, a):
+    """``out`` (3, 3) = Rot(x, a)."""
     c, s = np.cos(a), np.sin(a)
-    m = np.zeros((3, 3))
-    i, j = (axis + 1) % 3, (axis + 2) % 3  # Rot about x: (y, z); y: (z, x); z: (x, y)
-    m[axis, axis] = 1.0
-    m[i, i], m[i, j], m[j, i], m[j, j] = c, -s, s, c
-    return m
+    out[0, 0], out[0, 1], out[0, 2] = 1.0, 0.0, 0.0
+    out[1, 0], out[1, 1], out[1, 2] = 0.0, c, -s
+    out[2, 0], out[2, 1], out[2, 2] = 0.0, s, c
+
+
+@kernel(inline=True)
+def _column_dot(a, i, b, j):
+    """Column ``i`` of ``a`` dotted with column ``j`` of ``b`` (both (3, 3)): ``(a^T b)[i, j]``."""
+    return a[0, i] * b[0, j] + a[1, i] * b[1, j] + a[2, i] * b[2, j]
+
+
+@kernel(inner=True)
+def _cross(ax, ay, az, bx, by, bz):
+    return ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+
+
+@kernel(inner=True)
+def _solve3(c0x, c0y, c0z, c1x, c1y, c1z, c2x, c2y, c2z, bx, by, bz):
+    """x of ``[c0 c1 c2] x = b`` for a 3x3 system given by its columns (Cramer's rule through cross
+    products; the loop's systems are well conditioned away from the workspace's singular edges,
+    where the error is ~cond * 1e-16 as for LU)."""
+    nx, ny, nz = _cross(c1x, c1y, c1z, c2x, c2y, c2z)
+    det = c0x * nx + c0y * ny + c0z * nz
+    ux, uy, uz = _cross(bx, by, bz, c2x, c2y, c2z)
+    wx, wy, wz = _cross(c1x, c1y, c1z, bx, by, bz)
+    return ((bx * nx + by * ny + bz * nz) / det, (c0x * ux + c0y * uy + c0z * uz) / det,
+            (c0x * wx + c0y * wy + c0z * wz) / det)  # fmt: skip
 
 
 @kernel
-def _matmul(a, b):
-    m = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            m[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
-    return m
-
-
-@kernel
-def _cross(a, b):
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
-@kernel
-def _loop_frames(theta, r, r2, length, rotations, points, angles):
+def _loop_closure(theta, r, r2, length, rotations, points, angles, jacobian):
     """Closed-form loop closure per row of theta (N, 2): rotations (N, 5, 3, 3) in _ROTATIONS order,
-    points P and S (N, 2, 3), angles (N, 6) in _ANGLES order (module docstring, "Kinematics")."""
+    points P and S (N, 2, 3), angles (N, 6) in _ANGLES order (module docstring, "Kinematics"); and
+    where ``jacobian`` has the N rows (not 0), d(joint coordinates)/d theta (N, 8, 2) from the
+    loop-closure velocity equations (AnkleGeometry.joint_jacobian).  One kernel for both: a first
+    run compiles it once."""
     for k in range(theta.shape[0]):
-        rx = _rotation(0, theta[k, 0])
-        rp = _matmul(rx, _rotation(1, theta[k, 1]))
-        p = rp[:, 0] * r  # P = R (r, 0, 0)
-        l = p[2] + np.sqrt(length**2 - ((p[0] - r2) ** 2 + p[1] ** 2))  # IK
-        n = (p - np.array([r2, 0.0, l])) / length  # the rod's axis, S to P
-        u2, u1 = np.arcsin(-n[0]), np.arctan2(n[1], -n[2])
-        ruc = _rotation(0, u1)
-        ru = _matmul(ruc, _rotation(1, u2))
-        b = ru.T @ np.ascontiguousarray(rp[:, 0])  # the plate's X axis in the upper-rod frame
-        u3 = np.arctan2(b[1], b[0])
-        rl = _matmul(ru, _rotation(2, u3))
-        qm = _matmul(np.ascontiguousarray(rl.T), rp)  # = Rot(y, w2) Rot(x, -w1)
-        w2, w1 = np.arctan2(-qm[2, 0], qm[0, 0]), np.arctan2(qm[1, 2], qm[1, 1])
-        rotations[k, 0], rotations[k, 1], rotations[k, 2], rotations[k, 3], rotations[k, 4] = rx, rp, ruc, ru, rl
-        points[k, 0] = p
+        rx, rp, ruc, ru, rl = rotations[k, 0], rotations[k, 1], rotations[k, 2], rotations[k, 3], rotations[k, 4]
+        _rot_x(rx, theta[k, 0])
+        _rot_xy(rp, theta[k, 0], theta[k, 1])
+        px, py, pz = rp[0, 0] * r, rp[1, 0] * r, rp[2, 0] * r  # P = R (r, 0, 0)
+        l = pz + np.sqrt(length**2 - ((px - r2) ** 2 + py**2))  # IK
+        nx, ny, nz = (px - r2) / length, py / length, (pz - l) / length  # the rod's axis, S to P
+        u2, u1 = np.arcsin(-nx), np.arctan2(ny, -nz)
+        _rot_x(ruc, u1)
+        _rot_xy(ru, u1, u2)
+        u3 = np.arctan2(_column_dot(ru, 1, rp, 0), _column_dot(ru, 0, rp, 0))  # the plate's X axis in the upper-rod frame
+        c3, s3 = np.cos(u3), np.sin(u3)
+        for i in range(3):  # rl = ru Rot(z, u3)
+            rl[i, 0] = ru[i, 0] * c3 + ru[i, 1] * s3
+            rl[i, 1] = ru[i, 1] * c3 - ru[i, 0] * s3
+            rl[i, 2] = ru[i, 2]
+        # rl^T rp = Rot(y, w2) Rot(x, -w1)
+        w2 = np.arctan2(-_column_dot(rl, 2, rp, 0), _column_dot(rl, 0, rp, 0))
+        w1 = np.arctan2(_column_dot(rl, 1, rp, 2), _column_dot(rl, 1, rp, 1))
+        points[k, 0, 0], points[k, 0, 1], points[k, 0, 2] = px, py, pz
         points[k, 1, 0], points[k, 1, 1], points[k, 1, 2] = r2, 0.0, l
         angles[k, 0], angles[k, 1], angles[k, 2], angles[k, 3], angles[k, 4], angles[k, 5] = l, u1, u2, u3, w1, w2
-
-
-@kernel
-def _loop_jacobian(rotations, points, jacobian):
-    """d(joint coordinates)/d theta (N, 8, 2) per row, from the loop-closure velocity equations
-    (AnkleGeometry.joint_jacobian)."""
-    ex, ez = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
-    for k in range(points.shape[0]):
-        rx, rp, ruc, ru, rl = rotations[k, 0], rotations[k, 1], rotations[k, 2], rotations[k, 3], rotations[k, 4]
-        p, s = points[k, 0], points[k, 1]
-        d, a2, ay = p - s, np.ascontiguousarray(ruc[:, 1]), np.ascontiguousarray(rx[:, 1])
-        omega_p, vp, trans, rot = np.empty((3, 2)), np.empty((3, 2)), np.empty((3, 3)), np.empty((3, 3))
-        omega_p[:, 0], omega_p[:, 1] = ex, ay  # the plate's angular velocity per unit theta rate
-        vp[:, 0], vp[:, 1] = _cross(ex, p), _cross(ay, p)
-        trans[:, 0], trans[:, 1], trans[:, 2] = ez, _cross(ex, d), _cross(a2, d)
-        l_u1_u2 = np.linalg.solve(trans, vp)  # translation at P: e_z l' + (e_x x d) u1' + (a2 x d) u2' = omega_p x P
-        omega_rod = np.empty((3, 2))
-        for i in range(3):
-            for j in range(2):
-                omega_rod[i, j] = ex[i] * l_u1_u2[1, j] + a2[i] * l_u1_u2[2, j]
-        rot[:, 0], rot[:, 1], rot[:, 2] = ru[:, 2], rl[:, 1], -rp[:, 0]
-        u3_w2_w1 = np.linalg.solve(rot, omega_p - omega_rod)  # the lower cross's rotation
-        jacobian[k, 0, 0], jacobian[k, 0, 1], jacobian[k, 1, 0], jacobian[k, 1, 1] = 1.0, 0.0, 0.0, 1.0
-        jacobian[k, 2], jacobian[k, 3], jacobian[k, 4] = u3_w2_w1[2], l_u1_u2[0], l_u1_u2[1]
-        jacobian[k, 5], jacobian[k, 6], jacobian[k, 7] = l_u1_u2[2], u3_w2_w1[0], u3_w2_w1[1]
+        if jacobian.shape[0] == 0:
+            continue
+        dx, dy, dz = px - r2, py, pz - l  # d = P - S
+        a2x, a2y, a2z = ruc[0, 1], ruc[1, 1], ruc[2, 1]  # the upper cross's second axis
+        ayx, ayy, ayz = rx[0, 1], rx[1, 1], rx[2, 1]  # the plate's pitch axis
+        # translation at P: e_z l' + (e_x x d) u1' + (a2 x d) u2' = omega_p x P, omega_p = e_x, a_y per unit theta rate
+        t1x, t1y, t1z = _cross(1.0, 0.0, 0.0, dx, dy, dz)
+        t2x, t2y, t2z = _cross(a2x, a2y, a2z, dx, dy, dz)
+        for j in range(2):
+            wx, wy, wz = (1.0, 0.0, 0.0) if j == 0 else (ayx, ayy, ayz)
+            vx, vy, vz = _cross(wx, wy, wz, px, py, pz)
+            dl, du1, du2 = _solve3(0.0, 0.0, 1.0, t1x, t1y, t1z, t2x, t2y, t2z, vx, vy, vz)
+            # the lower cross's rotation: R_u e_z u3' + R_l e_y w2' - R_p e_x w1' = omega_p - omega_rod
+            ox, oy, oz = wx - (du1 + a2x * du2), wy - a2y * du2, wz - a2z * du2
+            du3, dw2, dw1 = _solve3(ru[0, 2], ru[1, 2], ru[2, 2], rl[0, 1], rl[1, 1], rl[2, 1], -rp[0, 0], -rp[1, 0], -rp[2, 0],
+                                    ox, oy, oz)  # fmt: skip
+            jacobian[k, 0, j], jacobian[k, 1, j] = 1.0 if j == 0 else 0.0, 0.0 if j == 0 else 1.0
+            jacobian[k, 2, j], jacobian[k, 3, j], jacobian[k, 4, j] = dw1, dl, du1
+            jacobian[k, 5, j], jacobian[k, 6, j], jacobian[k, 7, j] = du2, du3, dw2
 
 
 def _inertia_about(mass, com, inertia_world):

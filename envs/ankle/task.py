@@ -156,7 +156,7 @@ _ARC_CTRL, _SLIDER_CTRL, _PLATE, _FORCE, _ARM, _SLIDER_Q, _SLIDER_V, _N_SIGNALS,
 _CENTRE, _GAIN, _TRACKING_SCALE = 0, 2, 4
 
 
-@kernel
+@kernel(inner=True)
 def _actuate_row(ctrl, xfrc, q, signals, action, k, p):
     force = signals[k[_FORCE]]
     ax, ay, az = signals[k[_ARM]], signals[k[_ARM] + 1], signals[k[_ARM] + 2]
@@ -170,7 +170,7 @@ def _actuate_row(ctrl, xfrc, q, signals, action, k, p):
     ctrl[k[_SLIDER_CTRL]] = p[_CENTRE + 1] + p[_GAIN + 1] * action[1]
 
 
-@kernel
+@kernel(inner=True)
 def _observe_row(q, v, signals, previous_action, k, obs):
     """theta, theta rate, actuator position and velocity (arc angle, slider), the signals, previous action."""
     put(obs, 0, q, 0, 2)
@@ -181,7 +181,7 @@ def _observe_row(q, v, signals, previous_action, k, obs):
     put(obs, 8 + n, previous_action, 0, previous_action.size)
 
 
-@kernel
+@kernel(inner=True)
 def _reward_row(obs, action, previous_action, k, p, terms):
     """Tracking kernel exp(-|theta error / scale|^2), effort, action rate."""
     x, y = (obs[0] - obs[k[_REF]]) / p[_TRACKING_SCALE], (obs[1] - obs[k[_REF] + 1]) / p[_TRACKING_SCALE]
@@ -193,7 +193,7 @@ def _reward_row(obs, action, previous_action, k, p, terms):
     terms[0], terms[1], terms[2] = np.exp(-(x * x + y * y)), effort / action.size, rate / action.size
 
 
-@kernel
+@kernel(inner=True)
 def _metrics_row(obs, force, sites, k, m):
     rod, plate = sites[k[_ANCHOR_ROD]], sites[k[_ANCHOR_PLATE]]  # the loop residual: the welded cross's two halves apart
     dx, dy, dz = rod[0] - plate[0], rod[1] - plate[1], rod[2] - plate[2]

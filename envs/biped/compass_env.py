@@ -34,6 +34,7 @@ from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
 from gaitgym.envs.core.contract import RewardComposer, check_action
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
+from gaitgym.envs.core.kernels import compiling_for
 from gaitgym.envs.core.layout import ActionScale, Layout
 from gaitgym.envs.core.metrics import EpisodeMetric
 from gaitgym.envs.core.randomization import episode_config, sample
@@ -215,6 +216,7 @@ class CompassGaitEnv(gym.Env):
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
+        compiling_for(self.spec.id if self.spec is not None else type(self).__name__)  # what a first run's notice names
         if self.config.randomize:
             self._draws = sample(self.config, self.np_random)
             self._use_config(episode_config(self.config, self._draws))

@@ -160,7 +160,7 @@ _CENTRE, _HALF, _LOW, _HIGH = 0, NJ, 2 * NJ, 3 * NJ
 _VELOCITY_SCALE, _JOINT_SCALE, _FORCE_LIMIT, _FALL_HEIGHT, _COS_TILT = range(4 * NJ, 4 * NJ + 5)
 
 
-@kernel
+@kernel(inner=True)
 def _actuate_row(ctrl, signals, action, k, p):
     for j in range(NJ):
         target = p[_CENTRE + j] + p[_HALF + j] * action[j]
@@ -170,7 +170,7 @@ def _actuate_row(ctrl, signals, action, k, p):
         ctrl[k[_CTRL] + j] = target
 
 
-@kernel
+@kernel(inner=True)
 def _observe_row(q, v, s, signals, previous_action, k, obs):
     """Joint angles, rates, gravity (world -z) in the torso frame, gyro, velocity, contacts, signals, previous action."""
     put(obs, 0, q, k[_QPOS], NJ)
@@ -187,13 +187,13 @@ def _observe_row(q, v, s, signals, previous_action, k, obs):
     put(obs, g + 11 + n, previous_action, 0, previous_action.size)
 
 
-@kernel
+@kernel(inner=True)
 def _joint_error(obs, k, j):
     """Joint ``j``'s angle minus the pattern's (the waist's reference is 0)."""
     return obs[0] if j == 0 else obs[j] - obs[k[_REF] + j - 1]
 
 
-@kernel
+@kernel(inner=True)
 def _reward_row(obs, action, previous_action, signals, v, force, k, p, terms):
     """Forward-speed and joint tracking kernels, effort (normalized servo torque^2), action rate, alive."""
     speed = (v[0] - signals[signals.size - 1]) / p[_VELOCITY_SCALE]
@@ -208,13 +208,13 @@ def _reward_row(obs, action, previous_action, signals, v, force, k, p, terms):
     terms[0], terms[1], terms[2], terms[3], terms[4] = np.exp(-(speed * speed)), np.exp(-tracking), effort / NJ, rate / NJ, 1.0
 
 
-@kernel
+@kernel(inner=True)
 def _fallen(obs, q, k, p):
     """The torso below the fall height or tilted past 45 deg."""
     return q[2] < p[_FALL_HEIGHT] or -obs[2 * NJ + 2] < p[_COS_TILT]
 
 
-@kernel
+@kernel(inner=True)
 def _metrics_row(obs, q, v, s, force, k, m):
     squares = power = 0.0
     for j in range(NJ):

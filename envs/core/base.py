@@ -42,7 +42,7 @@ from gaitgym.envs.core.config import configure
 from gaitgym.envs.core.contract import RewardComposer, check_action
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.inertia import check_spec_inertias
-from gaitgym.envs.core.kernels import all_finite
+from gaitgym.envs.core.kernels import all_finite, compiling_for
 from gaitgym.envs.core.layout import ActionScale
 from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.task import Task
@@ -252,6 +252,7 @@ class GaitEnv(MujocoEnv):
         return self.task.initial_state(self.np_random, 0.0, self._phase0)
 
     def reset_model(self):
+        compiling_for(self.spec.id if self.spec is not None else type(self).__name__)  # what a first run's notice names
         self._use_config(self.draw_config(self.np_random))
         task = self._task
         self._phase0 = task.start_phase(self.np_random)
@@ -261,8 +262,9 @@ class GaitEnv(MujocoEnv):
         self.set_state(qpos, qvel)
         self._prev_action = np.zeros(self.action_space.shape[0])
         self._delay.reset()
-        obs = task.observe(self._state, self._schedule[0], self._prev_action)
-        self._last_metrics = {k: float(v) for k, v in task.metrics(obs, self._state).items()}
+        # the start's observation and metrics through the step's own kernel (its reward terms unused):
+        # a first run compiles one kernel fewer per method than separate observe / metrics calls
+        obs, _, self._last_metrics, _ = task.outcome(self._state, self._schedule[0], self._prev_action, self._prev_action)
         self._last_obs = self._sensing.observe(obs, self.np_random)
         return self._last_obs
 

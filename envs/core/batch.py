@@ -1,11 +1,13 @@
 """Batched vector envs: N simulations stepped in C by ``mujoco.batch``, the task logic over the batch axis.
 
 :class:`BatchedSimulation` keeps the physics of N copies of one gaitgym env in a
-``mujoco.batch.Batch`` (a thread pool, bit-identical to a loop over MjData) and runs the env's
+``mujoco.batch.Batch`` (a thread pool; on one CPU bit-identical to a loop over MjData) and runs the env's
 :class:`~gaitgym.envs.core.task.Task` -- the same signals, actuation, observation, reward and metric
 functions the single env uses -- over the batch axis: no second copy of the task logic.  Seeding
 (``seed + i`` per env, Gymnasium's generator), reset noise, truncation and divergence handling
-follow the single env exactly, so N batched envs reproduce N single envs step for step.
+follow the single env exactly, so N batched envs reproduce N single envs step for step (tested
+within tests/agreement.py's tolerance: NumPy on (N, k) and on (k,) arrays may differ by CPU in
+the last bit).
 
 Two interfaces on top, each with its library's autoreset semantics:
 
@@ -35,7 +37,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
-from gaitgym.envs.core.kernels import before_physics, gather_steps, settle
+from gaitgym.envs.core.kernels import before_physics, compiling_for, gather_steps, settle
 
 __all__ = ["BatchVectorEnv", "BatchedSimulation"]
 
@@ -67,8 +69,7 @@ class BatchedSimulation:
     model arrays (``Batch.expand``, then ``set_const``), and each simulation runs the task built
     for its draw.  A compiled task runs them all in one call per method (``Task.stacked``: its
     kernels take one row of constants per simulation); a task in NumPy runs per simulation (a
-    Python loop; the physics stays batched).  Either way the batch stays bit-identical to single
-    envs.
+    Python loop; the physics stays batched).  Either way the batch reproduces single envs.
 
     Every simulation's time-only signals come from its per-episode table, computed as the single
     env computes its own and held step-major in one ``(steps, N, n_signals)`` array.
@@ -79,6 +80,7 @@ class BatchedSimulation:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
         self.env = env_class(**(env_kwargs or {}))  # prototype: model, config, task, spaces
         env = self.env
+        compiling_for(f"{type(env).__name__}, batched")
         self.num_envs = n = int(num_envs)
         self.model, self.task, self.frame_skip = env.model, env.task, env.frame_skip
         self.batch = mujoco.batch.Batch(env.model, n, nthread)
@@ -96,7 +98,7 @@ class BatchedSimulation:
         self.nu = env.action_space.shape[0]
         self.previous_action = np.zeros((n, self.nu))
         self.obs = np.zeros((n, env.observation_layout.size))
-        self.metrics = {k: np.zeros(n) for k in self.task.metrics(self.env._last_obs, self.env._state)}
+        self.metrics: dict[str, np.ndarray] = {}  # every simulation's last metrics, by name (from the first reset on)
         # the episodes' configs: one shared (the nominal one) or one per simulation (randomize)
         self.randomized = bool(env.config.randomize)
         self.configs = [env.config] * n
@@ -132,7 +134,7 @@ class BatchedSimulation:
 
     def _signals(self, ids=None):
         """The time-only signals of ``ids`` (default all) at their current steps, looked up in the
-        per-episode tables (as the single env does, bit for bit), not evaluated step by step."""
+        per-episode tables (as the single env does), not evaluated step by step."""
         if ids is None:
             return self._gather(0)
         self._extend_tables(ids[self.steps[ids] >= self._lengths[ids]])
@@ -176,8 +178,8 @@ class BatchedSimulation:
     def _shared_tables(self, phase0: np.ndarray, length: int) -> np.ndarray:
         """The shared task's tables for the start phases ``phase0`` (len(phase0), length, n_signals):
         one ``signals`` call for all of them, each row what :meth:`_episode_table` gives for a
-        simulation that starts at that phase (the task's signals are batch-ready; tested bit for bit
-        against single envs)."""
+        simulation that starts at that phase (the task's signals are batch-ready; tested against
+        single envs)."""
         task = self.task
         return task.signals(task.phase(phase0[:, None], np.arange(length)))
 
@@ -264,15 +266,15 @@ class BatchedSimulation:
         task = self.task if self.shared else self.task.stacked([self.tasks[i] for i in ids])
         if task is not None:
             sub = {name: value[ids] for name, value in self.state.items()}
-            true = task.observe(sub, self._signals(ids), self.previous_action[ids])
-            metrics = task.metrics(true, sub)
+            zero = self.previous_action[ids]
+            true, _, metrics, _ = task.outcome(sub, self._signals(ids), zero, zero)  # as the single env's reset
         else:
             rows = [(self.tasks[i], self._row(self.state, i), sig) for i, sig in zip(ids, self._signals(ids))]
-            true = np.stack([task.observe(st, sig, self.previous_action[i]) for (task, st, sig), i in zip(rows, ids)])
-            per = [task.metrics(true[j], st) for j, (task, st, _) in enumerate(rows)]
-            metrics = {k: np.array([m[k] for m in per]) for k in per[0]}
+            per = [task.outcome(st, sig, self.previous_action[i], self.previous_action[i]) for (task, st, sig), i in zip(rows, ids)]
+            true = np.stack([o[0] for o in per])
+            metrics = {k: np.array([o[2][k] for o in per]) for k in per[0][2]}
         for name, value in metrics.items():
-            self.metrics[name][ids] = value
+            self.metrics.setdefault(name, np.zeros(self.num_envs))[ids] = value
         self.obs[ids] = self._sense(true, ids)
         return self.obs[ids]
 

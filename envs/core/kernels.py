@@ -5,13 +5,18 @@ dozen numbers per env.  In NumPy each operation is a ufunc call with a ~1 us flo
 Python layer cost more than the physics (issue 18).  A task may instead write that arithmetic as
 :func:`kernel` functions that loop over the rows of ``(N, k)`` arrays: the single env passes its
 ``(k,)`` MjData views as one-row ``(1, k)`` views (:func:`rows`), the batched env its bound
-``(N, k)`` fields, so both run the same compiled code and stay bit-identical by construction.
+``(N, k)`` fields, so both run the same compiled code.
 
-Kernels are compiled on first use and cached on disk next to the source (Numba's ``cache=True``;
-a read-only install falls back to the user's cache directory, or to ``NUMBA_CACHE_DIR``), so a
-fresh process loads them in milliseconds.  Where none of those is writable they compile in every
-process instead (a warning says so).  They use strict IEEE arithmetic (no ``fastmath``): sums and
-products round as NumPy's do, and ``exp``/``sin``/``cos`` come from the C library.
+Kernels are compiled on first use -- only those of the env being made, and a batched env's only
+when one is made -- and cached on disk next to the source (Numba's ``cache=True``; a read-only
+install falls back to the user's cache directory, or to ``NUMBA_CACHE_DIR``), so a later process
+loads them in milliseconds; a first run says in one line on stderr that it compiles
+(:func:`compiling_for` names the env), and ``gaitgym compile`` does it ahead.  Where no cache is
+writable they compile in every process instead (a warning says so).  They use strict IEEE
+arithmetic (no ``fastmath``, so no fused multiply-add): a sum or product rounds once, as
+Python's and NumPy's do, and ``exp``/``sin``/``cos`` come from the C library -- whose last bits,
+like NumPy's SIMD loops', differ by CPU, so a kernel and a NumPy reference of one formula agree
+within a tolerance, not bit for bit (``tests/agreement.py``).
 
 Constants reach a kernel as one int64 array of addresses (``k``) and float64 rows of values
 (``p``: one row for every env, or one per env of a batch whose envs run different episode
@@ -21,25 +26,71 @@ declared beside the kernel (cheaper to pass than many scalars or a tuple).
 
 from __future__ import annotations
 
+import sys
 import warnings
 
 import numba
 import numpy as np
+from numba.core import event
 
 __all__ = [
-    "all_finite", "before_physics", "clip_finite", "gather_steps", "kernel", "named", "not_terminated", "put", "rows", "settle",
-    "weigh_rows",
+    "all_finite", "before_physics", "clip_finite", "compiling_for", "gather_steps", "kernel", "named", "not_terminated", "put", "rows",
+    "settle", "weigh_rows",
 ]  # fmt: skip
 
-_cached, _compiled = numba.njit(cache=True, nogil=True), numba.njit(nogil=True)
 _warned = False  # that the kernels cannot be cached
 
 
-def kernel(function):
+class _FirstRunNotice(event.Listener):
+    """Says, once per process and env, that gaitgym's kernels are being compiled: Numba broadcasts
+    ``numba:compile`` only where a kernel is not in the disk cache (a first run after an install or
+    an edit), and a first run compiles for a few seconds."""
+
+    def __init__(self):
+        self.label, self.told = "gaitgym", set()
+
+    def on_start(self, ev):
+        dispatcher = ev.data.get("dispatcher")
+        module = getattr(getattr(dispatcher, "py_func", None), "__module__", "") or ""
+        if module.startswith("gaitgym.") and self.label not in self.told:
+            self.told.add(self.label)
+            print(f"compiling gaitgym kernels for {self.label} (first run only; cached for later runs) ...", file=sys.stderr, flush=True)
+
+    def on_end(self, ev):
+        pass
+
+
+_notice = _FirstRunNotice()
+event.register("numba:compile", _notice)
+
+
+def compiling_for(label: str) -> None:
+    """Name what the kernels compiled from now on are for (an env id), in the first-run notice."""
+    _notice.label = label
+
+
+def kernel(function=None, *, inline: bool = False, inner: bool = False):
     """``function`` compiled by Numba (no GIL), its machine code cached on disk where Numba finds a
-    writable place; else compiled anew in every process, with a warning naming ``NUMBA_CACHE_DIR``."""
+    writable place; else compiled anew in every process, with a warning naming ``NUMBA_CACHE_DIR``.
+
+    ``@kernel(inline=True)`` marks a small helper that kernels call with constant arguments (an
+    offset, a joint index): Numba inlines it into each caller instead of compiling it once per
+    distinct constant (a tenth of a second each, on a first run); ``@kernel(inner=True)`` one that
+    only kernels call (a row function): it gets no Python entry point.
+
+    Every kernel is compiled without the C-callable wrapper (first-class function use, which none
+    needs) and with NumPy's error model (a division by zero gives inf or nan, as in NumPy, which
+    the envs' divergence checks catch, instead of raising): both shorten a first run's compiling
+    and leave every finite result as it was."""
+    if function is None:
+        return lambda f: kernel(f, inline=inline, inner=inner)
+    options = {"nogil": True, "no_cfunc_wrapper": True, "error_model": "numpy"}
+    if inline:
+        options["inline"] = "always"
+    if inner:
+        options["no_cpython_wrapper"] = True
     try:
-        return _cached(function)
+        return numba.njit(cache=True, **options)(function)
     except RuntimeError as error:  # Numba: "cannot cache function ...: no locator available for file ..."
         if "no locator available" not in str(error):
             raise
@@ -48,7 +99,7 @@ def kernel(function):
             _warned = True
             warnings.warn(f"gaitgym's kernels cannot be cached on disk ({error}); they compile in every process (about 15 s). "
                           "Set NUMBA_CACHE_DIR to a writable directory to cache them.", RuntimeWarning, stacklevel=2)  # fmt: skip
-        return _compiled(function)
+        return numba.njit(**options)(function)
 
 
 def rows(x: np.ndarray, ndim: int = 1) -> np.ndarray:
@@ -73,7 +124,7 @@ def named(names: tuple[str, ...], values: np.ndarray) -> dict:
     return dict(zip(names, values.T if values.ndim == 2 else np.moveaxis(values, -1, 0)))
 
 
-@kernel
+@kernel(inline=True)
 def put(out, at, values, start, count):
     """``out[at : at + count] = values[start : start + count]`` in a kernel, element by element (a
     slice assignment there costs several times more)."""
@@ -88,7 +139,7 @@ def weigh_rows(weights, terms, weighted, reward):
         reward[r] = _weigh_row(weights, terms[r], weighted[r])
 
 
-@kernel
+@kernel(inner=True)
 def _weigh_row(weights, terms, weighted):
     total = 0.0
     for i in range(weights.size):

@@ -164,6 +164,6 @@ class Task:
 
     def initial_states(self, rngs, noise_scale: float, phase0) -> tuple[np.ndarray, np.ndarray]:
         """(qpos (n, nq), qvel (n, nv)): :meth:`initial_state` of each generator and start phase, as
-        n single envs draw them (a task may compute them together, bit for bit)."""
+        n single envs draw them (a task may compute them together, within rounding)."""
         states = [self.initial_state(rng, noise_scale, p) for rng, p in zip(rngs, phase0)]
         return np.array([q for q, _ in states]), np.array([v for _, v in states])

@@ -331,7 +331,7 @@ _CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFOR
 _BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT = range(27, 34)
 
 
-@kernel
+@kernel(inner=True)
 def _near_row(q, v, k, p, j):
     """Whether leg joint ``j`` could reach a bound's blend within the step (SwingTask.near_bounds)."""
     x, w = q[k[_LEG_Q] + j], v[k[_LEG_V] + j]
@@ -339,7 +339,7 @@ def _near_row(q, v, k, p, j):
     return k[_EVERY] != 0 or x - _LOW[j] < reach or _HIGH[j] - x < reach
 
 
-@kernel
+@kernel(inner=True)
 def _actuate_row(ctrl, act, q, v, applied, stiffness, spring, damping, signals, action, k, p):
     ctrl[k[_TILT_CTRL]] = p[_CENTRE] + p[_HALF] * action[0]
     ctrl[k[_SWIVEL_CTRL]] = p[_CENTRE + 1] + p[_HALF + 1] * action[1]
@@ -356,7 +356,7 @@ def _actuate_row(ctrl, act, q, v, applied, stiffness, spring, damping, signals, 
         damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j]
 
 
-@kernel
+@kernel(inner=True)
 def _substep_row(q, stiffness, applied, damping, k, p):
     for j in range(NL):
         if stiffness[k[_LEG_JOINT] + j] == 0.0:
@@ -365,13 +365,13 @@ def _substep_row(q, stiffness, applied, damping, k, p):
             damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j] + limit_damping
 
 
-@kernel
+@kernel(inline=True)
 def _clearance(s, k, p, i):
     """Height (m) of the heel's (i = 0) or toe's (1) sphere's lowest point above the belt surface."""
     return s[(k[_HEEL] if i == 0 else k[_TOE]) + 2] - p[_RADIUS + i] - p[_BELT_HEIGHT]
 
 
-@kernel
+@kernel(inner=True)
 def _observe_row(q, v, s, signals, previous_action, k, p, obs):
     """Angles, rates, stance hip, progress .. reference rates, target, heel error, clearance, previous action."""
     put(obs, 0, q, k[_ANGLE_Q], 7)
@@ -385,7 +385,7 @@ def _observe_row(q, v, s, signals, previous_action, k, p, obs):
     put(obs, _PREVIOUS_OBS, previous_action, 0, previous_action.size)
 
 
-@kernel
+@kernel(inner=True)
 def _terminal_error(obs, p):
     angles = position = 0.0
     for i in range(7):
@@ -397,7 +397,7 @@ def _terminal_error(obs, p):
     return angles / 7 + position
 
 
-@kernel
+@kernel(inner=True)
 def _reward_row(obs, action, previous_action, signals, s, k, p, terms):
     """Leg tracking exp(-mean((error / scale)^2)), the heel-strike error at the last step, effort (w tau^2),
     squared excursion past the pelvis bounds, scuffing (belt force in leg weights), action rate."""
@@ -422,7 +422,7 @@ def _reward_row(obs, action, previous_action, signals, s, k, p, terms):
     terms[5] = rate / 2
 
 
-@kernel
+@kernel(inner=True)
 def _foot_slip(v, s, k, p):
     """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
     if s[k[_TOUCH]] < TOUCH_FORCE:
@@ -435,7 +435,7 @@ def _foot_slip(v, s, k, p):
     return slip
 
 
-@kernel
+@kernel(inner=True)
 def _metrics_row(obs, v, s, force, k, p, m):
     tilt = p[_CENTRE] + p[_HALF] * obs[_PREVIOUS_OBS]
     swivel = p[_CENTRE + 1] + p[_HALF + 1] * obs[_PREVIOUS_OBS + 1]

@@ -286,7 +286,7 @@ _CENTRE, _GAIN, _RAIL, _FLEX_GAIN, _EXT_GAIN, _BELT_SPEED = 0, 2, 4, 6, 7, 8
 _HIP_SCALE, _THIGH_SCALE, _KNEE_SCALE, _GRF_SCALE, _DECK_K, _DECK_REST, _DECK_C = range(9, 16)
 
 
-@kernel
+@kernel(inner=True)
 def _actuate_row(ctrl, v, action, k, p):
     """Amplifier commands, the damper's check valve (flexion coefficient while the knee flexes), the belt."""
     ctrl[k[_HIP_CTRL]] = p[_CENTRE] + p[_GAIN] * action[0]
@@ -295,7 +295,7 @@ def _actuate_row(ctrl, v, action, k, p):
     ctrl[k[_DRIVE]] = -p[_BELT_SPEED]
 
 
-@kernel
+@kernel(inner=True)
 def _observe_row(q, v, s, signals, previous_action, k, obs):
     """q (3), q_rate (3), load cell x and z, phase .. reference preview, previous action."""
     put(obs, 0, q, 0, 3)
@@ -306,7 +306,7 @@ def _observe_row(q, v, s, signals, previous_action, k, obs):
     put(obs, 8 + n, previous_action, 0, previous_action.size)
 
 
-@kernel
+@kernel(inner=True)
 def _shared_row(obs, q, v, s, k, p):
     """(hip error, thigh error, belt force on the deck's support, foot slip while touching)."""
     grf = -p[_DECK_K] * (q[k[_DECK_Q]] - p[_DECK_REST]) - p[_DECK_C] * v[k[_DECK_V]]
@@ -314,7 +314,7 @@ def _shared_row(obs, q, v, s, k, p):
     return obs[0] - obs[k[_REF]], obs[1] - obs[k[_REF] + 1], grf, slip
 
 
-@kernel
+@kernel(inner=True)
 def _reward_row(obs, action, previous_action, signals, q, v, s, k, p, terms):
     """Tracking kernels exp(-(error / scale)^2) of hip, thigh, knee and belt force; effort; action rate; slip^2."""
     hip, thigh, grf, slip = _shared_row(obs, q, v, s, k, p)
@@ -331,7 +331,7 @@ def _reward_row(obs, action, previous_action, signals, q, v, s, k, p, terms):
     terms[5], terms[6] = np.exp(-(knee * knee)), np.exp(-(force * force))
 
 
-@kernel
+@kernel(inner=True)
 def _metrics_row(obs, q, v, s, ctrl, k, p, m):
     hip, thigh, grf, slip = _shared_row(obs, q, v, s, k, p)
     hip_v, thigh_v = ctrl[k[_HIP_CTRL]], ctrl[k[_THIGH_CTRL]]
