@@ -61,3 +61,33 @@ def test_help_shows_a_gymnasium_style_env_docstring(env_id):
     assert f"({env.action_space.shape[0]},)" in actions
     for name in env.action_structure:
         assert f"`{name}" in actions or env_id.endswith("Biped-v0"), f"actuator {name} of {env_id} is not in help()"
+
+
+def _readme_tool():
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "tools" / "update_readme_results.py"
+    spec = importlib.util.spec_from_file_location("update_readme_results", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_readme_check_reports_rows_past_their_tolerance_and_passes_the_rest():
+    """``tools/update_readme_results.py --check``: a number that moved by less than one unit of its
+    last printed digit, its section's relative tolerance or (in a ``mean [low, high]`` cell) its
+    interval's width reproduces; more, a changed word, or a lost row is reported by name."""
+    tool = _readme_tool()
+    readme = README
+    assert tool.differences(readme, readme) == []
+    assert tool._cell_agrees("0.0895", "0.0896", 0.01) and tool._cell_agrees("1694", "1700", 0.01)
+    assert not tool._cell_agrees("0.0895", "0.0915", 0.01) and not tool._cell_agrees("yes", "no", 0.01)
+    assert tool._cell_agrees("16 [9.45, 26.5]", "14.7 [8.1, 25]", 0.01)  # within the printed spread over seeds
+    assert not tool._cell_agrees("0.162 [0.162, 0.163]", "0.17 [0.17, 0.171]", 0.01)
+    assert tool._unit("2.31e+04") == 100 and tool._unit("0.0895") == pytest.approx(1e-4) and tool._unit("20") == 1
+    row = next(line for line in tool._section(readme, (tool.START, tool.END)).splitlines() if line.startswith("| pd |"))
+    cells = row.split("|")
+    moved = "|".join(cells[:2] + [" 999 "] + cells[3:])
+    bad = tool.differences(readme, readme.replace(row, moved, 1))
+    assert len(bad) == 1 and "| pd:" in bad[0] and "-> 999" in bad[0]
+    assert any("only in the README" in line for line in tool.differences(readme, readme.replace(row + "\n", "", 1)))

@@ -1,14 +1,26 @@
 """Copy the comparison tables of ``results/<EnvName>/compare.md`` and ``robustness.md`` into the
 README's Results section, the shipped policies' model cards into its learned-vs-classical table,
 the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section, and the last
-runs of ``benchmarks/env_step.py`` and ``benchmarks/vec_env.py`` (``results/benchmarks/``, where
-present) into its Benchmarks section.
+runs of ``benchmarks/env_step.py``, ``benchmarks/vec_env.py`` and ``benchmarks/cold_start.py``
+(``results/benchmarks/``, where present) into its Benchmarks section.
 
-make demo && python tools/update_readme_results.py
+make demo && python tools/update_readme_results.py            # rewrite the README's sections
+make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
+
+``--check`` regenerates the sections without writing and compares them with the README row by row
+(a row: its table's title and header, and its first cell; for the limit cycles its first three).
+Every number of a row must reproduce within :data:`TOLERANCE` of its section -- a relative share
+of the README's value, or one unit of its last printed digit, whichever is larger -- and a
+``mean [low, high]`` cell's numbers also pass within the width of the interval printed with it
+(the spread over the seeds the table scored: rows on a fragile optimum, such as the pelvis
+optimum's variants, reproduce only that well).  The benchmark sections are timings of one
+machine and are not checked.  Exits 1 naming each row that differs, or a row missing on either side.
 """
 
 from __future__ import annotations
 
+import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -17,7 +29,14 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
-BENCHMARKS = {name: (f"<!-- {name}:start -->", f"<!-- {name}:end -->") for name in ("env_step", "vec_env")}
+BENCHMARKS = {name: (f"<!-- {name}:start -->", f"<!-- {name}:end -->") for name in ("env_step", "vec_env", "cold_start")}
+# per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
+# digit).  The comparison tables are means over seeded episodes of deterministic controllers and
+# policies: another CPU moves them by last bits that the contact dynamics grow, far below 1 %.
+TOLERANCE = {"results": 0.01, "robustness": 0.01, "learned": 0.01, "limit-cycle": 1e-3}
+SECTIONS = {"results": (START, END), "robustness": ROBUSTNESS, "learned": LEARNED, "limit-cycle": CYCLES}
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_INTERVAL = re.compile(r"^\s*(\S+) \[(\S+), (\S+)\]\s*$")
 
 
 def _replace(text: str, markers, content: str) -> str:
@@ -68,7 +87,80 @@ def learned_vs_classical() -> str:
     return "\n".join(lines)
 
 
-def main() -> int:
+def _section(text: str, markers) -> str:
+    return text.split(markers[0], 1)[1].split(markers[1], 1)[0]
+
+
+def _rows(section: str) -> dict[tuple, list[str]]:
+    """The table rows of a section by (env, title, header, first cell -- the first two where the
+    first repeats in a table): their cells; a text line with numbers is a one-cell row."""
+    rows, env, title, header = {}, "", "", ""
+    for line in section.splitlines():
+        if not line.startswith("|"):
+            header = ""  # a table ends at the first line that is not one of its rows
+            if line.startswith("**"):
+                env, title = line.strip(), ""
+            elif line.strip():
+                title = line.strip()
+                if _NUMBER.search(title):  # a sentence with numbers (a stability boundary): a row of its own
+                    rows[(env, "", "text", _NUMBER.sub("#", title))] = [title]
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if set("".join(cells)) <= set("-: "):
+            continue  # the separator row
+        if not header:
+            header, firsts = line.strip(), set()
+            continue
+        key = (env, title, header, cells[0])
+        if key in rows or cells[0] in firsts:
+            key = (env, title, header, *cells[:2])
+        firsts.add(cells[0])
+        rows[key] = cells
+    return rows
+
+
+def _unit(number: str) -> float:
+    """One unit of the last printed digit of ``number`` (``0.0895`` -> 1e-4, ``2.31e+04`` -> 100)."""
+    mantissa, _, exponent = number.lower().partition("e")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return 10.0 ** (int(exponent or 0) - decimals)
+
+
+def _cell_agrees(old: str, new: str, rel: float) -> bool:
+    if old == new:
+        return True
+    old_numbers, new_numbers = _NUMBER.findall(old), _NUMBER.findall(new)
+    if len(old_numbers) != len(new_numbers) or _NUMBER.sub("#", old) != _NUMBER.sub("#", new):
+        return False  # other words, or another count of numbers
+    interval = _INTERVAL.match(old)
+    spread = abs(float(interval.group(3)) - float(interval.group(2))) if interval else 0.0
+    return all(abs(float(b) - float(a)) <= max(rel * abs(float(a)), _unit(a), spread) + 1e-12
+               for a, b in zip(old_numbers, new_numbers))  # fmt: skip
+
+
+def differences(readme: str, regenerated: str) -> list[str]:
+    """What of the checked sections of ``readme`` the ``regenerated`` text does not reproduce."""
+    out = []
+    for name, markers in SECTIONS.items():
+        old, new = _rows(_section(readme, markers)), _rows(_section(regenerated, markers))
+        for key in old.keys() | new.keys():
+            where = " ".join(k for k in key[:2] if k) + ("" if key[2] == "text" else " | " + " | ".join(key[3:]))
+            label = f"{name}: {where.strip()}".replace("**", "")
+            if key not in new or key not in old:
+                out.append(f"{label}: {'only in the README' if key not in new else 'not in the README'}")
+                continue
+            heads = key[2].strip("|").split("|") if key[2] != "text" else [""]
+            bad = [(h, a, b) for h, a, b in zip(heads, old[key], new[key]) if not _cell_agrees(a, b, TOLERANCE[name])]
+            if len(old[key]) != len(new[key]):
+                bad.append(("cells", len(old[key]), len(new[key])))
+            for header, a, b in bad:
+                out.append(f"{label}: {header.strip()} {a} -> {b}")
+    return sorted(out)
+
+
+def regenerate(text: str) -> str | None:
+    """The README ``text`` with its sections regenerated from ``results/`` and the model cards
+    (None, with a message, where ``make demo`` has not written them)."""
     from gaitgym.envs import ALL_ENV_IDS
 
     parts, robust = [], []
@@ -76,14 +168,13 @@ def main() -> int:
         folder = ROOT / "results" / env_id.split("/")[-1]
         if not (folder / "compare.md").is_file() or not (folder / "robustness.md").is_file():
             print(f"missing {folder}/compare.md or robustness.md: run `make demo` first", file=sys.stderr)
-            return 1
+            return None
         rows = [line for line in (folder / "compare.md").read_text().splitlines() if line.startswith("|")]
         parts.append(f"**{env_id}**\n\n" + "\n".join(rows))
         sections = (folder / "robustness.md").read_text().split("\n## ")[1:]  # drop the file's title and preamble
         titled = [f"*{head}*\n{body}" for head, _, body in (section.strip().partition("\n") for section in sections)]
         robust.append(f"**{env_id}**\n\n" + "\n\n".join(titled))
-    readme = ROOT / "README.md"
-    text = _replace(readme.read_text(), (START, END), "\n\n".join(parts))
+    text = _replace(text, (START, END), "\n\n".join(parts))
     text = _replace(text, ROBUSTNESS, "\n\n".join(robust))
     text = _replace(text, LEARNED, learned_vs_classical())
     for name, markers in BENCHMARKS.items():
@@ -92,7 +183,25 @@ def main() -> int:
             text = _replace(text, markers, report.read_text().strip())
         else:
             print(f"no {report.relative_to(ROOT)}: the README keeps its last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
-    readme.write_text(_replace(text, CYCLES, limit_cycles()))
+    return _replace(text, CYCLES, limit_cycles())
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="Copy make demo's tables into the README, or check that they reproduce it.")
+    parser.add_argument("--check", action="store_true", help="write nothing; list the rows that differ by more than their tolerance")
+    args = parser.parse_args(argv)
+    readme = ROOT / "README.md"
+    text = readme.read_text()
+    regenerated = regenerate(text)
+    if regenerated is None:
+        return 1
+    if args.check:
+        bad = differences(text, regenerated)
+        for line in bad:
+            print(line)
+        print(f"{len(bad)} row(s) differ by more than their tolerance" if bad else "every checked table reproduces within its tolerance")
+        return 1 if bad else 0
+    readme.write_text(regenerated)
     print(f"updated {readme}")
     return 0
 
