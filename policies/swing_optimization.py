@@ -21,6 +21,12 @@ The belt's contact makes the problem non-smooth (a foot grazing the belt is drag
 finds local optima: it starts from the PD baseline's moment histories without and with hip
 hiking (``starts``) and keeps the best feasible solution (constraints met to 1e-3, then the
 lowest objective).  :func:`optimize_swing` caches solutions per (configuration, options).
+
+How local: ``start_perturbation`` multiplies the start guesses by ``1 + e``, ``e`` uniform in
++-start_perturbation from ``perturbation_seed`` -- at 1e-12 a change of the size another CPU's
+last bits make.  ``python tools/pelvis_findings.py --sensitivity`` solves each variant unperturbed
+and perturbed so and reports the spread (README, PelvisSwingAssist-v0 Baselines): the bounded
+optimum does not move, ``optimal_no_ground`` jumps between optima tens of millimetres apart.
 """
 
 from __future__ import annotations
@@ -54,6 +60,7 @@ class SwingPlan:
     final_joint_error: float  # rad, rms over the 7 angles
     min_clearance: float  # m, mid-swing window
     peak_swivel: float  # rad
+    objective: float  # the optimized objective (normalized effort + terminal_weight * end-state error)
     success: bool
     message: str
     iterations: int
@@ -101,17 +108,23 @@ def _pd_guess(config, steps, hike: float):
 
 
 def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True, terminal_weight: float = 2.0,
-                   maxiter: int = 150, fd_step: float = 1e-4, starts: tuple[float, ...] = (0.0, 0.3)) -> SwingPlan:  # fmt: skip
+                   maxiter: int = 150, fd_step: float = 1e-4, starts: tuple[float, ...] = (0.0, 0.3),
+                   start_perturbation: float = 0.0, perturbation_seed: int = 0) -> SwingPlan:  # fmt: skip
     """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached.
 
-    ``starts``: the hip-hiking amplitudes (rad) of the PD runs whose moments start SLSQP."""
+    ``starts``: the hip-hiking amplitudes (rad) of the PD runs whose moments start SLSQP;
+    ``start_perturbation``: relative size of a seeded perturbation of those start guesses (0: none;
+    module docstring)."""
     if int(knots) < 2:
         raise ValueError(f"knots must be an integer >= 2, got {knots!r}")
     if not starts:
         raise ValueError("starts must name at least one PD hip-hiking amplitude (rad) to start from")
+    if not 0.0 <= float(start_perturbation) <= 0.1:
+        raise ValueError(f"start_perturbation must be a relative size in [0, 0.1], got {start_perturbation!r}")
     options = dict(knots=int(knots), swivel_bounded=bool(swivel_bounded), ground=bool(ground),
                    terminal_weight=float(terminal_weight), maxiter=int(maxiter), fd_step=float(fd_step),
-                   starts=tuple(float(h) for h in starts))  # fmt: skip
+                   starts=tuple(float(h) for h in starts), start_perturbation=float(start_perturbation),
+                   perturbation_seed=int(perturbation_seed))  # fmt: skip
     # the nominal model, noise-free: no randomization, no start or sensor noise (a plan on true states)
     config = replace(config, reset_noise_scale=0.0, randomize=(), observation_noise=(), sensor_bias=())
     key = (config, tuple(sorted(options.items())))
@@ -161,8 +174,11 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     idx = np.linspace(0, steps - 1, knots).round().astype(int)
     constraints = [{"type": "ineq", "fun": lambda z: get(z)[2], "jac": lambda z: get(z)[3]}] if (swivel_bounded or ground) else []
     results = []
+    jitter = np.random.default_rng(options["perturbation_seed"])
     for hike in options["starts"]:
         z0 = np.clip(_pd_guess(config, steps, hike)[idx].T.reshape(-1), -1.0, 1.0)
+        if start_perturbation > 0:
+            z0 = np.clip(z0 * (1.0 + start_perturbation * jitter.uniform(-1.0, 1.0, z0.shape)), -1.0, 1.0)
         results.append(minimize(lambda z: get(z)[0], z0, jac=lambda z: get(z)[1], method="SLSQP", bounds=[(-1.0, 1.0)] * n,
                                 constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-6}))  # fmt: skip
 
@@ -186,6 +202,7 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         final_joint_error=float(np.sqrt(np.mean(np.square(final[s["q"]] - task.target)))),
         min_clearance=float(obs[window, s["foot_clearance"]].min()),
         peak_swivel=float(np.abs(obs[:, s["q"]][:, 1]).max()),
+        objective=float(get(z)[0]),
         success=bool(result.success),
         message=str(result.message),
         iterations=int(result.nit),

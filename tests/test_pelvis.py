@@ -377,6 +377,33 @@ def test_optimal_swing_reproduces_the_source_findings():
     assert grounded.min_clearance > 0.01 and ignoring.min_clearance < grounded.min_clearance
 
 
+def test_a_start_perturbation_is_seeded_checked_and_keyed():
+    """``start_perturbation`` (how tools/pelvis_findings.py --sensitivity emulates another CPU's
+    last bits) is refused outside [0, 0.1] and enters the plan's options, so the cache keeps a
+    perturbed plan apart from the unperturbed one."""
+    from gaitgym.policies.swing_optimization import optimize_swing
+
+    with pytest.raises(ValueError, match=r"start_perturbation must be a relative size in \[0, 0.1\], got -1"):
+        optimize_swing(SwingConfig(), start_perturbation=-1)
+
+
+@pytest.mark.slow
+def test_the_bounded_optimum_does_not_move_with_the_last_bits_of_its_start():
+    """The README's sensitivity table: the bounded optimum reached from a start guess moved by a
+    relative 1e-12 (another CPU's last bits) is the unperturbed one within 0.1 mm of heel error, 0.1 %
+    of the objective and 0.5 % of effort -- a property of the problem, not of SLSQP's path (the
+    no-ground ablation moves by tens of millimetres and doubles its objective)."""
+    from gaitgym.policies.swing_optimization import optimize_swing
+
+    plain = optimize_swing(SwingConfig(), starts=(0.0,))
+    moved = optimize_swing(SwingConfig(), starts=(0.0,), start_perturbation=1e-12, perturbation_seed=1)
+    assert moved.options["start_perturbation"] == 1e-12 and plain.options["start_perturbation"] == 0.0
+    assert abs(moved.final_position_error - plain.final_position_error) < 1e-4
+    assert moved.objective == pytest.approx(plain.objective, rel=1e-3)
+    assert moved.effort == pytest.approx(plain.effort, rel=5e-3)
+    assert np.isfinite(plain.objective) and plain.objective > 0
+
+
 # -- the source's interpretations ------------------------------------------------------------------
 def test_hip_segment_joins_the_two_hip_joints_and_sets_the_tilt_lever(env):
     """Table 1's hip segment l_hip = 0.15 m is the distance between the stance and swing hip joint

@@ -1,6 +1,7 @@
 """Re-measure the source's findings on PelvisSwingAssist-v0 at both of its swing durations.
 
     python tools/pelvis_findings.py [--seeds 0 1 2] [--readme]
+    python tools/pelvis_findings.py --sensitivity [--perturbations 4] [--readme]
 
 Scores the optimization baselines (``optimal``, ``optimal_unbounded``, ``optimal_no_ground``)
 and the hip-hiking PD with ``gaitgym``'s evaluation loop at ``swing_duration`` 0.45 and 0.60 s
@@ -8,6 +9,13 @@ and the hip-hiking PD with ``gaitgym``'s evaluation loop at ``swing_duration`` 0
 the effort, the peak swivel against its +-30 deg bound, the foot's clearance and scuffing, the
 final heel error.  ``--readme`` also copies the table into the README (between the
 ``pelvis-findings`` markers).
+
+``--sensitivity`` asks how far the optimization baselines are a property of the problem rather
+than of SLSQP's path: each variant's plan at the nominal 0.45 s swing is solved unperturbed and
+from ``--perturbations`` start guesses perturbed by a relative 1e-12 (seeds 1, 2, ...: the size of
+the last-bit differences another CPU makes), and the spread of the plan's heel error, effort and
+objective is written to ``results/PelvisSwingAssist-v0/sensitivity.md`` (``--readme``: between the
+``pelvis-sensitivity`` markers).  A variant whose spread is wide has no reproducible value.
 """
 
 from __future__ import annotations
@@ -30,6 +38,9 @@ COLUMNS = (
     ("scuff_duration", "scuffing (s)"),
 )
 START, END = "<!-- pelvis-findings:start -->", "<!-- pelvis-findings:end -->"
+SENSITIVITY = "<!-- pelvis-sensitivity:start -->", "<!-- pelvis-sensitivity:end -->"
+VARIANTS = (("optimal", {}), ("optimal_unbounded", {"swivel_bounded": False}), ("optimal_no_ground", {"ground": False}))
+LAST_BITS = 1e-12  # relative start perturbation: another CPU's last bits
 
 
 def table(seeds) -> str:
@@ -43,11 +54,56 @@ def table(seeds) -> str:
     return "\n".join(lines)
 
 
+def sensitivity(perturbations: int) -> str:
+    """Each optimization variant's plan, unperturbed and from ``perturbations`` perturbed starts."""
+    import gymnasium as gym
+
+    from gaitgym.policies.swing_optimization import optimize_swing
+
+    config = gym.make(ID).unwrapped.config
+    lines = ["| variant | heel error (mm): unperturbed | perturbed starts: min | median | max | effort (N² m² s): min | max "
+             "| objective: unperturbed | min perturbed |", "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for name, options in VARIANTS:
+        plans = [optimize_swing(config, **options, start_perturbation=LAST_BITS * (k > 0), perturbation_seed=k)
+                 for k in range(perturbations + 1)]  # fmt: skip
+        error = [1e3 * p.final_position_error for p in plans]
+        effort = [p.effort for p in plans]
+        perturbed = sorted(error[1:])
+        best = min(p.objective for p in plans[1:])
+        lines.append(f"| {name} | {error[0]:.1f} | {perturbed[0]:.1f} | {perturbed[len(perturbed) // 2]:.1f} | {perturbed[-1]:.1f} "
+                     f"| {min(effort):.3g} | {max(effort):.3g} | {plans[0].objective:.4g} | {best:.4g} |")  # fmt: skip
+        print(lines[-1], file=sys.stderr, flush=True)
+    return "\n".join(lines)
+
+
+def _into_readme(markers, body: str) -> None:
+    readme = ROOT / "README.md"
+    head, rest = readme.read_text().split(markers[0], 1)
+    _, tail = rest.split(markers[1], 1)
+    readme.write_text(f"{head}{markers[0]}\n{body}\n{markers[1]}{tail}")
+    print(f"updated {readme}")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     parser.add_argument("--readme", action="store_true", help="also write the table into README.md")
+    parser.add_argument("--sensitivity", action="store_true", help="the optimization variants under last-bit start perturbations")
+    parser.add_argument("--perturbations", type=int, default=4, help="--sensitivity: perturbed starts per variant (default 4)")
     args = parser.parse_args(argv)
+    if args.sensitivity:
+        if args.perturbations < 1:
+            parser.error(f"--perturbations must be at least 1, got {args.perturbations}")
+        text = sensitivity(args.perturbations)
+        note = (f"The plan at the nominal 0.45 s swing, noise-free: unperturbed and from {args.perturbations} start guesses "
+                f"perturbed by a relative {LAST_BITS:g} (`python tools/pelvis_findings.py --sensitivity`).")  # fmt: skip
+        out = ROOT / "results" / "PelvisSwingAssist-v0" / "sensitivity.md"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(f"{text}\n\n{note}\n")
+        print(text)
+        if args.readme:
+            _into_readme(SENSITIVITY, f"{text}\n\n{note}")
+        return 0
     text = table(args.seeds)
     note = f"Mean over seeds {args.seeds} (one episode each, ±0.02 rad start noise), from `python tools/pelvis_findings.py`."
     out = ROOT / "results" / "PelvisSwingAssist-v0" / "findings.md"
@@ -55,11 +111,7 @@ def main(argv=None) -> int:
     out.write_text(f"{text}\n\n{note}\n")
     print(text)
     if args.readme:
-        readme = ROOT / "README.md"
-        head, rest = readme.read_text().split(START, 1)
-        _, tail = rest.split(END, 1)
-        readme.write_text(f"{head}{START}\n{text}\n\n{note}\n{END}{tail}")
-        print(f"updated {readme}")
+        _into_readme((START, END), f"{text}\n\n{note}")
     return 0
 
 
