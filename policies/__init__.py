@@ -25,6 +25,7 @@ __all__ = [
     "ZeroPolicy",
     "baseline_names",
     "canonical_id",
+    "checked_env_id",
     "competing_baselines",
     "interface_kwargs",
     "interface_mismatch",
@@ -72,6 +73,28 @@ PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
 def canonical_id(env_id: str) -> str:
     """``gaitgym:gaitgym/X-v0`` -> ``gaitgym/X-v0``."""
     return env_id.split(":", 1)[1] if ":" in env_id else env_id
+
+
+def checked_env_id(value, where, registered: bool = True) -> str:
+    """An env id read from a file ``where`` (a run's ``config.yaml``, a card, an rl-zoo
+    ``args.yml``), as gaitgym itself writes one: an id without a module prefix, or ``gaitgym:``
+    and one of gaitgym's ids -- ``gymnasium.make`` imports the module named before a ``:``, so an
+    id from a file must not name one.  ``registered``: the id must also be registered (it is about
+    to be made).  Anything else is refused, naming the file and what is allowed."""
+    import gymnasium as gym
+
+    from gaitgym.envs import ALL_ENV_IDS
+
+    allowed = f"a registered env id, e.g. one of gaitgym's {list(ALL_ENV_IDS)} (optionally as 'gaitgym:<id>')"
+    if not isinstance(value, str) or not value:
+        raise ValueError(f"{where}: env_id {value!r} is not an env id; allowed: {allowed}")
+    module, _, rest = value.rpartition(":")
+    if module and (module != "gaitgym" or rest not in ALL_ENV_IDS):
+        raise ValueError(f"{where}: env_id {value!r} names a module to import ({module!r}); refused, as gaitgym writes no such id. "
+                         f"Allowed: {allowed}")  # fmt: skip
+    if registered and rest not in gym.registry:
+        raise ValueError(f"{where}: env_id {value!r} is not registered; allowed: {allowed}")
+    return value
 
 
 def baseline_names(env_id: str) -> list[str]:

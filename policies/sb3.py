@@ -157,8 +157,13 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
         base, scale = from_env_wrapper(config.get("env_wrapper")) or (None, 0.2)
     except ValueError as exc:
         raise ValueError(f"{folder / 'config.yml'}: {exc}") from None
+    env_id = args.get("env")
+    if env_id is not None:
+        from gaitgym.policies import checked_env_id
+
+        checked_env_id(env_id, folder / "args.yml", registered=False)
     return TrainingRecord(
-        "rl-zoo", folder, args.get("algo"), args.get("env"), config.get("policy", "MlpPolicy"),
+        "rl-zoo", folder, args.get("algo"), env_id, config.get("policy", "MlpPolicy"),
         kwargs if isinstance(kwargs, dict) or kwargs is None else None, bool(config.get("use_sde", False)),
         env_kwargs, None, bool(config.get("normalize", False)), folder, base, scale,
     )  # fmt: skip
@@ -185,6 +190,10 @@ def training_record(path: Path | str) -> TrainingRecord | None:
         return None
     if not isinstance(data, dict):
         raise ValueError(f"{where} is not a training record (expected a mapping)")
+    if data.get("env_id") is not None:
+        from gaitgym.policies import checked_env_id
+
+        checked_env_id(data["env_id"], where, registered=False)
     return TrainingRecord(
         source, where, data.get("algo"), data.get("env_id"), data.get("policy", "MlpPolicy"), dict(data.get("policy_kwargs") or {}),
         bool((data.get("algo_kwargs") or {}).get("use_sde", False)), dict(data.get("env_kwargs") or {}), data.get("env_config"),

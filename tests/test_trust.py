@@ -291,3 +291,31 @@ def test_previous_best_comes_from_the_best_model_itself(genuine_run, tmp_path):
     assert not (run / "status.yaml").exists()
     assert _previous_best(run) == 1.0
     assert _previous_best(tmp_path) == -float("inf")  # no best model yet
+
+
+def test_an_env_id_from_a_file_imports_no_module(genuine_run, tmp_path, monkeypatch):
+    """``gymnasium.make`` imports the module named before a ``:`` of an id.  A run whose
+    ``config.yaml`` says ``pwnmod:gaitgym/...`` (``pwnmod.py`` in the working directory) is refused
+    on resume, and a model's training record with such an id is refused at evaluation, before
+    anything is made; gaitgym's own forms (a registered id, ``gaitgym:<gaitgym id>``) pass."""
+    from gaitgym.policies import checked_env_id
+    from gaitgym.policies.sb3 import training_record
+    from gaitgym.training.train import resume
+
+    marker = tmp_path / "marker"
+    (tmp_path / "pwnmod.py").write_text(f"open({str(marker)!r}, 'w').write('code from the file ran')\n")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    run = _copy(genuine_run, tmp_path / "run")  # a resumable run: a complete checkpoint
+    (run / "checkpoints").mkdir()
+    (run / "checkpoints" / "model_128_steps.zip").write_bytes((run / "best_model.zip").read_bytes())
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    (run / "config.yaml").write_text(yaml.safe_dump({**config, "env_id": f"pwnmod:{ID}"}, sort_keys=False))
+    with pytest.raises(ValueError, match=r"env_id 'pwnmod:gaitgym/BionicAnkle-v0' names a module to import \('pwnmod'\)"):
+        resume(run, quiet=True, progress=False)
+    with pytest.raises(ValueError, match="names a module to import"):
+        training_record(run / "best_model.zip")
+    assert not marker.exists()
+    assert checked_env_id(ID, "x") == ID and checked_env_id(f"gaitgym:{ID}", "x") == f"gaitgym:{ID}"
+    with pytest.raises(ValueError, match="is not registered"):
+        checked_env_id("gaitgym/Nope-v0", "x")

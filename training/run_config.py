@@ -86,6 +86,9 @@ class RunConfig:
         unknown = sorted(set(data) - known)
         if unknown:
             raise ValueError(f"run config {path} has unknown keys {unknown}; allowed: {sorted(known)}")
+        from gaitgym.policies import checked_env_id
+
+        checked_env_id(data.get("env_id"), f"run config {path}")  # resuming makes it: no module import from a file
         return cls(**data)
 
 
