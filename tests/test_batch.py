@@ -144,6 +144,8 @@ def test_per_simulation_model_parameters():
 def test_bad_actions_are_refused():
     sim = BatchedSimulation(env_class(BATCHABLE[0]), 2, {})
     sim.reset()
+    with pytest.raises(ValueError, match="real numbers, got dtype complex128"):
+        sim.step(np.full((2, sim.nu), 0.1 + 1j))
     with pytest.raises(ValueError, match="actions must have shape"):
         sim.step(np.zeros((3, sim.nu)))
     bad = np.zeros((2, sim.nu))

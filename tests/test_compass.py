@@ -233,3 +233,14 @@ def test_a_step_longer_than_max_step_period_truncates_the_episode_as_stalled():
     assert step_time > 1.0 and step_time - env.unwrapped.dt <= 1.0 + 1e-9 and ticks * env.unwrapped.dt == pytest.approx(step_time)
     with pytest.raises(ValueError, match="max_step_period"):
         gym.make("gaitgym/CompassGait-v0", max_step_period=0.5)
+
+
+def test_limit_cycle_cli_refuses_non_finite_parameters(capsys):
+    """A nan or inf slope or gain sent the root finder on for ever; it is refused as an argument."""
+    from gaitgym.training.cli import main
+
+    for argv in (["--gamma", "nan"], ["--P", "inf"], ["--gamma-step", "0"], ["--D", "x"]):
+        with pytest.raises(SystemExit) as exit_info:
+            main(["limit-cycle", *argv])
+        assert exit_info.value.code == 2
+        assert f"argument {argv[0]}" in capsys.readouterr().err

@@ -157,6 +157,11 @@ def test_bad_actions_are_refused_clearly(env_id):
         env.step(np.full(n, np.nan))
     with pytest.raises(ValueError, match="action must be finite"):
         env.step(np.full(n, np.inf))
+    # not real numbers: complex (a cast would drop the imaginary part), booleans, strings, objects
+    for bad in (np.full(n, 0.1 + 1j), np.ones(n, dtype=bool), ["0.1"] * n, [None] * n):
+        with pytest.raises(ValueError, match=f"action must be an array of {n} real numbers"):
+            env.step(bad)
+    env.step(np.zeros(n, dtype=np.int64))  # integers are numbers
 
 
 @MUJOCO

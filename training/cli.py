@@ -58,6 +58,25 @@ def seed_int(text: str) -> int:
     return value
 
 
+def finite_float(text: str) -> float:
+    """argparse type: a finite number (a nan or inf slope or gain sends the root finder on for ever)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a finite number > 0."""
+    value = finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text}")
+    return value
+
+
 def _integer(text: str) -> int:
     try:
         return int(text)
@@ -521,13 +540,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_sweep)
     p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
     p.add_argument("--model", choices=["passive_slope", "flat_hip", "both"], default="both")
-    p.add_argument("--gamma", type=float, default=0.009, help="slope of the passive walker (rad)")
-    p.add_argument("--P", type=float, help="Hipswing stiffness (default: gaitgym's stable choice)")
-    p.add_argument("--D", type=float, default=0.1, help="Hipswing damping")
-    p.add_argument("--q3ref", type=float, default=0.4, help="Hipswing reference inter-leg angle (rad)")
+    p.add_argument("--gamma", type=finite_float, default=0.009, help="slope of the passive walker (rad)")
+    p.add_argument("--P", type=finite_float, help="Hipswing stiffness (default: gaitgym's stable choice)")
+    p.add_argument("--D", type=finite_float, default=0.1, help="Hipswing damping")
+    p.add_argument("--q3ref", type=finite_float, default=0.4, help="Hipswing reference inter-leg angle (rad)")
     p.add_argument("--continuation", action="store_true", help="follow both passive gaits over the slope (about a minute)")
-    p.add_argument("--gamma-max", type=float, default=0.02, help="continuation: the largest slope (rad)")
-    p.add_argument("--gamma-step", type=float, default=0.001, help="continuation: the slope step (rad)")
+    p.add_argument("--gamma-max", type=finite_float, default=0.02, help="continuation: the largest slope (rad)")
+    p.add_argument("--gamma-step", type=positive_float, default=0.001, help="continuation: the slope step (rad)")
     p.set_defaults(func=_cmd_limit_cycle)
     p = sub.add_parser("hyperparams", help="the installed hyperparameter YAMLs (paths or contents)")
     p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")

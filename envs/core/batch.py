@@ -293,6 +293,9 @@ class BatchedSimulation:
 
         Returns obs, reward, terminated, truncated, weighted terms (N, n_terms), metrics, unstable.
         """
+        kind = actions.dtype.kind if isinstance(actions, np.ndarray) else np.asarray(actions).dtype.kind
+        if kind not in "fiu":  # as the single env's check_action: no booleans, strings, complex numbers, objects
+            raise ValueError(f"actions must be an array of {(self.num_envs, self.nu)} real numbers, got dtype {np.asarray(actions).dtype}")
         a = np.array(actions, dtype=float)  # a copy: clipped in place
         if a.shape != (self.num_envs, self.nu):
             raise ValueError(f"actions must have shape {(self.num_envs, self.nu)} (num_envs, actions), got {a.shape}")

@@ -17,10 +17,10 @@ __all__ = ["RewardComposer", "check_action"]
 
 
 def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
-    try:
-        a = np.array(action, dtype=float)  # a copy: clipped in place
-    except (TypeError, ValueError):
-        raise ValueError(f"action must be an array of {shape[0]} numbers, got {action!r}") from None
+    kind = action.dtype.kind if isinstance(action, np.ndarray) else np.asarray(action).dtype.kind
+    if kind not in "fiu":  # booleans, strings, complex numbers (whose imaginary part a cast drops), objects
+        raise ValueError(f"action must be an array of {shape[0]} real numbers, got {action!r}")
+    a = np.array(action, dtype=float)  # a copy: clipped in place
     if a.shape != shape:
         raise ValueError(f"action must have shape {shape} ({', '.join(names)}, normalized to [-1, 1]), got shape {a.shape}")
     if not clip_finite(a):
