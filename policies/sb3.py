@@ -169,20 +169,31 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
     )  # fmt: skip
 
 
+def _plain_yaml(path: Path):
+    """A YAML file as plain data; a Python tag or bad YAML is a ValueError naming the file."""
+    import yaml
+
+    try:
+        return yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"cannot read {path} as plain YAML data: {str(exc).splitlines()[0]}") from None
+
+
 def training_record(path: Path | str) -> TrainingRecord | None:
     """The record of a model ``.zip``: its run's ``config.yaml`` (beside it or one folder up), a
     shipped model's ``card.yaml``, or an rl-zoo log folder; ``None`` if there is none."""
-    import yaml
 
     path = Path(path)
     data, source, where = None, None, None
     for folder in (path.parent, path.parent.parent):
         if (folder / "config.yaml").is_file():
-            data, source, where = yaml.safe_load((folder / "config.yaml").read_text()) or {}, "run", folder / "config.yaml"
+            data, source, where = _plain_yaml(folder / "config.yaml") or {}, "run", folder / "config.yaml"
             break
     else:
         if (path.parent / "card.yaml").is_file():
-            card = yaml.safe_load((path.parent / "card.yaml").read_text()) or {}
+            card = _plain_yaml(path.parent / "card.yaml") or {}
+            if not isinstance(card, dict):
+                raise ValueError(f"{path.parent / 'card.yaml'} is not a model card (expected a mapping)")
             data, source, where = card.get("hyperparameters") or {}, "card", path.parent / "card.yaml"
         elif (zoo := _zoo_folder(path)) is not None:
             return _zoo_record(path, zoo)
@@ -207,9 +218,7 @@ def run_config(path: Path) -> dict:
     record = training_record(path)
     if record is None or record.source == "rl-zoo":
         return {}
-    import yaml
-
-    data = yaml.safe_load(record.path.read_text()) or {}
+    data = _plain_yaml(record.path) or {}
     return (data.get("hyperparameters") or {}) if record.source == "card" else data
 
 

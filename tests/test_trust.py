@@ -180,6 +180,7 @@ def test_shipped_policies_load_without_any_pickle_and_act_as_sb3_loads_them(monk
         env_id = f"gaitgym/{folder.name}"
         interface = {k: v for k, v in (run_config(folder / "model.zip").get("env_kwargs") or {}).items() if k == "action_mode"}
         env = gym.make(env_id, **interface)
+        make_policy("pretrained", env, env_id)  # loads the env's compiled kernels: Numba's own cache index is a pickle
         with monkeypatch.context() as m:
             for module, name in ((pickle, "load"), (pickle, "loads"), (cloudpickle, "load"), (cloudpickle, "loads")):
                 m.setattr(module, name, refuse)
@@ -319,3 +320,28 @@ def test_an_env_id_from_a_file_imports_no_module(genuine_run, tmp_path, monkeypa
     assert checked_env_id(ID, "x") == ID and checked_env_id(f"gaitgym:{ID}", "x") == f"gaitgym:{ID}"
     with pytest.raises(ValueError, match="is not registered"):
         checked_env_id("gaitgym/Nope-v0", "x")
+
+
+def test_python_yaml_tags_in_a_users_files_are_named_errors(tmp_path):
+    """A ``!!python/...`` tag (or YAML that does not parse) in a run's config.yaml, a card, a
+    search space or an ``--env-kwargs`` value is a clear error naming the file, never a traceback
+    or an object built from the tag."""
+    from gaitgym.policies.sb3 import training_record
+    from gaitgym.training.cli import parse_env_kwargs
+    from gaitgym.training.sweep import load_space
+
+    tag = "!!python/object/apply:os.system ['true']"
+    (tmp_path / "config.yaml").write_text(f"env_id: {ID}\nalgo: {tag}\n")
+    (tmp_path / "model.zip").write_bytes(b"")
+    with pytest.raises(ValueError, match=r"cannot read .*config.yaml as plain YAML data"):
+        training_record(tmp_path / "model.zip")
+    card = tmp_path / "shipped" / "Env" / "card.yaml"
+    card.parent.mkdir(parents=True)
+    card.write_text(f"hyperparameters: {tag}\n")
+    with pytest.raises(ValueError, match=r"cannot read .*card.yaml as plain YAML data"):
+        training_record(card.parent / "model.zip")
+    (tmp_path / "space.yml").write_text(f"ppo: {tag}\n")
+    with pytest.raises(ValueError, match="cannot read the search space .*space.yml as plain YAML data"):
+        load_space("ppo", tmp_path / "space.yml")
+    with pytest.raises(SystemExit, match="is not plain YAML data"):
+        parse_env_kwargs([f"robot_mass={tag}"])

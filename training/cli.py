@@ -33,11 +33,16 @@ def parse_env_kwargs(items) -> dict:
         if "=" not in item:
             raise SystemExit(f"error: env kwarg {item!r} must look like name=value")
         key, raw = item.split("=", 1)
-        value = yaml.safe_load(raw)
+        try:
+            value = yaml.safe_load(raw)  # plain data only: a tag such as !!python/object is refused
+        except yaml.YAMLError as exc:
+            raise SystemExit(f"error: env kwarg {item!r}: its value is not plain YAML data ({str(exc).splitlines()[0]})") from None
         node = out
         *parents, leaf = key.strip().split(".")
         for p in parents:
             node = node.setdefault(p, {})
+            if not isinstance(node, dict):
+                raise SystemExit(f"error: env kwarg {item!r}: {p!r} is given a value and nested keys both")
         node[leaf] = value
     return out
 

@@ -49,7 +49,13 @@ def _optuna():
 
 
 def load_space(algo: str, path: Path | None = None) -> tuple[dict, dict]:
-    table = yaml.safe_load((Path(path) if path else HYPERPARAMS_DIR / "sweep.yml").read_text())
+    path = Path(path) if path else HYPERPARAMS_DIR / "sweep.yml"
+    try:
+        table = yaml.safe_load(path.read_text())  # plain data only: a tag such as !!python/name is refused
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"cannot read the search space {path} as plain YAML data: {str(exc).splitlines()[0]}") from None
+    if not isinstance(table, dict) or not all(isinstance(k, str) for k in table):
+        raise ValueError(f"the search space {path} must map algorithm names to their spaces, got {type(table).__name__}")
     if algo not in table:
         raise ValueError(f"no search space for {algo!r} in sweep.yml; available: {[k for k in table if k != 'net_arch']}")
     return table[algo], table.get("net_arch", {})
