@@ -122,10 +122,80 @@ def test_a_sweep_stays_inside_its_runs_folder_and_keeps_passwords_off_the_comman
 
 
 def test_sweep_workers_get_different_sampler_seeds():
-    """Two workers of one study with the same --seed must not sample the same trials."""
+    """Two workers of one study with the same --seed must not sample the same trials -- also two
+    that share a host name and a PID (containers on the host network, each in its PID namespace)."""
+    from gaitgym.training.sweep import worker_seed
+
     code = "from gaitgym.training.sweep import worker_seed; print(worker_seed(0))"
     seeds = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout for _ in range(2)}
     assert len(seeds) == 2
+    assert len({worker_seed(0) for _ in range(8)}) == 8  # one host, one PID
+
+
+def test_sweep_heartbeats_are_whole_seconds_of_at_least_one(tmp_path, capsys):
+    """0, -1 and nan became 1 s without a word, inf crashed, 2.5 was cut to 2: all refused."""
+    from gaitgym.training.sweep import check_heartbeat
+
+    base = ["sweep", "--env", ID, "--algo", "ppo", "--trials", "1", "--runs", str(tmp_path / "runs")]
+    for bad in ("0", "-1", "nan", "inf", "2.5"):
+        with pytest.raises(SystemExit):
+            main([*base, "--heartbeat", bad])
+        assert "argument --heartbeat" in capsys.readouterr().err
+    assert check_heartbeat(1) == 1 and check_heartbeat(60.0) == 60
+    for bad in (0, -1, float("nan"), float("inf"), 2.5, True, "60"):
+        with pytest.raises(ValueError, match="heartbeat must be a whole number of seconds >= 1"):
+            check_heartbeat(bad)
+    assert not (tmp_path / "runs").exists()
+
+
+def test_a_study_folder_belongs_to_one_storage(tmp_path, capsys):
+    """A second study of the same name in another storage is refused in the first one's folder
+    (it overwrote its trial_0/ and best.yaml); its own storage passes, and the password never
+    reaches the record."""
+    from gaitgym.training.sweep import _bind_to_storage
+
+    folder = tmp_path / "runs" / "sweeps" / "BionicAnkle-v0__ppo"
+    _bind_to_storage(folder, "BionicAnkle-v0__ppo", "postgresql://me:secret@db.example/gaitgym")
+    assert "secret" not in (folder / "storage.yaml").read_text()
+    _bind_to_storage(folder, "BionicAnkle-v0__ppo", "postgresql://me:secret@db.example/gaitgym")  # the same storage
+    argv = [
+        "sweep",
+        "--env",
+        ID,
+        "--algo",
+        "ppo",
+        "--trials",
+        "1",
+        "--runs",
+        str(tmp_path / "runs"),
+        "--storage",
+        f"sqlite:///{tmp_path / 'b.db'}",
+    ]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "holds the trials of study 'BionicAnkle-v0__ppo' in storage 'postgresql://me:***@db.example/gaitgym'" in err
+    assert sorted(p.name for p in folder.iterdir()) == ["storage.yaml"]
+
+
+def test_a_trial_failed_by_another_worker_does_not_end_this_one(tmp_path, monkeypatch, capsys):
+    """Under load a live worker's beats came late, another worker failed its trial, and reporting
+    it raised "Cannot tell a FAIL trial": the worker says so and runs its remaining trials."""
+    import gaitgym.training.sweep as sweep_module
+
+    calls = []
+
+    class Study:
+        trials = []
+
+        def optimize(self, objective, n_trials, gc_after_trial):
+            calls.append(n_trials)
+            if len(calls) == 1:
+                raise ValueError("Cannot tell a FAIL trial.")
+
+    monkeypatch.setattr(sweep_module, "_open_study", lambda *args: Study())
+    sweep_module.sweep(ID, "ppo", 3, root=tmp_path / "runs", progress=False)
+    assert calls == [1, 1, 1]
+    assert "failed its trial, which is retried with the same parameters" in capsys.readouterr().err
 
 
 def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path, capsys):

@@ -533,9 +533,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--heartbeat",
-        type=float,
-        default=60.0,
-        help="seconds between a worker's heartbeats; a trial whose worker missed two is failed and retried (default 60)",
+        type=positive_int,
+        default=60,
+        help="whole seconds between a worker's heartbeats; a trial whose worker missed two is failed and retried (default 60)",
     )
     p.add_argument("--study-name", help="study to create or join (default <EnvName>__<algo>)")
     p.add_argument("--space", type=Path, help="search-space YAML (default training/hyperparams/sweep.yml)")

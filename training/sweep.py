@@ -6,10 +6,17 @@ The study lives in an Optuna storage: by default an embedded SQLite file
 sweep`` with the same ``--study-name`` joins the same study: Optuna hands out trials through the
 database, there is no scheduler of ours.  What makes that safe:
 
-* each worker's TPE sampler has its own seed (derived from ``--seed``, the host and the process;
-  printed), with the constant-liar heuristic, so workers never repeat each other's trials;
-* workers send a heartbeat (``heartbeat`` s); a trial whose worker died is failed after two
-  missed beats by the next worker that starts a trial, and retried once with the same parameters;
+* each worker's TPE sampler has its own seed (``--seed`` mixed with the host, the process and 64
+  random bits, so that containers sharing a host name and a PID differ too; printed), with the
+  constant-liar heuristic, so workers never repeat each other's trials;
+* workers send a heartbeat (``heartbeat``: whole seconds, at least 1); a trial whose worker died is
+  failed after two missed beats by the next worker that starts a trial, and retried once with the
+  same parameters.  A live worker that a busy database made miss its beats finds its trial failed
+  when it reports it: it says so and goes on with its next trial (the retry runs the parameters
+  again) instead of crashing;
+* a study's trial folders ``runs/sweeps/<study>/`` belong to one storage (``storage.yaml``, the URL
+  without its password): a study of the same name in another storage is refused there, rather
+  than overwriting its ``trial_<n>/`` and ``best.yaml``;
 * an SQLite database is created under a file lock (two workers starting a fresh study at once
   would race to create its tables);
 * study names are plain names (letters, digits, ``_.-``), so a trial folder never leaves ``--runs``.
@@ -24,6 +31,7 @@ from __future__ import annotations
 import fcntl
 import os
 import re
+import secrets
 import socket
 import sys
 import time
@@ -35,9 +43,15 @@ import yaml
 
 from gaitgym.training.run_config import HYPERPARAMS_DIR, RunConfig, resolve
 
-__all__ = ["check_study_name", "sample", "sweep", "worker_seed"]
+__all__ = ["check_heartbeat", "check_study_name", "sample", "sweep", "worker_seed"]
 
 _STUDY_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,127}")
+
+
+def _progress(total: int):
+    from tqdm.auto import tqdm
+
+    return tqdm(total=total, desc="trials", unit="trial")
 
 
 def _optuna():
@@ -125,8 +139,38 @@ def check_study_name(name: str) -> str:
 
 
 def worker_seed(seed: int) -> int:
-    """This worker's sampler seed: ``seed`` mixed with the host name and process id."""
-    return (int(seed) * 1_000_003 + zlib.crc32(f"{socket.gethostname()}:{os.getpid()}".encode())) % 2**32
+    """This worker's sampler seed: ``seed`` mixed with the host name, the process id and 64 random
+    bits (workers in containers can share both the host name and the PID)."""
+    mixed = f"{socket.gethostname()}:{os.getpid()}:{secrets.randbits(64)}"
+    return (int(seed) * 1_000_003 + zlib.crc32(mixed.encode())) % 2**32
+
+
+def check_heartbeat(heartbeat) -> int:
+    """Seconds between a worker's heartbeats: a whole number >= 1 (Optuna counts whole seconds;
+    0, negative, nan or inf would silently become 1 s or crash)."""
+    if isinstance(heartbeat, bool) or not isinstance(heartbeat, (int, float)) or heartbeat != heartbeat or heartbeat < 1 \
+            or heartbeat == float("inf") or int(heartbeat) != heartbeat:  # fmt: skip
+        raise ValueError(f"heartbeat must be a whole number of seconds >= 1, got {heartbeat!r}")
+    return int(heartbeat)
+
+
+def _bind_to_storage(folder: Path, study_name: str, storage_url: str) -> None:
+    """Record which storage the study folder's trials belong to; refuse a folder of another's."""
+    from sqlalchemy.engine import make_url
+
+    shown = make_url(storage_url).render_as_string(hide_password=True)
+    record = folder / "storage.yaml"
+    if record.is_file():
+        try:
+            owner = (yaml.safe_load(record.read_text()) or {}).get("storage")
+        except yaml.YAMLError:
+            owner = None
+        if owner != shown:
+            raise ValueError(f"{folder} holds the trials of study {study_name!r} in storage {owner!r}, not in {shown!r}: "
+                             "give this sweep another --runs folder or --study-name")  # fmt: skip
+        return
+    folder.mkdir(parents=True, exist_ok=True)
+    record.write_text(yaml.safe_dump({"study": study_name, "storage": shown}, sort_keys=False))
 
 
 @contextmanager
@@ -149,8 +193,8 @@ def _open_study(optuna, storage_url: str, study_name: str, sampler, pruner, hear
             with _file_lock(lock) if lock is not None else nullcontext():
                 storage = RDBStorage(
                     storage_url,
-                    heartbeat_interval=int(max(1, heartbeat)),
-                    grace_period=int(max(2, 2 * heartbeat)),
+                    heartbeat_interval=heartbeat,
+                    grace_period=2 * heartbeat,
                     failed_trial_callback=RetryFailedTrialCallback(max_retry=1),
                 )
                 return optuna.create_study(study_name=study_name, storage=storage, load_if_exists=True, direction="maximize",
@@ -173,11 +217,12 @@ def sweep(
     seed: int = 0,
     space: Path | None = None,
     progress: bool = True,
-    heartbeat: float = 60.0,
+    heartbeat: int = 60,
     **settings,
 ):
     """Run ``n_trials`` trials of a (possibly shared) study; returns the Optuna study."""
     optuna = _optuna()
+    heartbeat = check_heartbeat(heartbeat)
     space, net_arch = load_space(algo, space)
     study_name = check_study_name(study_name or f"{env_id.split('/')[-1]}__{algo}")
     resolve(env_id, algo, seed=seed, timesteps=timesteps, **settings)  # a bad env id or argument fails before any database work
@@ -188,6 +233,7 @@ def sweep(
         storage, lock = f"sqlite:///{(folder / 'optuna.db').resolve()}", folder / ".optuna.lock"
     elif storage.startswith("sqlite:///"):
         lock = Path(storage[len("sqlite:///") :] + ".lock")
+    _bind_to_storage(folder / study_name, study_name, storage)
     sampler_seed = worker_seed(seed)
     print(f"sweep worker {socket.gethostname()}:{os.getpid()}: TPE sampler seed {sampler_seed}", file=sys.stderr)
     sampler = optuna.samplers.TPESampler(seed=sampler_seed, constant_liar=True)
@@ -197,7 +243,20 @@ def sweep(
     def cfg_for(trial):
         return resolve(env_id, algo, seed=seed, timesteps=timesteps, overrides=sample(trial, space, net_arch), **settings)
 
-    study.optimize(_objective(cfg_for, folder / study_name), n_trials=n_trials, gc_after_trial=True, show_progress_bar=progress)
+    objective = _objective(cfg_for, folder / study_name)
+    bar = _progress(n_trials) if progress else None
+    for _ in range(n_trials):  # one trial a call: a trial failed by another worker must not end this one
+        try:
+            study.optimize(objective, n_trials=1, gc_after_trial=True)
+        except ValueError as exc:
+            if not str(exc).startswith("Cannot tell a FAIL trial"):
+                raise
+            print("warning: another worker took this one for dead (its heartbeats came late) and failed its trial, which is "
+                  "retried with the same parameters; this result is dropped, the next trial starts", file=sys.stderr)  # fmt: skip
+        if bar is not None:
+            bar.update()
+    if bar is not None:
+        bar.close()
     completed = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     if completed:
         best = {"value": study.best_value, "params": study.best_params, "trial": study.best_trial.number}
