@@ -104,6 +104,15 @@ def test_resume_continues_the_step_counter(tmp_path):
     assert steps and min(steps) > 400 and max(steps) == 800
     assert (run / "logs" / "from_0" / "progress.csv").is_file()  # the first segment's logs are kept
     assert len(run_dirs(tmp_path)) == 1  # resume writes into the same run, no new directory
+    # a second resume from the same checkpoint (the newer one gone) writes segments of its own
+    first = {kind: sorted(p.read_bytes() for p in (run / kind / "from_400").rglob("*") if p.is_file()) for kind in ("logs", "eval")}
+    for later in ("model_600_steps.zip", "model_800_steps.zip"):
+        (run / "checkpoints" / later).unlink(missing_ok=True)
+    cli("train", "--resume", str(run), "--timesteps", "600", "--quiet")
+    for kind in ("logs", "monitor", "eval"):
+        assert (run / kind / "from_400_2").is_dir(), kind
+    for kind, files in first.items():  # the earlier segment's files are untouched
+        assert sorted(p.read_bytes() for p in (run / kind / "from_400").rglob("*") if p.is_file()) == files, kind
 
 
 def start_training(tmp_path, *extra, algo="sac", timesteps=1_000_000, log="train.log"):

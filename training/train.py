@@ -6,8 +6,10 @@
   resolved config included), ``versions.yaml`` (python, library versions, gaitgym's own commit:
   :mod:`gaitgym.training.provenance`), ``status.yaml`` (completed / interrupted, steps, best score);
 * ``logs/from_<step>/`` -- TensorBoard events and ``progress.csv`` (SB3 scalars plus the
-  per-episode ``episode/reward/*`` terms and physical metrics), one folder per (re)start;
-* ``monitor/from_<step>/`` -- SB3 Monitor CSVs; ``eval/from_<step>/evaluations.npz``;
+  per-episode ``episode/reward/*`` terms and physical metrics), one folder per (re)start
+  (``from_<step>_2``, ``_3``, ... for a second resume from the same checkpoint: no segment is
+  ever overwritten);
+* ``monitor/from_<step>/`` -- SB3 Monitor CSVs; ``eval/from_<step>/evaluations.npz`` (the same segments);
 * ``checkpoints/model_<n>_steps.zip`` (+ a rolling ``replay_buffer.npz`` for off-policy algorithms);
 * ``best_model.zip`` (EvalCallback's best, with the score it was saved for) and ``final_model.zip``.
 
@@ -232,10 +234,20 @@ class _Signals:
             signal.signal(s, handler)
 
 
-def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet: bool, progress: bool) -> TrainResult:
+def _segment(run_dir: Path, steps: int) -> str:
+    """The log segment of a (re)start at ``steps``: ``from_<steps>``, or ``from_<steps>_<k>`` where
+    an earlier start from the same steps (a resume from the same checkpoint) wrote that one."""
+    name, k = f"from_{steps}", 1
+    while any((run_dir / kind / name).exists() for kind in ("logs", "monitor", "eval")):
+        k += 1
+        name = f"from_{steps}_{k}"
+    return name
+
+
+def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet: bool, progress: bool, segment: str) -> TrainResult:
     from stable_baselines3.common.logger import configure
 
-    segment = f"from_{model.num_timesteps}"  # every (re)start writes its own logs: nothing is overwritten
+    # every (re)start writes its own logs (segment: _segment): nothing is overwritten
     formats = ["csv", "tensorboard"] + ([] if quiet else ["stdout"])
     model.set_logger(configure(str(run_dir / "logs" / segment), formats))
     eval_env = _eval_env(cfg)
@@ -286,7 +298,7 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
     with RunLock(run_dir):
         cfg.save(run_dir / "config.yaml")
         (run_dir / "versions.yaml").write_text(yaml.safe_dump(versions(), sort_keys=False))
-        venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / "from_0")
+        venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / "from_0")  # a new run: the first segment
         if cfg.normalize is not None:
             venv = VecNormalize(venv, **cfg.normalize)
         try:
@@ -294,7 +306,7 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
         except ValueError:
             venv.close()
             raise
-        return _learn(model, cfg, run_dir, cfg.n_timesteps, True, quiet, progress)
+        return _learn(model, cfg, run_dir, cfg.n_timesteps, True, quiet, progress, "from_0")
 
 
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
@@ -353,7 +365,8 @@ def resume(
         checkpoint = latest_checkpoint(run_dir, needs_statistics=normalized)
         steps = int(_CHECKPOINT.search(checkpoint.name).group(1))
         # a resumed run's seed differs, so its episodes are new samples rather than a replay
-        venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / f"from_{steps}")
+        segment = _segment(run_dir, steps)
+        venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / segment)
         if normalized:
             venv = _statistics_of(checkpoint, trust).to_vecnormalize(venv, training=True)
         model = make_model(cfg, venv, verbose=0 if quiet else 1)
@@ -364,7 +377,7 @@ def resume(
         if remaining <= 0:
             venv.close()
             return TrainResult(run_dir, "completed", int(model.num_timesteps))
-        return _learn(model, cfg, run_dir, remaining, False, quiet, progress)
+        return _learn(model, cfg, run_dir, remaining, False, quiet, progress, segment)
 
 
 def _legacy_statistics(checkpoint: Path) -> Path:
