@@ -115,6 +115,42 @@ def test_resume_continues_the_step_counter(tmp_path):
         assert sorted(p.read_bytes() for p in (run / kind / "from_400").rglob("*") if p.is_file()) == files, kind
 
 
+def test_a_signal_during_the_first_best_model_write_leaves_record_and_file_agreeing(tmp_path, monkeypatch, capsys):
+    """SIGTERM while the first ``best_model.zip`` is written: no best model, no partial file, and
+    ``status.yaml`` records no best score (it recorded the unsaved one, and a resume then kept a
+    worse model as "best"); a resume removes what a kill -9 mid-write leaves, and its status holds
+    exactly the score its best model carries."""
+    import os
+    import signal
+
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.storage import read_record
+    from gaitgym.training.train import Interrupted, resume, train
+
+    replace = os.replace
+
+    def cut(src, dst, *args, **kwargs):
+        if Path(dst).name == "best_model.zip":
+            raise Interrupted(signal.SIGTERM)  # the signal lands between the temporary file's write and its rename
+        return replace(src, dst, *args, **kwargs)
+
+    cfg = resolve(ID, "ppo", timesteps=512, hyperparams=tiny_yaml(tmp_path, "ppo"), eval_freq=256, n_eval_episodes=1,
+                  checkpoint_freq=256)  # fmt: skip
+    with monkeypatch.context() as m:
+        m.setattr(os, "replace", cut)
+        result = train(cfg, root=tmp_path / "runs", quiet=True, progress=False)
+    run = result.run_dir
+    assert result.status == "interrupted" and not (run / "best_model.zip").exists()
+    assert not list(run.rglob("*.tmp")), "an interrupted write left its temporary file"
+    assert yaml.safe_load((run / "status.yaml").read_text())["best_mean_reward"] is None
+    (run / ".best_model.zip.999999.tmp").write_bytes(b"half a zip")  # what a kill -9 mid-write leaves
+    assert resume(run, quiet=True, progress=False).status == "completed"
+    assert "removed .best_model.zip.999999.tmp, a partial write of an earlier process" in capsys.readouterr().err
+    assert not list(run.rglob("*.tmp"))
+    status = yaml.safe_load((run / "status.yaml").read_text())
+    assert status["best_mean_reward"] == read_record(run / "best_model.zip")["mean_reward"]
+
+
 def start_training(tmp_path, *extra, algo="sac", timesteps=1_000_000, log="train.log"):
     """A training process in the background; its output goes to a file (a full pipe would block it)."""
     sink = (tmp_path / log).open("w")

@@ -1,7 +1,9 @@
 """What a training run writes, written so that nothing is lost or half-written.
 
 * :func:`atomic_write` -- write a temporary file beside the target, fsync, rename over it: a
-  reader (or a ``--resume`` after ``kill -9``) sees the old file or the new one, never a torn one.
+  reader (or a ``--resume`` after ``kill -9``) sees the old file or the new one, never a torn one;
+  an interrupted write removes its temporary file, and :func:`remove_leftovers` the ones a
+  ``kill -9`` left (a resume calls it).
 * :func:`save_model` -- an SB3 ``.zip`` with gaitgym's own entries added: the normalization
   statistics the model was trained with (``gaitgym/normalization.json``, plain numbers) and a
   small record (``gaitgym/record.json``: step count, and for a best model the evaluation score
@@ -32,6 +34,7 @@ __all__ = [
     "atomic_write",
     "load_replay_buffer",
     "read_record",
+    "remove_leftovers",
     "save_model",
     "save_replay_buffer",
     "valid_checkpoint",
@@ -45,16 +48,29 @@ def atomic_write(path: Path, data: bytes) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:  # a signal or a full disk mid-write: the old file stays, the partial one goes
+        tmp.unlink(missing_ok=True)
+        raise
     folder = os.open(path.parent, os.O_RDONLY)
     try:
         os.fsync(folder)
     finally:
         os.close(folder)
+
+
+def remove_leftovers(run_dir: Path) -> list[Path]:
+    """Delete the temporary files (``.<name>.<pid>.tmp``) that a ``kill -9`` mid-write left in a run
+    -- call it holding the run's lock, when no process of the run writes -- and return them."""
+    leftovers = sorted(p for p in Path(run_dir).rglob(".*.tmp") if p.is_file())
+    for p in leftovers:
+        p.unlink(missing_ok=True)
+    return leftovers
 
 
 def save_model(model, path: Path, record: dict | None = None) -> Path:

@@ -38,7 +38,7 @@ import yaml
 from gaitgym.training.callbacks import EpisodeInfoCallback, MetricEvalCallback, RollingCheckpointCallback, SaveBestCallback, save_checkpoint
 from gaitgym.training.provenance import versions
 from gaitgym.training.run_config import RunConfig
-from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, read_record, save_model, valid_checkpoint
+from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, read_record, remove_leftovers, save_model, valid_checkpoint
 
 __all__ = [
     "TrainResult",
@@ -180,8 +180,11 @@ def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:
     raise RuntimeError(f"cannot create a new run directory next to {base}")
 
 
-def _write_status(run_dir: Path, status: str, model, best: float) -> None:
-    data = {"status": status, "timesteps": int(model.num_timesteps), "best_mean_reward": float(best)}
+def _write_status(run_dir: Path, status: str, model) -> None:
+    """``status.yaml``; its best score is the one ``best_model.zip`` carries (None without one), so
+    the record and the file never disagree -- even where a signal cut the best model's write."""
+    best = _previous_best(run_dir)
+    data = {"status": status, "timesteps": int(model.num_timesteps), "best_mean_reward": None if best == -float("inf") else float(best)}
     atomic_write(run_dir / "status.yaml", yaml.safe_dump(data).encode())
 
 
@@ -280,7 +283,7 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
         else:
             signals.hold()
             save_model(model, run_dir / "final_model.zip")
-        _write_status(run_dir, status, model, evaluation.best_mean_reward)
+        _write_status(run_dir, status, model)
     for env in (eval_env, model.get_env()):
         try:
             env.close()
@@ -360,6 +363,8 @@ def resume(
     if timesteps is not None and (isinstance(timesteps, bool) or not isinstance(timesteps, int) or timesteps < 1):
         raise ValueError(f"timesteps must be a positive integer, got {timesteps!r}")
     with RunLock(run_dir):
+        for leftover in remove_leftovers(run_dir):  # what a kill -9 mid-write left: never read, now gone
+            print(f"removed {leftover.relative_to(run_dir)}, a partial write of an earlier process", file=sys.stderr)
         cfg = RunConfig.load(run_dir / "config.yaml")
         normalized = cfg.normalize is not None
         checkpoint = latest_checkpoint(run_dir, needs_statistics=normalized)
