@@ -151,6 +151,64 @@ def test_a_signal_during_the_first_best_model_write_leaves_record_and_file_agree
     assert status["best_mean_reward"] == read_record(run / "best_model.zip")["mean_reward"]
 
 
+def test_resume_falls_back_past_a_bad_but_complete_checkpoint(tmp_path, capsys):
+    """A newest checkpoint whose zip is whole but whose data JSON, weights, statistics or optimizer
+    entry is bad made resume fail though an older good one existed: it is skipped, saying why, and
+    the resume says which checkpoint it used."""
+    import io
+    import json
+    import shutil
+    import zipfile
+
+    import torch
+
+    from gaitgym.policies.normalization import STATISTICS_ENTRY
+    from gaitgym.training.train import resume
+
+    cli(*train_args(tmp_path, "ppo", 512, "--checkpoint-freq", "256"))
+    (run,) = run_dirs(tmp_path)
+    kept = tmp_path / "kept"
+    shutil.copytree(run / "checkpoints", kept)
+    newest = run / "checkpoints" / "model_512_steps.zip"
+    assert newest.is_file() and (run / "checkpoints" / "model_256_steps.zip").is_file()
+
+    def rewrite(change):
+        with zipfile.ZipFile(kept / newest.name) as z:
+            entries = {n: z.read(n) for n in z.namelist()}
+        change(entries)
+        with zipfile.ZipFile(newest, "w") as z:
+            for name, data in entries.items():
+                z.writestr(name, data)
+
+    def reshaped(entries):
+        weights = torch.load(io.BytesIO(entries["policy.pth"]), weights_only=True)
+        name = next(iter(weights))
+        weights[name] = torch.zeros(tuple(weights[name].shape) + (2,))
+        out = io.BytesIO()
+        torch.save(weights, out)
+        entries["policy.pth"] = out.getvalue()
+
+    def short_statistics(entries):
+        stats = json.loads(entries[STATISTICS_ENTRY])
+        stats["observation"]["mean"], stats["observation"]["var"] = stats["observation"]["mean"][:-1], stats["observation"]["var"][:-1]
+        entries[STATISTICS_ENTRY] = json.dumps(stats).encode()
+
+    cases = {
+        "JSONDecodeError": lambda e: e.update(data=b"{not json"),
+        "RuntimeError": reshaped,
+        "shape": short_statistics,
+        "optimizer": lambda e: e.pop("policy.optimizer.pth"),
+    }
+    for why, change in cases.items():
+        rewrite(change)
+        capsys.readouterr()
+        result = resume(run, quiet=True, progress=False, timesteps=256)  # the older checkpoint's steps: restored, nothing to train
+        err = capsys.readouterr().err
+        assert result.timesteps == 256, why
+        assert f"skipping checkpoint {newest.name}: " in err and why in err.split(f"skipping checkpoint {newest.name}: ")[1], (why, err)
+        assert "resuming from checkpoint model_256_steps.zip" in err, why
+
+
 def start_training(tmp_path, *extra, algo="sac", timesteps=1_000_000, log="train.log"):
     """A training process in the background; its output goes to a file (a full pipe would block it)."""
     sink = (tmp_path / log).open("w")

@@ -44,6 +44,7 @@ __all__ = [
     "TrainResult",
     "algorithm_class",
     "latest_checkpoint",
+    "usable_checkpoint",
     "make_model",
     "make_venv",
     "new_run_dir",
@@ -330,6 +331,49 @@ def latest_checkpoint(run_dir: Path, needs_statistics: bool = False) -> Path:
     raise FileNotFoundError(f"no complete checkpoint in {folder}: all {len(found)} are damaged")
 
 
+def usable_checkpoint(cfg: RunConfig, run_dir: Path, trust: bool = False) -> Path:
+    """The newest checkpoint of a run that restores completely -- its zip whole, its ``data`` JSON
+    and counters readable, its statistics (where the run normalizes) valid and of the env's
+    observation shape, every weight and optimizer state there and of the model's shapes -- tried
+    newest first on a model built from ``cfg``; each one skipped says why, and the one used is named
+    where any was skipped.  A checkpoint that needs ``--trust`` is not skipped: it is refused."""
+    from gaitgym.policies.sb3 import TrustRequired
+
+    normalized = cfg.normalize is not None
+    folder = Path(run_dir) / "checkpoints"
+    found = sorted((int(m.group(1)), p) for p in folder.glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
+    if not found:
+        raise FileNotFoundError(f"no checkpoint in {folder} (expected model_<n>_steps.zip)")
+    reference, skipped = None, 0
+    try:
+        for _, path in reversed(found):
+            problem = valid_checkpoint(path, normalized and not _legacy_statistics(path).is_file())
+            if problem is None:
+                try:
+                    if reference is None:
+                        reference = make_model(cfg, make_venv(cfg, 1, cfg.seed), verbose=0)
+                    if normalized:
+                        shape = _statistics_of(path, trust).obs_mean.shape
+                        want = reference.observation_space.shape
+                        if shape != want:
+                            raise ValueError(f"its statistics are for observations of shape {shape}, the env gives {want}")
+                    _restore(reference, path)
+                except TrustRequired:
+                    raise
+                except (ValueError, KeyError, TypeError, RuntimeError, OSError, zipfile.BadZipFile) as exc:
+                    problem = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else exc!r}"
+            if problem is None:
+                if skipped:
+                    print(f"resuming from checkpoint {path.name}", file=sys.stderr)
+                return path
+            skipped += 1
+            print(f"skipping checkpoint {path.name}: {problem}", file=sys.stderr)
+    finally:
+        if reference is not None:
+            reference.get_env().close()
+    raise FileNotFoundError(f"no usable checkpoint in {folder}: all {len(found)} are damaged")
+
+
 def _restore(model, checkpoint: Path) -> None:
     """Weights, optimizer states and counters of ``checkpoint`` into a freshly built ``model``:
     tensors through ``torch.load(weights_only=True)``, counters from the zip's plain JSON."""
@@ -367,7 +411,7 @@ def resume(
             print(f"removed {leftover.relative_to(run_dir)}, a partial write of an earlier process", file=sys.stderr)
         cfg = RunConfig.load(run_dir / "config.yaml")
         normalized = cfg.normalize is not None
-        checkpoint = latest_checkpoint(run_dir, needs_statistics=normalized)
+        checkpoint = usable_checkpoint(cfg, run_dir, trust)
         steps = int(_CHECKPOINT.search(checkpoint.name).group(1))
         # a resumed run's seed differs, so its episodes are new samples rather than a replay
         segment = _segment(run_dir, steps)
