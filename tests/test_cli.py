@@ -248,3 +248,13 @@ def test_compile_caches_the_kernels_and_a_first_run_says_so_once(tmp_path):
     assert "compiling" not in again.stderr, again.stderr
     bad = subprocess.run([sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/Ankle-v0"], env=env, capture_output=True, text=True)
     assert bad.returncode == 2 and "unknown env id(s) ['gaitgym/Ankle-v0']; gaitgym's ids:" in bad.stderr
+
+
+def test_repeated_seeds_or_policies_are_refused_not_pooled(tmp_path, capsys):
+    """``--seeds 0 0 0`` scored one episode three times and ``--policies pd pd`` one policy twice,
+    each pooled as if independent (intervals three times too narrow): refused, naming the repeat."""
+    base = ["--env", ID, "--env-kwargs", "n_cycles=1", "--no-plots", "--out", str(tmp_path)]
+    assert main(["eval", "--policy", "pd", "--seeds", "0", "0", "1", *base]) == 2
+    assert "seeds must be distinct: [0] repeat" in capsys.readouterr().err
+    assert main(["compare", "--policies", "pd", "smc", "pd", "--seeds", "0", *base]) == 2
+    assert "policy 'pd' is named twice" in capsys.readouterr().err

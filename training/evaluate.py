@@ -133,11 +133,16 @@ def evaluate(
     seeds = list(seeds)
     if not seeds or any(isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0 for s in seeds):
         raise ValueError(f"seeds must be one or more non-negative integers, got {seeds!r}")
+    repeated = sorted({int(s) for s in seeds if seeds.count(s) > 1})
+    if repeated:  # the same episodes pooled again would narrow every interval for nothing
+        raise ValueError(f"seeds must be distinct: {repeated} repeat (more episodes per seed: --episodes)")
     if isinstance(episodes, bool) or not isinstance(episodes, (int, np.integer)) or episodes < 1:
         raise ValueError(f"episodes must be a positive integer (episodes per seed), got {episodes!r}")
     labels: dict[str, str] = {}
     for spec in policies:  # one label per policy: two specs under one name would be pooled silently
         other = labels.setdefault(policy_label(spec), str(spec))
+        if other == str(spec) and list(map(str, policies)).count(str(spec)) > 1:
+            raise ValueError(f"policy {str(spec)!r} is named twice: its episodes would be pooled twice under one name")
         if other != str(spec):
             raise ValueError(f"policies {other!r} and {str(spec)!r} would both be reported as {policy_label(spec)!r}: pass one of them")
     results = []
