@@ -107,15 +107,32 @@ class Statistics:
             mean, var = _vector(d["observation"]["mean"], "observation.mean"), _vector(d["observation"]["var"], "observation.var")
             if mean.shape != var.shape or np.any(var < 0):
                 raise ValueError("observation.mean and .var must have one entry each per observation, var >= 0")
+            if np.abs(mean).max() > _LARGEST or var.max() > _LARGEST**2:
+                raise ValueError(f"observation.mean must lie within +-{_LARGEST:g} and .var below {_LARGEST**2:g} (SI observations)")
             numbers = {k: _number(d[k], k) for k in ("clip_obs", "clip_reward", "gamma", "epsilon")}
+            for k in ("clip_obs", "clip_reward", "epsilon"):  # VecNormalize clips to +-clip, divides by sqrt(var + epsilon)
+                if numbers[k] <= 0:
+                    raise ValueError(f"{k} must be positive, got {numbers[k]!r}")
+            if not 0 <= numbers["gamma"] <= 1:
+                raise ValueError(f"gamma must lie in [0, 1], got {numbers['gamma']!r}")
             flags = {k: _flag(d[k], k) for k in ("norm_obs", "norm_reward")}
             ret = {k: _number(d["return"][k], f"return.{k}") for k in ("mean", "var", "count")}
+            if ret["var"] < 0 or ret["var"] > _LARGEST**2 or abs(ret["mean"]) > _LARGEST:
+                raise ValueError(f"return.var must lie in [0, {_LARGEST**2:g}] and return.mean within +-{_LARGEST:g}")
+            if _number(d["observation"]["count"], "observation.count") <= 0 or ret["count"] <= 0:
+                raise ValueError("observation.count and return.count must be positive (VecNormalize starts them at 1e-4)")
             return cls(mean, var, _number(d["observation"]["count"], "observation.count"), ret["mean"], ret["var"], ret["count"],
                        flags["norm_obs"], flags["norm_reward"], numbers["clip_obs"], numbers["clip_reward"], numbers["gamma"],
                        numbers["epsilon"])  # fmt: skip
         except (json.JSONDecodeError, KeyError, TypeError, ValueError, AttributeError) as exc:
             detail = f"missing {exc}" if isinstance(exc, KeyError) else str(exc)
             raise ValueError(f"{source} is not a gaitgym normalization file: {detail}") from None
+
+
+# the largest magnitude a mean (and the square of which a variance) may have: no gaitgym observation
+# or return is within orders of magnitude of 1e8 in SI units, so a larger one is damage, and it
+# would normalize every observation to ~0 (a policy scored on nothing) without a word
+_LARGEST = 1e8
 
 
 def _vector(value, name) -> np.ndarray:

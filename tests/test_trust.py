@@ -215,6 +215,20 @@ def test_statistics_round_trip_exactly_and_bad_files_are_named(tmp_path):
     path.write_text(json.dumps({"format": "gaitgym-normalization-1", "observation": {"mean": [0.0], "var": [-1.0], "count": 1}}))
     with pytest.raises(ValueError, match="s.json is not a gaitgym normalization file"):
         load_statistics(path)
+    # finite but impossible: each scored silently before (clip 0 or < 0, epsilon 0, a variance that
+    # normalizes every observation to ~0, a discount past 1, an empty count)
+    good = json.loads(Statistics.of(venv).to_json())
+    for change, why in (
+        ({"clip_obs": 0.0}, "clip_obs must be positive"),
+        ({"clip_obs": -5.0}, "clip_obs must be positive"),
+        ({"epsilon": 0.0}, "epsilon must be positive"),
+        ({"gamma": 2.0}, r"gamma must lie in \[0, 1\]"),
+        ({"observation": {**good["observation"], "var": [1e300] * len(good["observation"]["var"])}}, "var below"),
+        ({"observation": {**good["observation"], "count": 0}}, "count must be positive"),
+    ):
+        path.write_text(json.dumps({**good, **change}))
+        with pytest.raises(ValueError, match=why):
+            load_statistics(path)
 
 
 def test_resume_restores_a_checkpoint_as_sb3_would_without_unpickling(tmp_path):
