@@ -258,3 +258,16 @@ def test_repeated_seeds_or_policies_are_refused_not_pooled(tmp_path, capsys):
     assert "seeds must be distinct: [0] repeat" in capsys.readouterr().err
     assert main(["compare", "--policies", "pd", "smc", "pd", "--seeds", "0", *base]) == 2
     assert "policy 'pd' is named twice" in capsys.readouterr().err
+
+
+def test_a_bad_device_or_hyperparameter_fails_before_a_run_folder_is_made(tmp_path, capsys):
+    """``--device bogus`` and an unknown algorithm keyword passed construction and failed at the first
+    update, leaving a run directory without a checkpoint: both are refused before anything is written."""
+    runs = tmp_path / "runs"
+    base = ["train", "--env", ID, "--algo", "ppo", "--timesteps", "64", "--runs", str(runs), "--quiet"]
+    assert main([*base, "--device", "bogus"]) == 2
+    assert "device 'bogus' is not a torch device" in capsys.readouterr().err
+    (tmp_path / "ppo.yml").write_text(f"{ID}:\n  n_steps: 64\n  bogus_keyword: 3\n")
+    assert main([*base, "--hyperparams", str(tmp_path / "ppo.yml")]) == 2
+    assert "unexpected keyword argument 'bogus_keyword'" in capsys.readouterr().err
+    assert not runs.exists() or not any(runs.iterdir())

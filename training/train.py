@@ -104,8 +104,14 @@ def _algo_kwargs(kwargs: dict, action_dim: int) -> dict:
 
 def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
     """A fresh SB3 model of ``cfg`` on ``venv`` (training, resuming and sweeps build it alike)."""
+    import torch
+
     from gaitgym.policies.sb3 import policy_kwargs_for_sb3
 
+    try:
+        torch.device(cfg.device)
+    except (RuntimeError, TypeError) as exc:
+        raise ValueError(f"device {cfg.device!r} is not a torch device (e.g. cpu, cuda, cuda:0): {exc}") from None
     try:
         return algorithm_class(cfg.algo)(
             cfg.policy,
@@ -297,7 +303,12 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
     """Train ``cfg`` in a new run directory under ``root``."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    algorithm_class(cfg.algo)  # fails before any folder is made
+    algorithm_class(cfg.algo)
+    probe = make_venv(cfg, 1, cfg.seed)  # a bad device or hyperparameter fails here, before any folder is made
+    try:
+        make_model(cfg, probe)
+    finally:
+        probe.close()
     run_dir = new_run_dir(Path(root), cfg.env_id, cfg.algo, cfg.seed)
     with RunLock(run_dir):
         cfg.save(run_dir / "config.yaml")
