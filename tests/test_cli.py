@@ -132,6 +132,12 @@ def test_sweep_workers_get_different_sampler_seeds():
     assert len({worker_seed(0) for _ in range(8)}) == 8  # one host, one PID
 
 
+def test_a_storage_without_a_driver_is_a_named_error(tmp_path, capsys):
+    argv = ["sweep", "--env", ID, "--algo", "ppo", "--trials", "1", "--runs", str(tmp_path / "runs"), "--storage", "mysql://u@h/db"]
+    assert main(argv) == 2
+    assert "--storage mysql://...: no database driver for it is installed" in capsys.readouterr().err
+
+
 def test_sweep_heartbeats_are_whole_seconds_of_at_least_one(tmp_path, capsys):
     """0, -1 and nan became 1 s without a word, inf crashed, 2.5 was cut to 2: all refused."""
     from gaitgym.training.sweep import check_heartbeat

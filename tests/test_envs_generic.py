@@ -248,3 +248,18 @@ def test_outcome_is_observe_evaluate_and_terminated(env_id):
     for key in metrics:
         assert_agree(grid[2][key], batch[2][key][:, None], err_msg=key)
     np.testing.assert_array_equal(np.asarray(grid[3]), np.asarray(batch[3])[:, None])
+
+
+@IDS
+def test_a_reset_refuses_what_it_would_ignore(env_id):
+    """``seed=True`` was taken as seed 1 and reset ``options`` were ignored without a word: both are
+    refused (an empty options dict, as vector envs pass, is fine), in single and vector envs."""
+    env = gym.make(env_id)
+    with pytest.raises(ValueError, match="seed must be None or a non-negative integer, got True"):
+        env.reset(seed=True)
+    with pytest.raises(ValueError, match="gaitgym envs take no reset options"):
+        env.reset(seed=0, options={"start_phase": 0.5})
+    env.reset(seed=0, options={})
+    vec = gym.make_vec(env_id, num_envs=2)
+    with pytest.raises(ValueError, match="gaitgym envs take no reset options"):
+        vec.reset(seed=0, options={"start_phase": 0.5})

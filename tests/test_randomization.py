@@ -228,3 +228,14 @@ def test_training_evaluations_score_the_same_randomized_episodes_each_time():
             callback.on_step()
             scores.append(callback.last_mean_reward)
         assert (scores[0] == scores[1]) is same, (seed, scores)
+
+
+def test_huge_integers_and_non_string_keys_are_named_errors():
+    """10**400 overflowed float() with a traceback in a config field and a randomize range; a
+    randomize key that is not a field name raised AttributeError."""
+    with pytest.raises(ValueError, match=r"AnkleConfig.robot_mass = 1000+ is out of range"):
+        gym.make(ANKLE, robot_mass=10**400)
+    with pytest.raises(ValueError, match=r"randomize\['robot_mass'\] must be finite numbers"):
+        gym.make(ANKLE, randomize={"robot_mass": [40, 10**400]})
+    with pytest.raises(ValueError, match="randomize: keys are field names \\(strings\\), got 1"):
+        gym.make(ANKLE, randomize={1: [0, 1], "robot_mass": [40, 50]})

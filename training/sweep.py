@@ -199,6 +199,10 @@ def _open_study(optuna, storage_url: str, study_name: str, sampler, pruner, hear
                 )
                 return optuna.create_study(study_name=study_name, storage=storage, load_if_exists=True, direction="maximize",
                                            sampler=sampler, pruner=pruner)  # fmt: skip
+        except ImportError as exc:  # SQLAlchemy has no driver for the URL's database
+            scheme = storage_url.split("://", 1)[0]
+            raise ValueError(f"--storage {scheme}://...: no database driver for it is installed ({exc}); gaitgym installs "
+                             "SQLite's and PostgreSQL's (sqlite:///file.db, postgresql://user@host/db)") from None  # fmt: skip
         except (OperationalError, ProgrammingError, IntegrityError, optuna.exceptions.DuplicatedStudyError):
             if attempt == 4:
                 raise

@@ -31,7 +31,7 @@ from gymnasium import spaces
 
 from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
-from gaitgym.envs.core.contract import RewardComposer, check_action
+from gaitgym.envs.core.contract import RewardComposer, check_action, check_reset
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.kernels import compiling_for
@@ -215,6 +215,7 @@ class CompassGaitEnv(gym.Env):
         return float(self.walker.hip(self.state)[0] + self.x_offset)
 
     def reset(self, *, seed=None, options=None):
+        check_reset(seed, options)
         super().reset(seed=seed)
         compiling_for(self.spec.id if self.spec is not None else type(self).__name__)  # what a first run's notice names
         if self.config.randomize:

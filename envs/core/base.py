@@ -39,7 +39,7 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.config import configure
-from gaitgym.envs.core.contract import RewardComposer, check_action
+from gaitgym.envs.core.contract import RewardComposer, check_action, check_reset
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.inertia import check_spec_inertias
 from gaitgym.envs.core.kernels import all_finite, compiling_for
@@ -250,6 +250,10 @@ class GaitEnv(MujocoEnv):
     def nominal_state(self) -> tuple[np.ndarray, np.ndarray]:
         """(qpos, qvel) of a noise-free reset at the current start phase."""
         return self.task.initial_state(self.np_random, 0.0, self._phase0)
+
+    def reset(self, *, seed=None, options=None):
+        check_reset(seed, options)
+        return super().reset(seed=seed, options=options)
 
     def reset_model(self):
         compiling_for(self.spec.id if self.spec is not None else type(self).__name__)  # what a first run's notice names

@@ -36,6 +36,7 @@ from gymnasium import spaces
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
+from gaitgym.envs.core.contract import check_reset
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.kernels import before_physics, compiling_for, gather_steps, settle
 
@@ -390,6 +391,7 @@ class BatchVectorEnv(VectorEnv):
         return self.sim.batch
 
     def reset(self, *, seed=None, options=None):
+        check_reset(seed, options)
         if seed is None:
             seeds = None
         elif isinstance(seed, (int, np.integer)):

@@ -74,6 +74,10 @@ def _check_number(owner: str, f: dataclasses.Field, value, want_int: bool):
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ValueError(f"{owner}.{f.name} must be {_allowed(meta)}, got {value!r}")
     value = float(value) if not isinstance(value, numbers.Integral) else int(value)
+    try:
+        float(value)
+    except OverflowError:  # an integer past float range (10**400): out of any range a field has
+        raise ValueError(f"{owner}.{f.name} = {value!r} is out of range: allowed {_allowed(meta)}") from None
     if want_int and not float(value).is_integer():
         raise ValueError(f"{owner}.{f.name} must be an integer, got {value!r}")
     if not math.isfinite(value):

@@ -13,7 +13,7 @@ import numpy as np
 
 from gaitgym.envs.core.kernels import clip_finite, weigh_rows
 
-__all__ = ["RewardComposer", "check_action"]
+__all__ = ["RewardComposer", "check_action", "check_reset"]
 
 
 def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
@@ -26,6 +26,16 @@ def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
     if not clip_finite(a):
         raise ValueError(f"action must be finite, got {np.asarray(action, dtype=float).tolist()} for {list(names)}")
     return a
+
+
+def check_reset(seed, options) -> None:
+    """A reset's ``seed`` is None or a non-negative integer (not ``True``, which Gymnasium would take
+    as 1); gaitgym envs take no reset ``options`` (None or empty), so any given are refused rather
+    than ignored."""
+    if isinstance(seed, (bool, np.bool_)):
+        raise ValueError(f"seed must be None or a non-negative integer, got {seed!r}")
+    if options:
+        raise ValueError(f"gaitgym envs take no reset options (episode settings are make() arguments), got {options!r}")
 
 
 class RewardComposer:

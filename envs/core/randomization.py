@@ -62,7 +62,11 @@ def _numbers(value, what: str) -> tuple[float, ...]:
         raise ValueError(f"{what} must be a non-empty list of numbers, got {value!r}")
     out = []
     for v in value:
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or not math.isfinite(v):
+        try:
+            finite = not isinstance(v, bool) and isinstance(v, (int, float, np.integer, np.floating)) and math.isfinite(v)
+        except OverflowError:  # an integer past float range
+            finite = False
+        if not finite:
             raise ValueError(f"{what} must be finite numbers, got {v!r}")
         out.append(float(v))
     return tuple(out)
@@ -76,6 +80,9 @@ def parse_randomize(config, spec) -> tuple[tuple[str, str, tuple[float, ...]], .
     if not isinstance(spec, Mapping):
         raise ValueError(f"{owner}.randomize must map field names to distributions, e.g. {{'robot_mass': [40, 100]}}, got {spec!r}")
     items = []
+    strange = [k for k in spec if not isinstance(k, str)]
+    if strange:
+        raise ValueError(f"{owner}.randomize: keys are field names (strings), got {strange[0]!r}")
     for name in sorted(spec):
         form = spec[name]
         what = f"{owner}.randomize[{name!r}]"
