@@ -21,7 +21,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
 from report import Report  # benchmarks/report.py (run as a script from the checkout)
 
@@ -42,18 +41,16 @@ env.step(env.action_space.sample())
 IMPORT_ONLY = "import gymnasium, gaitgym"
 
 
-def cpu_seconds(code: str, cache: str) -> tuple[float, float, str]:
-    """(CPU seconds, wall seconds, stderr) of ``python -c code`` with the kernel cache in ``cache``."""
+def cpu_seconds(code: str, cache: str) -> tuple[float, str]:
+    """(CPU seconds, stderr) of ``python -c code`` with the kernel cache in ``cache``."""
     env = {**os.environ, "NUMBA_CACHE_DIR": cache}
-    start = time.perf_counter()
     child = subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     stderr = child.stderr.read()
     _, status, usage = os.wait4(child.pid, 0)
-    wall = time.perf_counter() - start
     child.returncode = os.waitstatus_to_exitcode(status)
     if child.returncode != 0:
         raise RuntimeError(f"the child failed ({child.returncode}):\n{stderr}")
-    return usage.ru_utime + usage.ru_stime, wall, stderr
+    return usage.ru_utime + usage.ru_stime, stderr
 
 
 def cold_and_warm(code: str, repeats: int) -> tuple[float, float, str]:
@@ -61,7 +58,7 @@ def cold_and_warm(code: str, repeats: int) -> tuple[float, float, str]:
     cold, warm, said = [], [], ""
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as cache:
-            seconds, _, said = cpu_seconds(code, cache)
+            seconds, said = cpu_seconds(code, cache)
             cold.append(seconds)
             warm.append(cpu_seconds(code, cache)[0])
     return statistics.median(cold), statistics.median(warm), said
@@ -75,7 +72,7 @@ def main() -> None:
     args = parser.parse_args()
     report = Report("cold_start")
     with tempfile.TemporaryDirectory() as empty:
-        floor, _, _ = cpu_seconds(IMPORT_ONLY, empty)
+        floor, _ = cpu_seconds(IMPORT_ONLY, empty)
     report.line(f"`import gymnasium, gaitgym` alone: {floor:.1f} s CPU. Per env, a fresh process's `gym.make` + reset + step "
                 f"(CPU s, median of {args.repeats} runs, of which the import above is part):")  # fmt: skip
     report.line()

@@ -41,15 +41,13 @@ def assert_agree(actual, desired, rel: float = ONE_EVALUATION, err_msg: str = ""
 
 
 def assert_infos_agree(actual: dict, desired: dict, rel: float = ONE_EVALUATION, keys=None) -> None:
-    """The same keys (or ``keys``), numbers within :func:`assert_agree`, flags and anything else equal."""
-    keys = desired.keys() if keys is None else keys
-    if keys is desired.keys():
+    """The same keys (or only ``keys``); numbers within :func:`assert_agree`, flags and anything else equal."""
+    if keys is None:
         assert actual.keys() == desired.keys(), f"keys differ: {set(actual) ^ set(desired)}"
+        keys = desired.keys()
     for key in keys:
         a, d = actual[key], desired[key]
-        if isinstance(d, (bool, np.bool_)) or isinstance(d, (str, bytes)):
-            assert a == d, f"{key}: {a!r} != {d!r}"
-        elif isinstance(d, (int, float, np.number, np.ndarray, list, tuple)):
+        if isinstance(d, (int, float, np.number, np.ndarray, list, tuple)) and not isinstance(d, (bool, np.bool_)):
             assert_agree(a, d, rel, err_msg=str(key))
         else:
             assert a == d, f"{key}: {a!r} != {d!r}"

@@ -69,6 +69,10 @@ def train_args(tmp_path, algo, timesteps, *extra):
     ]
 
 
+def newest_checkpoint(run):
+    return max((run / "checkpoints").glob("model_*_steps.zip"), key=lambda p: int(p.name.split("_")[1]))
+
+
 def run_dirs(tmp_path):
     return sorted((tmp_path / "runs").glob("BionicAnkle-v0__*"))
 
@@ -250,9 +254,8 @@ def test_a_signal_leaves_a_loadable_checkpoint(tmp_path, signum):
     from stable_baselines3 import SAC
 
     from gaitgym.policies.normalization import zip_statistics
-    from gaitgym.training.train import latest_checkpoint
 
-    checkpoint = latest_checkpoint(run)
+    checkpoint = newest_checkpoint(run)
     assert checkpoint.name == f"model_{status['timesteps']}_steps.zip" and zip_statistics(checkpoint) is not None
     assert SAC.load(checkpoint).num_timesteps == status["timesteps"]  # an ordinary SB3 zip (we made it: trusted)
     assert (run / "checkpoints" / "replay_buffer.npz").is_file()
@@ -331,11 +334,10 @@ def test_resume_of_a_run_with_pickled_files_needs_trust(tmp_path):
     import zipfile
 
     from gaitgym.policies.normalization import STATISTICS_ENTRY
-    from gaitgym.training.train import latest_checkpoint
 
     cli(*train_args(tmp_path, "ppo", 256))
     (run,) = run_dirs(tmp_path)
-    checkpoint = latest_checkpoint(run)
+    checkpoint = newest_checkpoint(run)
 
     with zipfile.ZipFile(checkpoint) as z:
         entries = {n: z.read(n) for n in z.namelist() if n != STATISTICS_ENTRY}

@@ -16,8 +16,8 @@
 Every model zip carries its normalization statistics as plain numbers and is written atomically
 (:mod:`gaitgym.training.storage`); nothing a run writes is a pickle.  SIGINT and SIGTERM save a
 checkpoint and return ``status="interrupted"``.  A run is locked while a process trains it.
-:func:`resume` continues from the newest complete checkpoint (a torn one is skipped, with a
-message) with the same config and statistics, keeps the best model and its score, and never
+:func:`resume` continues from the newest checkpoint that restores completely (a torn or bad one
+is skipped, with a message) with the same config and statistics, keeps the best model and its score, and never
 unpickles anything: the model is rebuilt from the config and only its tensors are read.
 """
 
@@ -43,7 +43,6 @@ from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, 
 __all__ = [
     "TrainResult",
     "algorithm_class",
-    "latest_checkpoint",
     "usable_checkpoint",
     "make_model",
     "make_venv",
@@ -325,21 +324,6 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
 
 
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
-
-
-def latest_checkpoint(run_dir: Path, needs_statistics: bool = False) -> Path:
-    """The newest complete checkpoint of a run; torn or corrupt newer ones are skipped, saying so."""
-    folder = Path(run_dir) / "checkpoints"
-    found = sorted((int(m.group(1)), p) for p in folder.glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
-    if not found:
-        raise FileNotFoundError(f"no checkpoint in {folder} (expected model_<n>_steps.zip)")
-    for _, path in reversed(found):
-        # statistics in the zip, or (an older gaitgym's checkpoint) a pickle beside it that needs --trust
-        problem = valid_checkpoint(path, needs_statistics and not _legacy_statistics(path).is_file())
-        if problem is None:
-            return path
-        print(f"skipping checkpoint {path.name}: {problem}", file=sys.stderr)
-    raise FileNotFoundError(f"no complete checkpoint in {folder}: all {len(found)} are damaged")
 
 
 def usable_checkpoint(cfg: RunConfig, run_dir: Path, trust: bool = False) -> Path:
