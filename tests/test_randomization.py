@@ -239,3 +239,21 @@ def test_huge_integers_and_non_string_keys_are_named_errors():
         gym.make(ANKLE, randomize={"robot_mass": [40, 10**400]})
     with pytest.raises(ValueError, match="randomize: keys are field names \\(strings\\), got 1"):
         gym.make(ANKLE, randomize={1: [0, 1], "robot_mass": [40, 50]})
+
+
+@pytest.mark.parametrize("env_id", [ANKLE, RIG, PELVIS, BIPED, "gaitgym/CompassGait-v0"])
+def test_a_drawn_observation_group_that_does_not_exist_is_refused_at_construction(env_id):
+    """``observation_noise.nogroup`` passed construction on all five envs and failed at the first
+    reset, after a training run had made its folder."""
+    for field in ("observation_noise", "sensor_bias"):
+        with pytest.raises(ValueError, match=rf"randomize: '{field}.nogroup' names no observation group; groups: \["):
+            gym.make(env_id, randomize={f"{field}.nogroup": [0, 0.1]})
+
+
+@pytest.mark.parametrize("form", [{"normal": [0.5, 0.05]}, [0.4, 0.6], {"loguniform": [0.4, 0.6]}])
+def test_a_continuous_draw_of_a_gridded_field_is_refused_at_construction(form):
+    """A swing lasts whole control periods: a normal draw, or a uniform one whose ends and middle
+    happen to be multiples of 0.01 s, passed construction and failed at a reset."""
+    with pytest.raises(ValueError, match=r"randomize\['swing_duration'\]: .* is not a valid value.*must divide"):
+        gym.make(PELVIS, randomize={"swing_duration": form})
+    gym.make(PELVIS, randomize={"swing_duration": {"choice": [0.4, 0.6]}}).reset(seed=0)  # a grid of choices is fine

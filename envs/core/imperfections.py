@@ -34,6 +34,10 @@ class Sensing:
                 if group not in slices:
                     raise ValueError(f"{type(config).__name__}.{field}: no observation group {group!r}; groups: {list(slices)}")
                 target[slices[group]] = value
+        for name, _, _ in config.randomize:  # a drawn group must exist too: refused at construction, not at the first reset
+            field, _, group = name.partition(".")
+            if field in ("observation_noise", "sensor_bias") and group not in slices:
+                raise ValueError(f"{type(config).__name__}.randomize: {name!r} names no observation group; groups: {list(slices)}")
         self.noisy, self.biased = bool(self.noise.any()), bool(self.bias.any())
 
     def observe(self, obs: np.ndarray, rng: np.random.Generator) -> np.ndarray:

@@ -28,6 +28,7 @@ import numpy as np
 __all__ = ["KINDS", "episode_config", "parse_randomize", "plain_randomize", "sample"]
 
 KINDS = ("uniform", "loguniform", "normal", "choice")
+_GENERIC = 0.3819660112501051  # the golden section: an interior point that no grid of round values holds
 
 
 def _fields(config) -> dict[str, dataclasses.Field]:
@@ -103,9 +104,14 @@ def parse_randomize(config, spec) -> tuple[tuple[str, str, tuple[float, ...]], .
         if kind == "normal" and params[1] < 0:
             raise ValueError(f"{what}: the standard deviation must be >= 0, got {params[1]}")
         # every value the form can give must make a valid config (the field's range, cross-field checks)
+        # (and a continuous form's generic interior value: a field whose valid values are a grid --
+        # a swing duration the control period divides -- refuses it here, not at the first reset)
         probes = params if kind == "choice" else (params[0], params[1]) if kind != "normal" else (params[0],)
-        if kind in ("uniform", "loguniform") and not _is_int(config, f):
-            probes = probes + (0.5 * (params[0] + params[1]),)
+        if kind in ("uniform", "loguniform") and not _is_int(config, f) and params[1] > params[0]:
+            probes = probes + (params[0] + _GENERIC * (params[1] - params[0]),)
+        if kind == "normal" and params[1] > 0 and not _is_int(config, f):
+            lo, hi = f.metadata.get("low"), f.metadata.get("high")
+            probes = probes + (float(np.clip(params[0] + _GENERIC * params[1], -np.inf if lo is None else lo, np.inf if hi is None else hi)),)
         for value in probes:
             try:
                 episode_config(config, {name: value}, check=True)
