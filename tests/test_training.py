@@ -110,7 +110,7 @@ def test_resume_continues_the_step_counter(tmp_path):
     assert len(run_dirs(tmp_path)) == 1  # resume writes into the same run, no new directory
     # a second resume from the same checkpoint (the newer one gone) writes segments of its own
     first = {kind: sorted(p.read_bytes() for p in (run / kind / "from_400").rglob("*") if p.is_file()) for kind in ("logs", "eval")}
-    for later in ("model_600_steps.zip", "model_800_steps.zip"):
+    for later in ("model_600_steps.zip", "model_800_steps.zip", "../final_model.zip"):
         (run / "checkpoints" / later).unlink(missing_ok=True)
     cli("train", "--resume", str(run), "--timesteps", "600", "--quiet")
     for kind in ("logs", "monitor", "eval"):
@@ -153,6 +153,88 @@ def test_a_signal_during_the_first_best_model_write_leaves_record_and_file_agree
     assert not list(run.rglob("*.tmp"))
     status = yaml.safe_load((run / "status.yaml").read_text())
     assert status["best_mean_reward"] == read_record(run / "best_model.zip")["mean_reward"]
+
+
+def test_a_full_disk_stops_training_with_a_message_and_keeps_the_last_checkpoint(tmp_path, monkeypatch, capsys):
+    """ENOSPC while the third checkpoint is written (half of it on disk): training stops with a
+    message instead of a traceback, the partial file is gone, the two complete checkpoints stay,
+    ``status.yaml`` says why; after space is freed a resume continues from the last one.  The same
+    run then checks what a resume does with ``--timesteps`` at or below the steps done."""
+    import errno
+
+    from gaitgym.training import cli as cli_module
+    from gaitgym.training import storage
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.train import resume, train
+
+    class Full:  # a file on a disk that fills up: half the bytes land, then ENOSPC
+        def __init__(self, f):
+            self.f = f
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self.f.close()
+
+        def write(self, data):
+            self.f.write(data[: len(data) // 2])
+            self.f.flush()
+            raise OSError(errno.ENOSPC, "No space left on device")
+
+        def __getattr__(self, name):
+            return getattr(self.f, name)
+
+    def full_disk(path, *args, **kwargs):
+        f = open(path, *args, **kwargs)
+        return Full(f) if "model_768_steps" in str(path) else f
+
+    cfg = resolve(ID, "ppo", timesteps=1024, hyperparams=tiny_yaml(tmp_path, "ppo"), eval_freq=10_000, n_eval_episodes=1,
+                  checkpoint_freq=256)  # fmt: skip
+    with monkeypatch.context() as m:
+        m.setattr(storage, "open", full_disk, raising=False)
+        result = train(cfg, root=tmp_path / "runs", quiet=True, progress=False)
+    run = result.run_dir
+    assert result.status == "interrupted" and result.signal is None
+    assert "is full (No space left on device writing" in result.reason and "model_768_steps.zip" in result.reason
+    assert "the last complete checkpoint, checkpoints/model_512_steps.zip, is kept" in result.reason
+    assert "gaitgym train --resume" in result.reason
+    assert not list(run.rglob("*.tmp")), "the partial checkpoint was left on the full disk"
+    assert sorted(p.name for p in (run / "checkpoints").glob("*.zip")) == ["model_256_steps.zip", "model_512_steps.zip"]
+    status = yaml.safe_load((run / "status.yaml").read_text())
+    assert status["status"] == "interrupted" and status["reason"] == result.reason
+    assert cli_module._report(result) == 1 and "error: the disk holding" in capsys.readouterr().err
+
+    with pytest.raises(ValueError, match="stopped at 512 steps .* already reach --timesteps 512: pass more than 512"):
+        resume(run, quiet=True, progress=False, timesteps=512)
+    assert resume(run, quiet=True, progress=False).status == "completed"  # space freed: on from the last checkpoint
+    assert (run / "logs" / "from_512" / "progress.csv").is_file() and (run / "checkpoints" / "model_1024_steps.zip").is_file()
+    again = resume(run, quiet=True, progress=False)
+    assert (again.status, again.timesteps) == ("completed", 1024) and "already completed 1024 steps" in capsys.readouterr().err
+    longer = resume(run, quiet=True, progress=False, timesteps=1280)  # continues from the end, not from an earlier checkpoint
+    assert longer.timesteps == 1280 and (run / "logs" / "from_1024" / "progress.csv").is_file()
+
+
+def test_a_run_stopped_before_its_first_checkpoint_can_be_resumed(tmp_path, monkeypatch, capsys):
+    """A signal while the run was being set up (its folder and config written, no checkpoint yet)
+    left a run that ``--resume`` refused forever: it now trains from step 0."""
+    from gaitgym.training import train as train_module
+    from gaitgym.training.run_config import resolve
+
+    def stopped(cfg, run_dir, *args):
+        raise KeyboardInterrupt  # SIGINT before the training loop's handler is in place
+
+    cfg = resolve(ID, "ppo", timesteps=256, hyperparams=tiny_yaml(tmp_path, "ppo"), eval_freq=10_000, n_eval_episodes=1,
+                  checkpoint_freq=256)  # fmt: skip
+    with monkeypatch.context() as m, pytest.raises(KeyboardInterrupt):
+        m.setattr(train_module, "_start", stopped)
+        train_module.train(cfg, root=tmp_path / "runs", quiet=True, progress=False)
+    (run,) = run_dirs(tmp_path)
+    assert (run / "config.yaml").is_file() and not (run / "checkpoints").exists()
+    result = train_module.resume(run, quiet=True, progress=False)
+    assert (result.status, result.timesteps) == ("completed", 256)
+    assert "has no checkpoint yet (it was stopped before its first one): training it from step 0" in capsys.readouterr().err
+    assert yaml.safe_load((run / "status.yaml").read_text())["status"] == "completed"
 
 
 def test_resume_falls_back_past_a_bad_but_complete_checkpoint(tmp_path, capsys):

@@ -279,6 +279,9 @@ def _report(result) -> int:
     print(f"{result.status}: {result.timesteps} steps in {result.run_dir}")
     if result.status == "completed":
         return 0
+    if result.reason is not None:
+        print(f"error: {result.reason}", file=sys.stderr)
+        return 1
     return 128 + int(result.signal or 2)  # the shell's convention: 130 after SIGINT, 143 after SIGTERM
 
 
@@ -579,6 +582,9 @@ def main(argv=None) -> int:
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # a full disk, a folder it may not write: the file and what went wrong, no traceback
+        print(f"error: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "), file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -72,7 +72,9 @@ class RunConfig:
         return dataclasses.asdict(self)
 
     def save(self, path: Path) -> None:
-        path.write_text(yaml.safe_dump(self.to_dict(), sort_keys=False))
+        from gaitgym.training.storage import atomic_write
+
+        atomic_write(Path(path), yaml.safe_dump(self.to_dict(), sort_keys=False).encode())  # never torn, even by a signal
 
     @classmethod
     def load(cls, path: Path) -> RunConfig:

@@ -54,8 +54,10 @@ def atomic_write(path: Path, data: bytes) -> None:
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
-    except BaseException:  # a signal or a full disk mid-write: the old file stays, the partial one goes
+    except BaseException as exc:  # a signal or a full disk mid-write: the old file stays, the partial one goes
         tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and exc.filename is None:  # a write's error names no file: name the one written
+            raise OSError(exc.errno, exc.strerror, str(path)) from exc
         raise
     folder = os.open(path.parent, os.O_RDONLY)
     try:

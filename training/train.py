@@ -18,11 +18,16 @@ Every model zip carries its normalization statistics as plain numbers and is wri
 checkpoint and return ``status="interrupted"``.  A run is locked while a process trains it.
 :func:`resume` continues from the newest checkpoint that restores completely (a torn or bad one
 is skipped, with a message) with the same config and statistics, keeps the best model and its score, and never
-unpickles anything: the model is rebuilt from the config and only its tensors are read.
+unpickles anything: the model is rebuilt from the config and only its tensors are read.  A run
+stopped before its first checkpoint starts again from step 0; a completed run ends with a
+checkpoint of its last step, so a longer ``--timesteps`` continues from there.  A full disk stops
+training with a message (``status.yaml``'s ``reason``), the partial file removed and every complete
+checkpoint kept.
 """
 
 from __future__ import annotations
 
+import errno
 import json
 import re
 import signal
@@ -62,6 +67,7 @@ class TrainResult:
     status: str  # "completed" | "interrupted"
     timesteps: int
     signal: int | None = None  # the signal that interrupted the run
+    reason: str | None = None  # why it stopped, where not a signal (a full disk)
 
 
 class Interrupted(KeyboardInterrupt):
@@ -186,11 +192,13 @@ def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:
     raise RuntimeError(f"cannot create a new run directory next to {base}")
 
 
-def _write_status(run_dir: Path, status: str, model) -> None:
+def _write_status(run_dir: Path, status: str, model, reason: str | None = None) -> None:
     """``status.yaml``; its best score is the one ``best_model.zip`` carries (None without one), so
     the record and the file never disagree -- even where a signal cut the best model's write."""
     best = _previous_best(run_dir)
     data = {"status": status, "timesteps": int(model.num_timesteps), "best_mean_reward": None if best == -float("inf") else float(best)}
+    if reason is not None:
+        data["reason"] = reason
     atomic_write(run_dir / "status.yaml", yaml.safe_dump(data).encode())
 
 
@@ -278,30 +286,55 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
         RollingCheckpointCallback(max(cfg.checkpoint_freq // n, 1), str(run_dir / "checkpoints"), name_prefix="model"),
         evaluation,
     ]
-    status, signum = "completed", None
+    status, signum, reason = "completed", None, None
     with _Signals() as signals:
         try:
             model.learn(total_timesteps=steps, callback=callbacks, progress_bar=progress and not quiet, reset_num_timesteps=reset)
         except KeyboardInterrupt as exc:
-            signals.hold()
             status, signum = "interrupted", getattr(exc, "signum", signal.SIGINT)
-            save_checkpoint(model, run_dir / "checkpoints")
-        else:
-            signals.hold()
-            save_model(model, run_dir / "final_model.zip")
-        _write_status(run_dir, status, model)
+        except OSError as exc:
+            if exc.errno not in _DISK_FULL:
+                raise
+            status, reason = "interrupted", _disk_full(run_dir, model, exc)
+        signals.hold()
+        try:
+            if reason is None:  # the state at the stop (or the end: a longer --resume continues from it) as a checkpoint
+                save_checkpoint(model, run_dir / "checkpoints")
+            if status == "completed":
+                save_model(model, run_dir / "final_model.zip")
+            _write_status(run_dir, status, model, reason)
+        except OSError as exc:
+            if exc.errno not in _DISK_FULL:
+                raise
+            status, reason = "interrupted", reason or _disk_full(run_dir, model, exc)
+            try:
+                _write_status(run_dir, status, model, reason)
+            except OSError:  # not even status.yaml fits: the old one (or none) stays, whole
+                pass
     for env in (eval_env, model.get_env()):
         try:
             env.close()
-        except (EOFError, BrokenPipeError, ConnectionResetError):  # workers already gone after Ctrl-C
+        except (EOFError, BrokenPipeError, ConnectionResetError, OSError):  # workers gone after Ctrl-C; a full disk's monitor files
             pass
-    return TrainResult(run_dir, status, int(model.num_timesteps), signum)
+    return TrainResult(run_dir, status, int(model.num_timesteps), signum, reason)
+
+
+_DISK_FULL = (errno.ENOSPC, errno.EDQUOT)
+
+
+def _disk_full(run_dir: Path, model, exc: OSError) -> str:
+    """What to tell the user when the disk holding a run filled up: what failed, what was kept."""
+    kept = sorted((int(m.group(1)), p.name) for p in (run_dir / "checkpoints").glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
+    last = f"the last complete checkpoint, checkpoints/{kept[-1][1]}, is kept" if kept else "no checkpoint had been written yet"
+    return (
+        f"the disk holding {run_dir} is full ({exc.strerror or exc} writing {exc.filename or 'a log file'}): training stopped at step "
+        f"{int(model.num_timesteps)}; the partial file was removed and {last}. Free space, then continue with "
+        f"`gaitgym train --resume {run_dir}`"
+    )
 
 
 def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progress: bool = True) -> TrainResult:
     """Train ``cfg`` in a new run directory under ``root``."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
     algorithm_class(cfg.algo)
     probe = make_venv(cfg, 1, cfg.seed)  # a bad device or hyperparameter fails here, before any folder is made
     try:
@@ -311,16 +344,24 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
     run_dir = new_run_dir(Path(root), cfg.env_id, cfg.algo, cfg.seed)
     with RunLock(run_dir):
         cfg.save(run_dir / "config.yaml")
-        (run_dir / "versions.yaml").write_text(yaml.safe_dump(versions(), sort_keys=False))
-        venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / "from_0")  # a new run: the first segment
-        if cfg.normalize is not None:
-            venv = VecNormalize(venv, **cfg.normalize)
-        try:
-            model = make_model(cfg, venv, verbose=0 if quiet else 1)
-        except ValueError:
-            venv.close()
-            raise
-        return _learn(model, cfg, run_dir, cfg.n_timesteps, True, quiet, progress, "from_0")
+        atomic_write(run_dir / "versions.yaml", yaml.safe_dump(versions(), sort_keys=False).encode())
+        return _start(cfg, run_dir, cfg.n_timesteps, quiet, progress, "from_0")
+
+
+def _start(cfg: RunConfig, run_dir: Path, steps: int, quiet: bool, progress: bool, segment: str) -> TrainResult:
+    """Train a fresh model of ``cfg`` for ``steps`` in ``run_dir`` (a new run, or one stopped
+    before its first checkpoint), logging to ``segment``."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / segment)
+    if cfg.normalize is not None:
+        venv = VecNormalize(venv, **cfg.normalize)
+    try:
+        model = make_model(cfg, venv, verbose=0 if quiet else 1)
+    except ValueError:
+        venv.close()
+        raise
+    return _learn(model, cfg, run_dir, steps, True, quiet, progress, segment)
 
 
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
@@ -406,8 +447,22 @@ def resume(
             print(f"removed {leftover.relative_to(run_dir)}, a partial write of an earlier process", file=sys.stderr)
         cfg = RunConfig.load(run_dir / "config.yaml")
         normalized = cfg.normalize is not None
+        target = int(timesteps or cfg.n_timesteps)
+        done = _completed_steps(run_dir)
+        if done is not None and done >= target:
+            print(f"{run_dir} already completed {done} steps (final_model.zip); nothing to train", file=sys.stderr)
+            return TrainResult(run_dir, "completed", done)
+        if not (run_dir / "final_model.zip").is_file() and not list((run_dir / "checkpoints").glob("model_*_steps.zip")):
+            # stopped before its first checkpoint (a signal or kill -9 while it was being set up): start it again
+            print(f"{run_dir} has no checkpoint yet (it was stopped before its first one): training it from step 0", file=sys.stderr)
+            return _start(cfg, run_dir, target, quiet, progress, _segment(run_dir, 0))
         checkpoint = usable_checkpoint(cfg, run_dir, trust)
         steps = int(_CHECKPOINT.search(checkpoint.name).group(1))
+        if steps >= target:
+            raise ValueError(
+                f"{run_dir} was stopped at {steps} steps ({checkpoint.name}), which already reach --timesteps {target}: "
+                f"pass more than {steps} to continue it"
+            )
         # a resumed run's seed differs, so its episodes are new samples rather than a replay
         segment = _segment(run_dir, steps)
         venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / segment)
@@ -417,11 +472,19 @@ def resume(
         _restore(model, checkpoint)
         if getattr(model, "replay_buffer", None) is not None:
             _restore_buffer(model, run_dir / "checkpoints", trust)
-        remaining = int(timesteps or cfg.n_timesteps) - int(model.num_timesteps)
-        if remaining <= 0:
-            venv.close()
-            return TrainResult(run_dir, "completed", int(model.num_timesteps))
-        return _learn(model, cfg, run_dir, remaining, False, quiet, progress, segment)
+        return _learn(model, cfg, run_dir, target - steps, False, quiet, progress, segment)
+
+
+def _completed_steps(run_dir: Path) -> int | None:
+    """The steps of a completed run (``status.yaml`` says completed and ``final_model.zip`` is there), else None."""
+    try:
+        status = yaml.safe_load((run_dir / "status.yaml").read_text())
+    except (OSError, yaml.YAMLError, UnicodeDecodeError):
+        return None
+    if not isinstance(status, dict) or status.get("status") != "completed" or not (run_dir / "final_model.zip").is_file():
+        return None
+    steps = status.get("timesteps")
+    return steps if isinstance(steps, int) and not isinstance(steps, bool) else None
 
 
 def _legacy_statistics(checkpoint: Path) -> Path:
