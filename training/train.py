@@ -324,7 +324,8 @@ _DISK_FULL = (errno.ENOSPC, errno.EDQUOT)
 
 def _disk_full(run_dir: Path, model, exc: OSError) -> str:
     """What to tell the user when the disk holding a run filled up: what failed, what was kept."""
-    kept = sorted((int(m.group(1)), p.name) for p in (run_dir / "checkpoints").glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
+    found = (run_dir / "checkpoints").glob("model_*_steps.zip")
+    kept = sorted((int(m.group(1)), p.name) for p in found if (m := _CHECKPOINT.search(p.name)))
     last = f"the last complete checkpoint, checkpoints/{kept[-1][1]}, is kept" if kept else "no checkpoint had been written yet"
     return (
         f"the disk holding {run_dir} is full ({exc.strerror or exc} writing {exc.filename or 'a log file'}): training stopped at step "

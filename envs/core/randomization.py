@@ -111,7 +111,8 @@ def parse_randomize(config, spec) -> tuple[tuple[str, str, tuple[float, ...]], .
             probes = probes + (params[0] + _GENERIC * (params[1] - params[0]),)
         if kind == "normal" and params[1] > 0 and not _is_int(config, f):
             lo, hi = f.metadata.get("low"), f.metadata.get("high")
-            probes = probes + (float(np.clip(params[0] + _GENERIC * params[1], -np.inf if lo is None else lo, np.inf if hi is None else hi)),)
+            lo, hi = -np.inf if lo is None else lo, np.inf if hi is None else hi
+            probes = probes + (float(np.clip(params[0] + _GENERIC * params[1], lo, hi)),)
         for value in probes:
             try:
                 episode_config(config, {name: value}, check=True)
