@@ -29,6 +29,7 @@ __all__ = [
     "competing_baselines",
     "interface_kwargs",
     "interface_mismatch",
+    "interface_of",
     "make_policy",
     "model_path",
     "pretrained_path",
@@ -149,6 +150,14 @@ def _config_class(env_id: str):
     return getattr(load_env_creator(entry) if isinstance(entry, str) else entry, "config_class", None)
 
 
+def interface_of(env_id: str, env_config: dict) -> dict:
+    """The interface fields (config fields declared ``interface=True``) of a resolved env config."""
+    from gaitgym.envs.core.config import interface_fields
+
+    cls = _config_class(canonical_id(env_id))
+    return {} if cls is None else {k: env_config[k] for k in interface_fields(cls) if k in env_config}
+
+
 def interface_kwargs(spec: str, env_id: str) -> dict:
     """The env arguments a trained policy depends on (config fields declared ``interface=True``,
     such as an action mode), as it was trained -- every one of them, defaults included; ``{}`` for
@@ -157,17 +166,22 @@ def interface_kwargs(spec: str, env_id: str) -> dict:
     New runs record the env's whole resolved config (``env_config``); for older records the
     fields not in their ``env_kwargs`` had the config's defaults."""
     from gaitgym.envs.core.config import as_dict, interface_fields
-    from gaitgym.policies.sb3 import training_record
+    from gaitgym.policies.normalization import zip_record
+    from gaitgym.policies.sb3 import refuse_disagreement, training_record
 
     path = model_path(spec, env_id)
     cls = _config_class(canonical_id(env_id))
     if path is None or cls is None:
         return {}
-    record = training_record(path)
+    record, own = training_record(path), zip_record(path) or {}
     if record is None:
-        return {}
+        return dict(own.get("interface") or {})
     trained = record.env_config or {**as_dict(cls()), **record.env_kwargs}
-    return {k: trained[k] for k in interface_fields(cls) if k in trained}
+    described = {k: trained[k] for k in interface_fields(cls) if k in trained}
+    if isinstance(own.get("interface"), dict):  # the model's own record is the authority; an edited file is refused
+        refuse_disagreement(record.path, path, interface_mismatch(own["interface"], described))
+        return dict(own["interface"])
+    return described
 
 
 def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):

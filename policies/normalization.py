@@ -24,7 +24,16 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["FORMAT", "RECORD_ENTRY", "STATISTICS_ENTRY", "Statistics", "load_pickled_statistics", "load_statistics", "zip_statistics"]
+__all__ = [
+    "FORMAT",
+    "RECORD_ENTRY",
+    "STATISTICS_ENTRY",
+    "Statistics",
+    "load_pickled_statistics",
+    "load_statistics",
+    "zip_record",
+    "zip_statistics",
+]
 
 FORMAT = "gaitgym-normalization-1"
 # entries gaitgym adds to the SB3 zips it writes (training/storage.py): the statistics the model
@@ -86,6 +95,12 @@ class Statistics:
         wrapper.obs_rms.mean, wrapper.obs_rms.var, wrapper.obs_rms.count = self.obs_mean.copy(), self.obs_var.copy(), self.obs_count
         wrapper.ret_rms.mean, wrapper.ret_rms.var, wrapper.ret_rms.count = np.array(self.ret_mean), np.array(self.ret_var), self.ret_count
         return wrapper
+
+    def fingerprint(self) -> str:
+        """SHA-256 of the statistics' JSON (floats exactly): what a model zip's record says it was trained with."""
+        import hashlib
+
+        return hashlib.sha256(self.to_json().encode()).hexdigest()
 
     # -- the file format -----------------------------------------------------------------------
     def to_json(self) -> str:
@@ -178,6 +193,20 @@ def zip_statistics(path: Path | str) -> Statistics | None:
     except (OSError, zipfile.BadZipFile, UnicodeDecodeError) as exc:
         raise ValueError(f"cannot read {path}: {exc}") from None
     return Statistics.from_json(text, f"{path}:{STATISTICS_ENTRY}")
+
+
+def zip_record(path: Path | str) -> dict | None:
+    """The ``gaitgym/record.json`` of a model zip -- steps, a best model's score and, since gaitgym
+    0.2, the env id, interface fields and statistics fingerprint it was trained with -- or ``None``
+    if it has none or it is unreadable."""
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(path) as z:
+            record = json.loads(z.read(RECORD_ENTRY))
+    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError):
+        return None
+    return record if isinstance(record, dict) else None
 
 
 def load_pickled_statistics(path: Path | str) -> Statistics:

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.policies.normalization import Statistics, load_pickled_statistics, load_statistics, zip_statistics
+from gaitgym.policies.normalization import Statistics, load_pickled_statistics, load_statistics, zip_record, zip_statistics
 
 __all__ = [
     "ALGORITHMS",
@@ -43,6 +43,7 @@ __all__ = [
     "algorithm_of",
     "model_data",
     "policy_kwargs_for_sb3",
+    "refuse_disagreement",
     "run_config",
     "statistics_candidates",
     "trained_env_kwargs",
@@ -112,6 +113,7 @@ class TrainingRecord:
     env_kwargs: dict = field(default_factory=dict)
     env_config: dict | None = None  # the whole resolved env config (runs since gaitgym 0.1)
     normalize: bool = False  # trained with VecNormalize
+    norm_obs: bool | None = None  # ... normalizing observations (VecNormalize's default True); None: not said
     zoo_folder: Path | None = None
     residual: str | None = None  # the baseline a residual policy corrects (gaitgym.policies.residual)
     residual_scale: float = 0.2
@@ -136,9 +138,19 @@ class _PlainLoader:
 
 
 def _zoo_folder(path: Path) -> Path | None:
-    """rl-zoo saves ``<log>/<env>.zip`` (and ``best_model.zip``) beside ``<log>/<env>/args.yml``."""
-    found = [d for d in path.parent.iterdir() if d.is_dir() and (d / "args.yml").is_file() and (d / "config.yml").is_file()]
-    return found[0] if len(found) == 1 else None
+    """rl-zoo saves ``<log>/<env>.zip`` (and ``best_model.zip``) beside ``<log>/<env>/args.yml``;
+    where several such folders lie beside a model, the one named as the model is its own, and
+    otherwise which one trained it cannot be told: refused rather than guessed."""
+    found = sorted(d for d in path.parent.iterdir() if d.is_dir() and (d / "args.yml").is_file() and (d / "config.yml").is_file())
+    if len(found) <= 1:
+        return found[0] if found else None
+    named = [d for d in found if d.name == path.stem]
+    if named:
+        return named[0]
+    raise ValueError(
+        f"{path} lies beside {len(found)} rl-baselines3-zoo run folders ({', '.join(d.name for d in found)}): "
+        "which one trained it cannot be told; keep the model with its own folder only"
+    )
 
 
 def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
@@ -165,7 +177,7 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
     return TrainingRecord(
         "rl-zoo", folder, args.get("algo"), env_id, config.get("policy", "MlpPolicy"),
         kwargs if isinstance(kwargs, dict) or kwargs is None else None, bool(config.get("use_sde", False)),
-        env_kwargs, None, bool(config.get("normalize", False)), folder, base, scale,
+        env_kwargs, None, bool(config.get("normalize", False)), None, folder, base, scale,
     )  # fmt: skip
 
 
@@ -208,8 +220,14 @@ def training_record(path: Path | str) -> TrainingRecord | None:
     return TrainingRecord(
         source, where, data.get("algo"), data.get("env_id"), data.get("policy", "MlpPolicy"), dict(data.get("policy_kwargs") or {}),
         bool((data.get("algo_kwargs") or {}).get("use_sde", False)), dict(data.get("env_kwargs") or {}), data.get("env_config"),
-        data.get("normalize") is not None, None, data.get("residual"), float(data.get("residual_scale", 0.2)),
+        data.get("normalize") is not None, _norm_obs(data.get("normalize")), None, data.get("residual"),
+        float(data.get("residual_scale", 0.2)),
     )  # fmt: skip
+
+
+def _norm_obs(normalize) -> bool | None:
+    """Whether a gaitgym record's ``normalize`` (VecNormalize's kwargs, or None) normalizes observations."""
+    return None if not isinstance(normalize, dict) else bool(normalize.get("norm_obs", True))
 
 
 def run_config(path: Path) -> dict:
@@ -301,11 +319,13 @@ class SB3Policy:
         obs_space, act_space = env.observation_space, env.action_space
         data = model_data(path)
         record = training_record(path)
+        own = zip_record(path) or {}
+        _check_agrees(path, own, record)
         if record is not None and record.residual:  # the learned part also sees the base controller's action
             from gaitgym.policies.residual import augmented_space
 
             obs_space = augmented_space(obs_space, act_space)
-        _check_fits(path, data, record, env_id, obs_space.shape, act_space.shape)
+        _check_fits(path, data, record, own, env_id, obs_space.shape, act_space.shape)
         policy_class = _alias(record) if record is not None and record.policy_kwargs is not None else None
         if policy_class is not None:  # rebuilt from the record: only the weights are read
             kwargs = policy_kwargs_for_sb3(record.policy_kwargs)
@@ -320,7 +340,7 @@ class SB3Policy:
                 f"its training record {record.path} does not describe the policy as plain data")  # fmt: skip
             raise TrustRequired(f"{path}: {why}, so its policy class and spaces are known only from the zip's pickled entries")
         policy.set_training_mode(False)
-        statistics = _statistics(path, record, obs_space.shape, trust)
+        statistics = _statistics(path, record, own, obs_space.shape, trust)
         learned = cls(policy, statistics, name or path.parent.name)
         if record is not None and record.residual:
             from gaitgym.policies.residual import ResidualPolicy, make_base
@@ -344,10 +364,45 @@ def _alias(record: TrainingRecord):
     return None if algo is None else algo.policy_aliases.get(record.policy)
 
 
-def _check_fits(path, data, record, env_id, obs_shape, act_shape) -> None:
+# what a gaitgym model zip's own record says (training/storage.py) against its training record's field
+_OWN_FIELDS = (("algo", "algo"), ("policy", "policy"), ("policy_kwargs", "policy_kwargs"), ("residual", "residual"),
+               ("residual_scale", "residual_scale"))  # fmt: skip
+
+
+def _check_agrees(path: Path, own: dict, record: TrainingRecord | None) -> None:
+    """The model zip's own record is the authority: a ``config.yaml`` or card that says otherwise
+    (edited, or another run's) is refused, naming the field and both values."""
+    if record is None or record.source == "rl-zoo":
+        return
     from gaitgym.policies import canonical_id
 
-    trained_id = record.env_id if record is not None else None
+    said = {name: getattr(record, attr) for name, attr in _OWN_FIELDS}
+    if record.env_id is not None:
+        said["env_id"] = canonical_id(record.env_id)
+    refuse_disagreement(record.path, path, {k: (v, own[k]) for k, v in said.items() if k in own and _plain(v) != _plain(own[k])})
+
+
+def refuse_disagreement(record_path: Path, path: Path, wrong: dict) -> None:
+    """Raise, naming each field, where a training record says ``{field: (said, trained)}`` otherwise than the model's own."""
+    if wrong:
+        detail = ", ".join(f"{k}={have!r} where the model was trained with {want!r}" for k, (have, want) in wrong.items())
+        raise ValueError(f"{record_path} disagrees with the model it describes ({Path(path).name}'s own record): {detail}; "
+                         "refusing to score it")  # fmt: skip
+
+
+def _plain(value):
+    """YAML and JSON spell a record alike: tuples are lists, 0.2 and 0.2 are equal however written."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
+
+
+def _check_fits(path, data, record, own, env_id, obs_shape, act_shape) -> None:
+    from gaitgym.policies import canonical_id
+
+    trained_id = own.get("env_id") or (record.env_id if record is not None else None)
     if trained_id and env_id and canonical_id(trained_id) != canonical_id(env_id):
         raise ValueError(f"{path} was trained on {canonical_id(trained_id)}, not {canonical_id(env_id)}: evaluate it there")
     for what, key, have in (("observations", "observation_space", obs_shape), ("actions", "action_space", act_shape)):
@@ -359,31 +414,53 @@ def _check_fits(path, data, record, env_id, obs_shape, act_shape) -> None:
             )
 
 
-def _statistics(path: Path, record: TrainingRecord | None, obs_shape, trust: bool) -> Statistics | None:
-    stats = zip_statistics(path)  # a gaitgym-written zip carries its own
+_UNSAID = object()
+
+
+def _statistics(path: Path, record: TrainingRecord | None, own: dict, obs_shape, trust: bool) -> Statistics | None:
+    """The statistics to score ``path`` with: the zip's own, else a file beside it -- never one that
+    disagrees with the model's own record (its fingerprint, or "trained on raw observations"), nor
+    one beside a model its training record says was trained without normalization."""
+    inside = zip_statistics(path)  # a gaitgym-written zip carries its own
+    expected = own.get("normalization", _UNSAID)  # a fingerprint, None (raw observations) or unsaid (an older zip)
     found = next((c for c in statistics_candidates(path, ".json") if c.is_file()), None)
     pickles = [c for c in statistics_candidates(path, ".pkl") if c.is_file()]
     if record is not None and record.zoo_folder is not None and (record.zoo_folder / "vecnormalize.pkl").is_file():
         pickles.append(record.zoo_folder / "vecnormalize.pkl")
-    if stats is not None:
-        pass
-    elif found is not None:
+    beside = found or (pickles[0] if pickles else None)
+    raw = expected is None or (expected is _UNSAID and record is not None and not record.normalize)
+    if inside is None and beside is not None and raw:
+        why = "its own record" if expected is None else record.path.name
+        raise ValueError(f"{path} was trained on raw observations ({why}), but normalization statistics lie beside it ({beside}): "
+                         "they belong to another model; remove them rather than score it with them")  # fmt: skip
+    if inside is not None and found is not None and load_statistics(found).fingerprint() != inside.fingerprint():
+        raise ValueError(f"{found} beside {path} holds other normalization statistics than the model carries: "
+                         "it belongs to another model; remove it")  # fmt: skip
+    stats = inside
+    if stats is None and found is not None:
         stats = load_statistics(found)
-    elif pickles:
+    elif stats is None and pickles:
         if not trust:
             raise TrustRequired(f"the normalization statistics of {path} are a pickle ({pickles[0]})")
         stats = load_pickled_statistics(pickles[0])
-    elif record is not None and record.normalize:
+    if stats is not None and stats.obs_mean.shape != tuple(obs_shape):
+        raise ValueError(
+            f"the normalization statistics of {path} are for observations of shape {stats.obs_mean.shape}, the env gives {tuple(obs_shape)}"
+        )
+    if stats is not None and isinstance(expected, str) and stats.fingerprint() != expected:
+        where = f"inside {path}" if stats is inside else f"beside {path} ({beside})"
+        raise ValueError(f"the normalization statistics {where} are not the ones the model was trained with (their fingerprint "
+                         "differs from its own record's): altered, or another model's; refusing to score it")  # fmt: skip
+    if stats is not None and record is not None and record.norm_obs is not None and stats.norm_obs != record.norm_obs:
+        raise ValueError(f"{record.path} says norm_obs={record.norm_obs}, but the statistics of {path} say norm_obs={stats.norm_obs}: "
+                         "one of them was altered; refusing to score it")  # fmt: skip
+    if stats is None and record is not None and record.normalize:
         looked = ", ".join(c.name for c in statistics_candidates(path, ".json"))
         raise ValueError(
             f"{path} was trained with observation normalization ({record.path.name}) but its statistics are missing "
             f"(neither in the zip nor as {looked} beside it): scored on raw observations it would be mis-scored"
         )
-    elif record is None:
+    if stats is None and record is None:
         print(f"warning: {path} has no training record and no normalization statistics; scoring it on raw observations",
               file=sys.stderr)  # fmt: skip
-    if stats is not None and stats.obs_mean.shape != tuple(obs_shape):
-        raise ValueError(
-            f"the normalization statistics of {path} are for observations of shape {stats.obs_mean.shape}, the env gives {tuple(obs_shape)}"
-        )
     return stats

@@ -359,3 +359,101 @@ def test_python_yaml_tags_in_a_users_files_are_named_errors(tmp_path):
         load_space("ppo", tmp_path / "space.yml")
     with pytest.raises(SystemExit, match="is not plain YAML data"):
         parse_env_kwargs([f"robot_mass={tag}"])
+
+
+BIPED = "gaitgym/Biped-v0"
+
+
+@pytest.fixture(scope="module")
+def biped_run(tmp_path_factory):
+    """An (untrained) biped run as gaitgym writes it, without normalization: its action mode changes
+    what an action means but not the action's shape, so only the model's own record can tell."""
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.storage import save_model
+    from gaitgym.training.train import make_model
+
+    run = tmp_path_factory.mktemp("biped")
+    hp = run / "ppo.yml"
+    hp.write_text(yaml.safe_dump({BIPED: {"n_envs": 1, "n_steps": 64, "batch_size": 32, "policy_kwargs": {"net_arch": [8]},
+                                         "env_kwargs": {"n_steps": 2}}}))  # fmt: skip
+    cfg = resolve(BIPED, "ppo", hyperparams=hp)
+    cfg.save(run / "config.yaml")
+    save_model(make_model(cfg, make_vec_env(BIPED, n_envs=1, seed=0, env_kwargs={"n_steps": 2})), run / "best_model.zip")
+    return run
+
+
+def _edit_config(run: Path, **changes) -> None:
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    for key, value in changes.items():
+        section, _, field = key.rpartition("__")
+        (config[section] if section else config)[field] = value
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+
+
+def test_the_models_own_record_is_the_authority_over_an_edited_config(biped_run, tmp_path):
+    """An edited ``action_mode`` in config.yaml was believed (the biped scored 1.8 instead of 19.4):
+    the zip now carries its env id, interface fields and network, and a record that disagrees is
+    refused, naming the field and both values."""
+    from gaitgym.training.storage import read_record
+
+    own = read_record(biped_run / "best_model.zip")
+    assert own["env_id"] == BIPED and own["interface"]["action_mode"] == "position" and own["normalization"] is None
+    assert own["policy_kwargs"] == {"net_arch": [8]} and own["algo"] == "ppo"
+    make_policy(str(biped_run), gym.make(BIPED, n_steps=2), BIPED)  # as written: accepted
+    edited = _copy(biped_run, tmp_path / "torque")
+    _edit_config(edited, env_kwargs__action_mode="torque", env_config__action_mode="torque")
+    with pytest.raises(ValueError, match=r"config.yaml disagrees with the model it describes \(best_model.zip's own record\): "
+                                         r"action_mode='torque' where the model was trained with 'position'"):  # fmt: skip
+        evaluate(BIPED, [str(edited)], seeds=[0], env_kwargs={"n_steps": 2, "action_mode": "torque"}, record=False)
+    for change, shown in (({"policy_kwargs": {"net_arch": [8], "activation_fn": "relu"}}, "policy_kwargs="),
+                          ({"residual": "pd"}, "residual='pd' where the model was trained with None"),
+                          ({"env_id": "gaitgym/CompassGait-v0"}, "env_id='gaitgym/CompassGait-v0'")):  # fmt: skip
+        other = _copy(biped_run, tmp_path / f"edit{len(list(tmp_path.iterdir()))}")
+        _edit_config(other, **change)
+        with pytest.raises(ValueError, match=f"disagrees with the model it describes.*{shown}"):
+            make_policy(str(other), gym.make(BIPED, n_steps=2), BIPED)
+
+
+def test_statistics_that_disagree_with_the_model_are_refused(genuine_run, biped_run, tmp_path):
+    """A stray ``vecnormalize.json`` (another run's) was used; statistics altered inside the zip
+    (``norm_obs`` flipped) were believed: the model's record now holds their fingerprint."""
+    from gaitgym.policies.normalization import RECORD_ENTRY, STATISTICS_ENTRY, zip_statistics
+
+    stats = zip_statistics(genuine_run / "best_model.zip")
+    stray = _copy(biped_run, tmp_path / "stray")  # trained on raw observations
+    (stray / "vecnormalize.json").write_text(stats.to_json())
+    with pytest.raises(ValueError, match=r"trained on raw observations \(its own record\), but normalization statistics lie beside it"):
+        make_policy(str(stray), gym.make(BIPED, n_steps=2), BIPED)
+    other = _copy(genuine_run, tmp_path / "other")  # beside a model that carries its own: another's
+    import dataclasses
+
+    (other / "vecnormalize.json").write_text(dataclasses.replace(stats, obs_count=stats.obs_count + 1).to_json())
+    with pytest.raises(ValueError, match="vecnormalize.json beside .* holds other normalization statistics than the model carries"):
+        _score(other)
+    (other / "vecnormalize.json").write_text(stats.to_json())  # the same statistics beside it: fine
+    _score(other)
+    flipped = _copy(genuine_run, tmp_path / "flipped")
+    _rewrite_zip(flipped / "best_model.zip", {STATISTICS_ENTRY: dataclasses.replace(stats, norm_obs=False).to_json().encode()})
+    with pytest.raises(ValueError, match="statistics inside .* are not the ones the model was trained with"):
+        _score(flipped)
+    record = json.loads(zipfile.ZipFile(flipped / "best_model.zip").read(RECORD_ENTRY))
+    del record["normalization"]  # a zip from before fingerprints: the run's config still says norm_obs
+    _rewrite_zip(flipped / "best_model.zip", {RECORD_ENTRY: json.dumps(record).encode()})
+    with pytest.raises(ValueError, match="config.yaml says norm_obs=True, but the statistics of .* say norm_obs=False"):
+        _score(flipped)
+
+
+def test_a_model_beside_two_rl_zoo_run_folders_is_refused(tmp_path):
+    """With a second ``args.yml`` folder beside it, a zoo model was scored on raw observations with
+    only a warning: the folder named as the model is its own; otherwise it is refused."""
+    from gaitgym.policies.sb3 import training_record
+
+    for name, env in (("gaitgym-BionicAnkle-v0", ID), ("copied", "gaitgym/Biped-v0")):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "args.yml").write_text(yaml.safe_dump({"algo": "ppo", "env": env}))
+        (tmp_path / name / "config.yml").write_text(yaml.safe_dump({"normalize": True}))
+    assert training_record(tmp_path / "gaitgym-BionicAnkle-v0.zip").env_id == ID
+    with pytest.raises(ValueError, match=r"best_model.zip lies beside 2 rl-baselines3-zoo run folders \(copied, gaitgym-BionicAnkle-v0\)"):
+        training_record(tmp_path / "best_model.zip")

@@ -68,6 +68,17 @@ class RunConfig:
             if self.residual not in names:
                 raise ValueError(f"residual base {self.residual!r} is not a baseline of {self.env_id}; allowed: {names}")
 
+    def model_record(self) -> dict[str, Any]:
+        """What a model trained from this config depends on, as plain data; its zips carry it
+        (:func:`~gaitgym.training.storage.save_model`) and loaders refuse a record that disagrees."""
+        from gaitgym.policies import canonical_id, interface_of
+
+        return {
+            "env_id": canonical_id(self.env_id), "algo": self.algo, "policy": self.policy, "policy_kwargs": self.policy_kwargs,
+            "residual": self.residual, "residual_scale": self.residual_scale,
+            "interface": interface_of(self.env_id, self.env_config or {}),
+        }  # fmt: skip
+
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
 

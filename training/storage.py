@@ -6,8 +6,9 @@
   ``kill -9`` left (a resume calls it).
 * :func:`save_model` -- an SB3 ``.zip`` with gaitgym's own entries added: the normalization
   statistics the model was trained with (``gaitgym/normalization.json``, plain numbers) and a
-  small record (``gaitgym/record.json``: step count, and for a best model the evaluation score
-  it was saved for), so model, statistics and score can never disagree.
+  small record (``gaitgym/record.json``: step count, env id, interface fields, the statistics'
+  fingerprint, and for a best model the evaluation score it was saved for), so model,
+  statistics and score can never disagree, and a loader refuses files beside it that do.
 * :func:`save_replay_buffer` / :func:`load_replay_buffer` -- the off-policy replay buffer as
   arrays in ``.npz`` (no pickle).
 * :func:`valid_checkpoint` -- whether a checkpoint zip is complete and readable.
@@ -26,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.policies.normalization import RECORD_ENTRY, STATISTICS_ENTRY, Statistics
+from gaitgym.policies.normalization import RECORD_ENTRY, STATISTICS_ENTRY, Statistics, zip_record
 
 __all__ = [
     "RunBusy",
@@ -56,7 +57,7 @@ def atomic_write(path: Path, data: bytes) -> None:
         os.replace(tmp, path)
     except BaseException as exc:  # a signal or a full disk mid-write: the old file stays, the partial one goes
         tmp.unlink(missing_ok=True)
-        if isinstance(exc, OSError) and exc.filename is None:  # a write's error names no file: name the one written
+        if isinstance(exc, OSError) and exc.errno is not None and exc.filename is None:  # name the file a write's error leaves unnamed
             raise OSError(exc.errno, exc.strerror, str(path)) from exc
         raise
     folder = os.open(path.parent, os.O_RDONLY)
@@ -75,26 +76,34 @@ def remove_leftovers(run_dir: Path) -> list[Path]:
     return leftovers
 
 
+INTERFACE_ATTRIBUTE = "gaitgym_interface"  # set on a model by make_model: {"env_id": ..., "interface": {...}}
+
+
 def save_model(model, path: Path, record: dict | None = None) -> Path:
-    """Save ``model`` to ``path`` (atomically) with its normalization statistics and ``record``."""
+    """Save ``model`` to ``path`` (atomically) with its normalization statistics and a record of
+    its steps, ``record``, the env id and interface fields it was trained with (where
+    ``make_model`` noted them) and its statistics' fingerprint (``None``: trained on raw
+    observations) -- so that the model's own file, not an editable ``config.yaml`` or a stray
+    statistics file beside it, says what it needs."""
     buffer = io.BytesIO()
-    model.save(buffer)
+    model.save(buffer, exclude=[INTERFACE_ATTRIBUTE])
+    venv = model.get_vec_normalize_env()
+    statistics = Statistics.of(venv) if venv is not None else None
+    own = {
+        "timesteps": int(model.num_timesteps),
+        **(getattr(model, INTERFACE_ATTRIBUTE, None) or {}),
+        "normalization": None if statistics is None else statistics.fingerprint(),
+        **(record or {}),
+    }
     with zipfile.ZipFile(buffer, "a") as z:
-        venv = model.get_vec_normalize_env()
-        if venv is not None:
-            z.writestr(STATISTICS_ENTRY, Statistics.of(venv).to_json())
-        z.writestr(RECORD_ENTRY, json.dumps({"timesteps": int(model.num_timesteps), **(record or {})}))
+        if statistics is not None:
+            z.writestr(STATISTICS_ENTRY, statistics.to_json())
+        z.writestr(RECORD_ENTRY, json.dumps(own))
     atomic_write(path, buffer.getvalue())
     return Path(path)
 
 
-def read_record(path: Path) -> dict | None:
-    """The ``gaitgym/record.json`` of a model zip (``None`` if it has none or is unreadable)."""
-    try:
-        with zipfile.ZipFile(path) as z:
-            return json.loads(z.read(RECORD_ENTRY))
-    except (OSError, KeyError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError):
-        return None
+read_record = zip_record  # the gaitgym/record.json of a model zip (None if it has none or is unreadable)
 
 
 def valid_checkpoint(path: Path, needs_statistics: bool) -> str | None:

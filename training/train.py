@@ -43,7 +43,16 @@ import yaml
 from gaitgym.training.callbacks import EpisodeInfoCallback, MetricEvalCallback, RollingCheckpointCallback, SaveBestCallback, save_checkpoint
 from gaitgym.training.provenance import versions
 from gaitgym.training.run_config import RunConfig
-from gaitgym.training.storage import RunLock, atomic_write, load_replay_buffer, read_record, remove_leftovers, save_model, valid_checkpoint
+from gaitgym.training.storage import (
+    INTERFACE_ATTRIBUTE,
+    RunLock,
+    atomic_write,
+    load_replay_buffer,
+    read_record,
+    remove_leftovers,
+    save_model,
+    valid_checkpoint,
+)
 
 __all__ = [
     "TrainResult",
@@ -118,7 +127,7 @@ def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
     except (RuntimeError, TypeError) as exc:
         raise ValueError(f"device {cfg.device!r} is not a torch device (e.g. cpu, cuda, cuda:0): {exc}") from None
     try:
-        return algorithm_class(cfg.algo)(
+        model = algorithm_class(cfg.algo)(
             cfg.policy,
             venv,
             seed=cfg.seed,
@@ -130,6 +139,8 @@ def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
         )
     except TypeError as exc:
         raise ValueError(f"bad hyperparameters for {cfg.algo}: {exc}") from None
+    setattr(model, INTERFACE_ATTRIBUTE, cfg.model_record())  # every zip of it carries what it was trained with
+    return model
 
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
