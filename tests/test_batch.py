@@ -210,7 +210,8 @@ def test_simulations_that_start_at_one_phase_share_its_table():
 
 def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
     """Without a reset the batch's step-major tables are extended past the episode's end, and every
-    step stays what single envs give that are stepped past their truncation the same way."""
+    step stays what single envs give that are stepped past their truncation the same way (their
+    ended flag cleared: as Gymnasium envs they refuse it; the batch is the physics layer below)."""
     env_id = "gaitgym/BionicAnkle-v0"
     kw = {"n_cycles": 1, "random_start_phase": True}
     sim = BatchedSimulation(env_class(env_id), 2, kw)
@@ -223,6 +224,7 @@ def test_stepping_past_the_episode_end_extends_the_tables_as_single_envs_do():
         actions = rng.uniform(-1, 1, (2, sim.nu))
         obs, reward, *_ = sim.step(actions)
         for i, env in enumerate(singles):
+            env._ended = False
             single_obs, single_reward, *_ = env.step(actions[i])
             assert_agree(obs[i], single_obs, TRAJECTORY)
             assert_agree(reward[i], single_reward, TRAJECTORY)

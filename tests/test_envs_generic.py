@@ -57,19 +57,29 @@ def test_seeded_rollouts_are_identical(env_id):
     assert not np.array_equal(a, c), "a different seed must give a different start"
 
 
+def advance(env, actions) -> None:
+    """Step through ``actions``, starting a new (seeded) episode where one ends: a biped stepped at
+    random falls within a few steps, and an ended episode refuses further steps."""
+    for k, a in enumerate(actions):
+        _, _, terminated, truncated, _ = env.step(a)
+        if terminated or truncated:
+            env.reset(seed=1000 + k)
+
+
 @IDS
 def test_pickle_round_trip_continues_identically(env_id):
     env = gym.make(env_id)
     env.reset(seed=3)
-    for _ in range(5):
-        env.step(env.action_space.sample())
+    advance(env, [env.action_space.sample() for _ in range(5)])
     clone = pickle.loads(pickle.dumps(env))
     action = np.full(env.action_space.shape, 0.3)
-    for _ in range(10):
-        o1, r1, *_ = env.step(action)
+    for k in range(10):
+        o1, r1, terminated, truncated, _ = env.step(action)
         o2, r2, *_ = clone.step(action)
         np.testing.assert_array_equal(o1, o2)
         assert r1 == r2
+        if terminated or truncated:
+            np.testing.assert_array_equal(env.reset(seed=k)[0], clone.reset(seed=k)[0])
 
 
 @IDS
@@ -77,11 +87,13 @@ def test_reward_is_sum_of_reported_terms(env_id):
     env = gym.make(env_id)
     u = env.unwrapped
     env.reset(seed=0)
-    for _ in range(30):
-        _, reward, _, _, info = env.step(env.action_space.sample())
+    for k in range(30):
+        _, reward, terminated, truncated, info = env.step(env.action_space.sample())
         terms = {k: v for k, v in info.items() if k.startswith("reward/")}
         assert set(terms) == {f"reward/{t}" for t in u.reward_terms}
         assert reward == pytest.approx(sum(terms.values()), abs=1e-12)
+        if terminated or truncated:
+            env.reset(seed=k)
 
 
 @MUJOCO
@@ -193,8 +205,7 @@ def test_evaluate_is_reward_and_metrics(env_id):
     env = gym.make(env_id).unwrapped
     env.reset(seed=4)
     rng = np.random.default_rng(0)
-    for _ in range(15):
-        env.step(rng.uniform(-1, 1, env.action_space.shape))
+    advance(env, rng.uniform(-1, 1, (15,) + env.action_space.shape))
     task, state = env._task, env._state
     a, b = rng.uniform(-1, 1, (2,) + env.action_space.shape)
     signals = env._signals(env._step_index)
@@ -220,8 +231,7 @@ def test_outcome_is_observe_evaluate_and_terminated(env_id):
     env = gym.make(env_id).unwrapped
     env.reset(seed=5)
     rng = np.random.default_rng(1)
-    for _ in range(20):
-        env.step(rng.uniform(-1, 1, env.action_space.shape))
+    advance(env, rng.uniform(-1, 1, (20,) + env.action_space.shape))
     task, state = env._task, env._state
     a, b = rng.uniform(-1, 1, (2,) + env.action_space.shape)
     signals = env._signals(env._step_index)
@@ -263,3 +273,31 @@ def test_a_reset_refuses_what_it_would_ignore(env_id):
     vec = gym.make_vec(env_id, num_envs=2)
     with pytest.raises(ValueError, match="gaitgym envs take no reset options"):
         vec.reset(seed=0, options={"start_phase": 0.5})
+
+
+@IDS
+def test_a_step_after_the_episode_ended_is_refused(env_id):
+    """A step past ``terminated`` or ``truncated`` simulated on from a finished episode without a
+    word; it is refused (Gymnasium's ResetNeeded), a reset starts the next one, and a divergent
+    step's truncation ends the episode alike.  The flag survives pickling."""
+    from gymnasium.error import ResetNeeded
+
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=0)
+    zero = np.zeros(env.action_space.shape, np.float32)
+    for _ in range(100_000):
+        _, _, terminated, truncated, _ = env.step(zero)
+        if terminated or truncated:
+            break
+    assert terminated or truncated
+    with pytest.raises(ResetNeeded, match="the episode has ended .*call reset\\(\\) before stepping again"):
+        env.step(zero)
+    with pytest.raises(ResetNeeded):
+        pickle.loads(pickle.dumps(env)).step(zero)
+    env.reset(seed=1)
+    env.step(zero)  # a new episode steps
+    if hasattr(env, "data"):
+        env.data.qvel[:] = 1e12
+        assert env.step(zero)[4]["sim_unstable"]
+        with pytest.raises(ResetNeeded):
+            env.step(zero)

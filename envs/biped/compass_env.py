@@ -31,7 +31,7 @@ from gymnasium import spaces
 
 from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
-from gaitgym.envs.core.contract import RewardComposer, check_action, check_reset
+from gaitgym.envs.core.contract import RewardComposer, check_action, check_not_ended, check_reset
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.kernels import compiling_for
@@ -199,6 +199,7 @@ class CompassGaitEnv(gym.Env):
         theta, w1, w2 = z
         self.state = np.array([-theta, theta, w1, w2])
         self.time = self.time_in_step = self.work = 0.0
+        self._ended = False  # set once an episode returns terminated or truncated: the next call must be reset
         self.x_offset = -float(self.walker.hip(self.state)[0])  # hip position along the slope = 0 at reset
         self.strikes, self.step_length, self.step_period = 0, 0.0, 0.0
         self.previous_impact = np.asarray(z, float)
@@ -249,6 +250,7 @@ class CompassGaitEnv(gym.Env):
 
     # -- dynamics ---------------------------------------------------------------------------------------
     def step(self, action):
+        check_not_ended(self._ended)
         a = check_action(action, self.action_space.shape, self.action_scale.names)
         torque = float(self.action_scale.to_physical(self._delay.push(a))[0]) * self._episode_config.actuator_strength
         law = lambda t, x: torque  # noqa: E731  held over the tick
@@ -288,12 +290,14 @@ class CompassGaitEnv(gym.Env):
         stalled = self.time_in_step > self.config.max_step_period
         truncated = (not terminated) and (self.strikes >= self.config.n_steps or stalled)
         info["stalled"] = bool(stalled)
+        self._ended = bool(terminated or truncated)
         return self._sensing.observe(self._obs(), self.np_random), reward, bool(terminated), bool(truncated), info
 
     def _unstable(self, action):
         """As the MuJoCo envs: truncate, flag, and return the last finite observation (the state
-        goes back to it, so a further step starts from where the walker last was)."""
+        goes back to it); the episode is over."""
         info = self._rewards.zeros()
+        self._ended = True
         self.state = self._last_state.copy()
         info.update(self._metrics(0.0, 0.0))
         info["sim_unstable"], info["stalled"] = True, False

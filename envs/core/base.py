@@ -39,7 +39,7 @@ from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.config import configure
-from gaitgym.envs.core.contract import RewardComposer, check_action, check_reset
+from gaitgym.envs.core.contract import RewardComposer, check_action, check_not_ended, check_reset
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.inertia import check_spec_inertias
 from gaitgym.envs.core.kernels import all_finite, compiling_for
@@ -85,7 +85,7 @@ class GaitEnv(MujocoEnv):
     _SENSING_FIELDS: ClassVar[tuple[str, ...]] = ("action_latency", "observation_noise", "sensor_bias")
     # the episode state besides MuJoCo's physics (for pickling)
     episode_attributes: ClassVar[tuple[str, ...]] = (
-        "_prev_action", "_phase0", "_step_index", "_schedule", "_last_obs", "_last_metrics", "_draws", "_delay",
+        "_prev_action", "_phase0", "_step_index", "_schedule", "_last_obs", "_last_metrics", "_draws", "_delay", "_ended",
     )  # fmt: skip
 
     def __init__(self, render_mode: str | None = None, width: int = 480, height: int = 480,
@@ -140,6 +140,7 @@ class GaitEnv(MujocoEnv):
         self._prev_action = np.zeros(self.action_space.shape[0])
         self._phase0 = 0.0
         self._step_index = 0
+        self._ended = False  # the episode returned terminated or truncated: the next call must be reset
         self._schedule = self.task.signals(self.task.phase(0.0, np.arange(self._episode_steps + 1)))
         self._last_obs = np.zeros(self.observation_layout.size)
         self._last_metrics: dict[str, float] = {}
@@ -260,7 +261,7 @@ class GaitEnv(MujocoEnv):
         self._use_config(self.draw_config(self.np_random))
         task = self._task
         self._phase0 = task.start_phase(self.np_random)
-        self._step_index = 0
+        self._step_index, self._ended = 0, False
         self._schedule = task.signals(task.phase(self._phase0, np.arange(self._episode_steps + 1)))
         qpos, qvel = task.initial_state(self.np_random, self._episode_config.reset_noise_scale, self._phase0)
         self.set_state(qpos, qvel)
@@ -276,6 +277,7 @@ class GaitEnv(MujocoEnv):
         return {"sim_unstable": False, **self._last_metrics, **{f"randomized/{k}": v for k, v in self._draws.items()}}
 
     def step(self, action):
+        check_not_ended(self._ended)
         a = check_action(action, self.action_space.shape, self.action_scale.names)
         data, k = self.data, self._step_index
         t_min = data.time + 0.5 * self._dt
@@ -303,7 +305,9 @@ class GaitEnv(MujocoEnv):
         self._last_obs = obs = self._sensing.observe(obs, self.np_random)  # what the policy sees
         if self.render_mode == "human":
             self.render()
-        return obs, reward, bool(terminated), data.time >= self.episode_duration - 0.5 * self._dt, info
+        truncated = data.time >= self.episode_duration - 0.5 * self._dt
+        self._ended = bool(terminated) or truncated
+        return obs, reward, bool(terminated), truncated, info
 
     def _substeps(self) -> None:
         """A control step whose inputs follow the state or the time at every physics step (``Task.substep``)."""
@@ -319,6 +323,7 @@ class GaitEnv(MujocoEnv):
         info = self._rewards.zeros()
         info.update(self._last_metrics)
         info["sim_unstable"] = True
+        self._ended = True
         return self._last_obs.copy(), 0.0, False, True, info
 
     # -- pickling: rebuild from the config, then restore the physics and episode state ------

@@ -28,6 +28,15 @@ def check_action(action, shape: tuple[int, ...], names) -> np.ndarray:
     return a
 
 
+def check_not_ended(ended: bool) -> None:
+    """Gymnasium's contract: after ``terminated`` or ``truncated`` the episode is over and the next
+    call is ``reset``; a step past the end (which simulated on from a finished episode) is refused."""
+    if ended:
+        from gymnasium.error import ResetNeeded
+
+        raise ResetNeeded("the episode has ended (terminated or truncated): call reset() before stepping again")
+
+
 def check_reset(seed, options) -> None:
     """A reset's ``seed`` is None or a non-negative integer (not ``True``, which Gymnasium would take
     as 1); gaitgym envs take no reset ``options`` (None or empty), so any given are refused rather
