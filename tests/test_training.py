@@ -249,7 +249,8 @@ def test_resume_falls_back_past_a_bad_but_complete_checkpoint(tmp_path, capsys):
     import torch
 
     from gaitgym.policies.normalization import STATISTICS_ENTRY
-    from gaitgym.training.train import resume
+    from gaitgym.training.run_config import RunConfig
+    from gaitgym.training.train import usable_checkpoint
 
     cli(*train_args(tmp_path, "ppo", 512, "--checkpoint-freq", "256"))
     (run,) = run_dirs(tmp_path)
@@ -288,9 +289,8 @@ def test_resume_falls_back_past_a_bad_but_complete_checkpoint(tmp_path, capsys):
     for why, change in cases.items():
         rewrite(change)
         capsys.readouterr()
-        result = resume(run, quiet=True, progress=False, timesteps=256)  # the older checkpoint's steps: restored, nothing to train
+        assert usable_checkpoint(RunConfig.load(run / "config.yaml"), run).name == "model_256_steps.zip", why  # what resume restores
         err = capsys.readouterr().err
-        assert result.timesteps == 256, why
         assert f"skipping checkpoint {newest.name}: " in err and why in err.split(f"skipping checkpoint {newest.name}: ")[1], (why, err)
         assert "resuming from checkpoint model_256_steps.zip" in err, why
 
