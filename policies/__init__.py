@@ -30,6 +30,7 @@ __all__ = [
     "interface_kwargs",
     "interface_mismatch",
     "interface_of",
+    "known_env_id",
     "make_policy",
     "model_path",
     "pretrained_path",
@@ -98,6 +99,24 @@ def checked_env_id(value, where, registered: bool = True) -> str:
     return value
 
 
+def known_env_id(value: str) -> str:
+    """``value`` if it is a registered env id (optionally ``gaitgym:``-prefixed), else a ValueError
+    that suggests the nearest of gaitgym's ids and lists them."""
+    import difflib
+
+    import gymnasium as gym
+
+    import gaitgym  # noqa: F401  (registers the ids)
+    from gaitgym.envs import ALL_ENV_IDS
+
+    if isinstance(value, str) and canonical_id(value) in gym.registry and (":" not in value or value.startswith("gaitgym:")):
+        return value
+    candidates = [*ALL_ENV_IDS, *(i.split("/")[-1] for i in ALL_ENV_IDS)]
+    near = difflib.get_close_matches(canonical_id(str(value)), candidates, n=1, cutoff=0.6)
+    hint = f"did you mean {next(i for i in ALL_ENV_IDS if i.endswith(near[0]))!r}? " if near else ""
+    raise ValueError(f"unknown env id {value!r}; {hint}gaitgym's ids: {list(ALL_ENV_IDS)}")
+
+
 def baseline_names(env_id: str) -> list[str]:
     return list(BASELINES.get(canonical_id(env_id), {}))
 
@@ -128,6 +147,8 @@ def model_path(spec: str, env_id: str) -> Path | None:
             raise ValueError(f"no pretrained policy is shipped for {env_id}")
         return path
     path = Path(spec)
+    if not path.exists() and (path.suffix == ".zip" or len(path.parts) > 1):  # a path, not a name: say it is missing
+        raise FileNotFoundError(f"no run directory or model file {spec} (looked from {Path.cwd()})")
     if path.is_dir():
         # a gaitgym run, a shipped folder, or an rl-zoo log folder (<env>.zip beside <env>/args.yml)
         zoo = [f"{d.name}.zip" for d in sorted(path.iterdir()) if (d / "args.yml").is_file()]
@@ -137,8 +158,12 @@ def model_path(spec: str, env_id: str) -> Path | None:
         raise FileNotFoundError(f"run directory {path} holds no best_model.zip, final_model.zip or model.zip")
     if path.suffix == ".zip":
         return path
+    import difflib
+
     allowed = [*baselines, "pretrained", "<run dir>", "<model.zip>"]
-    raise ValueError(f"unknown policy {spec!r} for {env_id}; allowed: {allowed}")
+    near = difflib.get_close_matches(spec, [*baselines, "pretrained"], n=1, cutoff=0.6)
+    hint = f"did you mean {near[0]!r}? " if near else ""
+    raise ValueError(f"unknown policy {spec!r} for {env_id} (neither a baseline nor a file or folder); {hint}allowed: {allowed}")
 
 
 def _config_class(env_id: str):
@@ -195,9 +220,12 @@ def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):
     if spec in baselines:
         return baselines[spec](env)
     from gaitgym.envs.core.config import as_dict
-    from gaitgym.policies.sb3 import SB3Policy
+    from gaitgym.extras import require
 
     path = model_path(spec, env_id)
+    require("train", f"the learned policy {spec!r}")
+    from gaitgym.policies.sb3 import SB3Policy
+
     config = getattr(env.unwrapped, "config", None)
     wrong = interface_mismatch(interface_kwargs(spec, env_id), as_dict(config) if config is not None else {})
     if wrong:

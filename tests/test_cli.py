@@ -49,7 +49,7 @@ def test_unknown_policy_is_a_clear_error(tmp_path, capsys):
 
 def test_missing_checkpoint_is_a_clear_error(tmp_path, capsys):
     assert main(["eval", "--env", ID, "--policy", str(tmp_path / "missing.zip"), "--out", str(tmp_path)]) == 2
-    assert "no model file" in capsys.readouterr().err
+    assert "no run directory or model file" in capsys.readouterr().err
 
 
 def test_env_kwargs_parse_yaml_values_and_nesting():
@@ -104,8 +104,9 @@ def test_bad_counts_are_refused_by_the_parser(argv, message, capsys):
 
 
 def test_an_unknown_env_id_leaves_no_run_directory(tmp_path, capsys):
-    assert main(["train", "--env", "gaitgym/Nope-v0", "--algo", "ppo", "--runs", str(tmp_path / "runs"), "--quiet"]) == 2
-    assert "unknown env id 'gaitgym/Nope-v0'" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["train", "--env", "gaitgym/Nope-v0", "--algo", "ppo", "--runs", str(tmp_path / "runs"), "--quiet"])
+    assert exit_info.value.code == 2 and "unknown env id 'gaitgym/Nope-v0'" in capsys.readouterr().err
     assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
     assert main(["train", "--env", ID, "--algo", "ppo", "--env-kwargs", "robot_mass=-1", "--runs", str(tmp_path / "runs")]) == 2
     assert "AnkleConfig.robot_mass = -1" in capsys.readouterr().err
@@ -253,7 +254,7 @@ def test_compile_caches_the_kernels_and_a_first_run_says_so_once(tmp_path):
     again = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
     assert "compiling" not in again.stderr, again.stderr
     bad = subprocess.run([sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/Ankle-v0"], env=env, capture_output=True, text=True)
-    assert bad.returncode == 2 and "unknown env id(s) ['gaitgym/Ankle-v0']; gaitgym's ids:" in bad.stderr
+    assert bad.returncode == 2 and "unknown env id 'gaitgym/Ankle-v0'; " in bad.stderr and "gaitgym's ids:" in bad.stderr
 
 
 def test_repeated_seeds_or_policies_are_refused_not_pooled(tmp_path, capsys):
@@ -277,3 +278,38 @@ def test_a_bad_device_or_hyperparameter_fails_before_a_run_folder_is_made(tmp_pa
     assert main([*base, "--hyperparams", str(tmp_path / "ppo.yml")]) == 2
     assert "unexpected keyword argument 'bogus_keyword'" in capsys.readouterr().err
     assert not runs.exists() or not any(runs.iterdir())
+
+
+@pytest.mark.parametrize("command", ["eval", "compare", "train", "sweep", "compile"])
+def test_a_typo_in_an_env_id_is_named_with_the_nearest_id(command, capsys):
+    """``eval`` and ``compare`` reported a typo'd env id as an unknown policy (and a bare
+    ``BionicAnkle-v0`` with a traceback): every command names it and suggests the nearest id."""
+    argv = [command, "--env", "gaitgym/BionicAnkel-v0"] + (["--algo", "ppo"] if command in ("train", "sweep") else [])
+    argv += ["--policy", "pd"] if command == "eval" else []
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    err = capsys.readouterr().err
+    assert exit_info.value.code == 2 and "unknown env id 'gaitgym/BionicAnkel-v0'; did you mean 'gaitgym/BionicAnkle-v0'?" in err
+    with pytest.raises(SystemExit):
+        main(["compare", "--env", "BionicAnkle-v0"])
+    assert "did you mean 'gaitgym/BionicAnkle-v0'?" in capsys.readouterr().err
+
+
+def test_a_missing_file_is_told_from_an_unknown_name(tmp_path, capsys):
+    assert main(["eval", "--env", ID, "--policy", "pdd", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "unknown policy 'pdd'" in err and "did you mean 'pd'?" in err and "0%" not in err  # refused before any progress bar
+    assert main(["eval", "--env", ID, "--policy", "runs/nosuch", "--out", str(tmp_path)]) == 2
+    assert "no run directory or model file runs/nosuch" in capsys.readouterr().err
+
+
+def test_version_and_defaults_in_help(capsys):
+    from importlib.metadata import version
+
+    with pytest.raises(SystemExit):
+        main(["--version"])
+    assert capsys.readouterr().out.strip() == f"gaitgym {version('gaitgym')}"
+    with pytest.raises(SystemExit):
+        main(["compare", "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    assert "episodes per seed (default: 1)" in out and "(default: 0 1 2)" in out and "output folder (default: results)" in out

@@ -107,10 +107,16 @@ def test_importing_the_envs_stays_light():
     assert out.stdout.strip() == "[]"
 
 
-def test_install_requirements_pin_no_exact_torch():
-    deps = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]
-    (torch,) = [d for d in deps if d.replace(" ", "").startswith("torch")]
+def test_the_core_requires_no_torch_and_the_train_extra_pins_no_exact_torch():
+    """``pip install gaitgym`` must never pull torch (a CUDA build is several GB); ``[train]`` admits
+    a range, so that pip keeps a CPU build installed beforehand."""
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    heavy = ("torch", "stable-baselines3", "sb3-contrib", "tensorboard", "tqdm", "rich")
+    assert not [d for d in project["dependencies"] if d.split(">")[0].split("[")[0].strip() in heavy]
+    (torch,) = [d for d in project["optional-dependencies"]["train"] if d.replace(" ", "").startswith("torch")]
     assert "==" not in torch and ">=" in torch and "<" in torch, torch
+    for extra in ("sweep", "zoo"):  # they train: they bring [train]
+        assert "gaitgym[train]" in project["optional-dependencies"][extra], extra
 
 
 def test_a_checkout_install_records_its_own_commit():
@@ -121,3 +127,54 @@ def test_a_checkout_install_records_its_own_commit():
     head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
     v = versions()
     assert v["gaitgym_install"] == "editable" and v["git_commit"] == head and isinstance(v["git_dirty"], bool)
+
+
+CORE_USER_CODE = """
+import importlib.util, json
+import gymnasium as gym
+import gaitgym
+from gaitgym.policies import make_policy
+
+seen = {}
+for env_id in gaitgym.ALL_ENV_IDS:
+    env = gym.make(env_id)
+    obs, _ = env.reset(seed=0)
+    env.step(env.action_space.sample())
+    gym.make_vec(env_id, num_envs=2).reset(seed=0)
+env = gym.make("gaitgym/ProsthesisRig-v0")
+obs, _ = env.reset(seed=0)
+action, _ = make_policy("smc", env).predict(obs)
+seen["baseline_action"] = list(map(float, action))
+try:
+    make_policy("pretrained", env)
+except ImportError as exc:
+    seen["learned"] = str(exc)
+seen["installed"] = [m for m in ("torch", "stable_baselines3", "tensorboard", "tqdm") if importlib.util.find_spec(m)]
+print(json.dumps(seen))
+"""
+
+
+@pytest.mark.slow
+def test_the_wheel_runs_the_envs_and_baselines_with_only_the_core_requirements(wheel, tmp_path):
+    """``pip install gaitgym`` (the wheel, its own requirements resolved by pip) pulls no torch, and
+    the envs, vector envs, baselines and a baseline comparison run; what needs ``[train]`` says so."""
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    python, gaitgym = venv / "bin" / "python", venv / "bin" / "gaitgym"
+    install = subprocess.run([str(python), "-m", "pip", "install", "-q", str(wheel[0])], capture_output=True, text=True)
+    assert install.returncode == 0, install.stderr[-3000:]
+    out = subprocess.run([str(python), "-c", CORE_USER_CODE], capture_output=True, text=True, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr[-3000:]
+    seen = json.loads(out.stdout.strip().splitlines()[-1])
+    assert seen["installed"] == [], "the core install pulled training libraries"
+    assert len(seen["baseline_action"]) == 2 and all(-1 <= a <= 1 for a in seen["baseline_action"])
+    assert "needs gaitgym's [train] extra: pip install 'gaitgym[train]'" in seen["learned"]
+    compare = subprocess.run([str(gaitgym), "compare", "--env", "gaitgym/CompassGait-v0", "--policies", "zero", "hipswing",
+                              "--seeds", "0", "--no-plots", "--out", str(tmp_path / "results")],
+                             capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
+    assert compare.returncode == 0, compare.stderr[-3000:]
+    assert "| hipswing |" in compare.stdout and "| zero |" in compare.stdout
+    train = subprocess.run([str(gaitgym), "train", "--env", "gaitgym/CompassGait-v0", "--algo", "ppo"], capture_output=True, text=True,
+                           cwd=tmp_path)  # fmt: skip
+    assert train.returncode == 2 and "[train] extra" in train.stderr and "Traceback" not in train.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["results", "venv"], "a run left files in the working directory"

@@ -63,6 +63,36 @@ def seed_int(text: str) -> int:
     return value
 
 
+def env_id_arg(text: str) -> str:
+    """argparse type: a registered env id (a typo is named, with the nearest of gaitgym's ids)."""
+    from gaitgym.policies import known_env_id
+
+    try:
+        return known_env_id(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+class _Help(argparse.RawDescriptionHelpFormatter):
+    """Help that shows each option's default where it has one its text does not already state."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if action.default not in (None, False, argparse.SUPPRESS) and "default" not in text and action.option_strings:
+            default = " ".join(map(str, action.default)) if isinstance(action.default, list) else action.default
+            text += f" (default: {default})"
+        return text
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("gaitgym")
+    except PackageNotFoundError:  # run from a source tree that was never installed
+        return "unknown (not installed)"
+
+
 def finite_float(text: str) -> float:
     """argparse type: a finite number (a nan or inf slope or gain sends the root finder on for ever)."""
     try:
@@ -93,14 +123,41 @@ def _env_name(env_id: str) -> str:
     return env_id.split("/")[-1]
 
 
+class _NoProgress:
+    """What a tqdm bar does, doing nothing (a core install has no tqdm: the [train] extra brings it)."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return None
+
+    def update(self, n: int = 1) -> None:
+        pass
+
+    def set_postfix_str(self, text: str, refresh: bool = True) -> None:
+        pass
+
+
+def _progress(total: int, desc: str, unit: str):
+    """A progress bar on stderr (tqdm's, where installed)."""
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return _NoProgress()
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False)
+
+
 def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str, trust: bool = False) -> str:
     import gymnasium as gym
-    from tqdm.auto import tqdm
 
+    from gaitgym.policies import model_path
     from gaitgym.training.evaluate import count_episodes, evaluate, metric_units, summarize, write_csv, write_markdown
 
+    for spec in policies:  # an unknown name or a missing file is refused before any progress bar starts
+        model_path(str(spec), env_id)
     total = count_episodes(policies, seeds, episodes)
-    with tqdm(total=total, desc=_env_name(env_id), unit="episode", file=sys.stderr, leave=False) as bar:
+    with _progress(total, _env_name(env_id), "episode") as bar:
 
         def advance(policy, seed, episode):
             bar.set_postfix_str(f"{policy} seed {seed}", refresh=False)
@@ -170,7 +227,6 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
     ``--suite`` starts from the env's own suite; an explicit ``--vary`` or ``--randomize`` replaces
     that part of it."""
     import gymnasium as gym
-    from tqdm.auto import tqdm
 
     from gaitgym.training.evaluate import count_episodes
     from gaitgym.training.robustness import parse_randomize_args, parse_vary_args, run_suite
@@ -181,7 +237,7 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
     spec = parse_randomize_args(args.randomize) if getattr(args, "randomize", None) else suite.get("randomize")
     conditions = 1 + sum(len(v) for v in vary.values()) + bool(spec)
     total = conditions * count_episodes(policies, args.seeds, args.episodes)
-    with tqdm(total=total, desc=f"{_env_name(env_id)} robustness", unit="episode", file=sys.stderr, leave=False) as bar:
+    with _progress(total, f"{_env_name(env_id)} robustness", "episode") as bar:
         text = run_suite(env_id, policies, args.seeds, args.episodes, kwargs, Path(args.out), getattr(args, "trust", False),
                          lambda *a: bar.update(), vary_spec=vary, randomize_spec=spec or {})  # fmt: skip
     print(text)
@@ -191,10 +247,15 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
 def _cmd_demo(args) -> int:
     """Compare every registered env's baselines (and shipped trained policies) on default settings."""
     from gaitgym.envs import ALL_ENV_IDS
+    from gaitgym.extras import has
     from gaitgym.policies import baseline_names, pretrained_path
 
+    learned = has("train")
+    if not learned:
+        print("the shipped trained policies need gaitgym's [train] extra (torch, Stable-Baselines3): scoring the baselines only; "
+              "pip install 'gaitgym[train]' to score them too", file=sys.stderr)  # fmt: skip
     for n, env_id in enumerate(ALL_ENV_IDS, 1):
-        policies = baseline_names(env_id) + (["pretrained"] if pretrained_path(env_id) else [])
+        policies = baseline_names(env_id) + (["pretrained"] if learned and pretrained_path(env_id) else [])
         print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies x {len(args.seeds)} seeds", file=sys.stderr, flush=True)
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
         if not args.no_robustness:
@@ -213,9 +274,9 @@ def _cmd_compile(args) -> int:
 
     from gaitgym.envs import ALL_ENV_IDS
 
-    unknown = [e for e in args.env or () if e not in ALL_ENV_IDS]
+    unknown = [e for e in args.env or () if e.split(":", 1)[-1] not in ALL_ENV_IDS]  # (the parser checked they are registered)
     if unknown:
-        raise ValueError(f"unknown env id(s) {unknown}; gaitgym's ids: {list(ALL_ENV_IDS)}")
+        raise ValueError(f"gaitgym compiles its own envs' kernels only; not {unknown}: gaitgym's ids: {list(ALL_ENV_IDS)}")
     for env_id in args.env or ALL_ENV_IDS:
         start = time.process_time()
         env = gym.make(env_id)
@@ -469,7 +530,7 @@ def _cmd_limit_cycle(args) -> int:
 
 
 def _add_eval_args(p, multi: bool):
-    p.add_argument("--env", required=True, help="registered env id, e.g. gaitgym/BionicAnkle-v0")
+    p.add_argument("--env", required=True, type=env_id_arg, help="registered env id, e.g. gaitgym/BionicAnkle-v0")
     if multi:
         p.add_argument("--policies", nargs="+", help="baseline names, run dirs or model .zip files (default: all baselines)")
     else:
@@ -477,7 +538,7 @@ def _add_eval_args(p, multi: bool):
     p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2], help="evaluation seeds (non-negative)")
     p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
     p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env config overrides")
-    p.add_argument("--out", default="results", help="output folder (default results/)")
+    p.add_argument("--out", default="results", help="output folder")
     p.add_argument("--no-plots", action="store_true", help="skip PNG plots")
     _add_trust(p)
 
@@ -492,7 +553,8 @@ def _add_trust(p):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="gaitgym", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(prog="gaitgym", description=__doc__, formatter_class=_Help)
+    parser.add_argument("--version", action="version", version=f"gaitgym {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("list", help="registered env ids and their policies")
     p.set_defaults(func=_cmd_list)
@@ -508,9 +570,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--suite", action="store_true", help="the env's own robustness suite (its variations and ranges)")
     p.set_defaults(func=_cmd_compare)
     p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
-    p.add_argument("--env", help="registered env id")
+    p.add_argument("--env", type=env_id_arg, help="registered env id")
     p.add_argument("--algo", choices=["ppo", "sac", "td3", "tqc"])
-    p.add_argument("--seed", type=seed_int, default=0)
+    p.add_argument("--seed", type=seed_int, default=0, help="training seed")
     p.add_argument("--seeds", nargs="+", type=seed_int, help="several seeds, in parallel processes up to the core count")
     p.add_argument("--n-envs", type=positive_int, help="parallel envs (default: from the YAML)")
     p.add_argument("--vec-env", choices=["dummy", "subproc", "batch"], help="vector env: dummy (default), subproc, batch (mujoco.batch)")
@@ -526,7 +588,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_train_settings(p)
     p.set_defaults(func=_cmd_train)
     p = sub.add_parser("sweep", help="Optuna hyperparameter sweep (SQLite under runs/ or --storage)")
-    p.add_argument("--env", required=True)
+    p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
     p.add_argument("--algo", required=True, choices=["ppo", "sac", "td3", "tqc"])
     p.add_argument("--trials", type=positive_int, default=10, help="trials this process runs")
     p.add_argument(
@@ -543,7 +605,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--study-name", help="study to create or join (default <EnvName>__<algo>)")
     p.add_argument("--space", type=Path, help="search-space YAML (default training/hyperparams/sweep.yml)")
     p.add_argument("--hyperparams", type=Path, help="YAML file to read instead of training/hyperparams/<algo>.yml")
-    p.add_argument("--seed", type=seed_int, default=0)
+    p.add_argument("--seed", type=seed_int, default=0, help="training seed")
     _add_train_settings(p)
     p.set_defaults(func=_cmd_sweep)
     p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
@@ -561,26 +623,49 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
     p.set_defaults(func=_cmd_hyperparams)
     p = sub.add_parser("compile", help="compile and cache the envs' kernels now (else a first run compiles them, a few s per env)")
-    p.add_argument("--env", nargs="+", help="env ids (default: all)")
+    p.add_argument("--env", nargs="+", type=env_id_arg, help="env ids (default: all)")
     p.add_argument("--single", action="store_true", help="only the single envs' kernels, not the batched envs'")
     p.set_defaults(func=_cmd_compile)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env, nominal and on its robustness suite")
-    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2])
-    p.add_argument("--episodes", type=positive_int, default=1)
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2], help="evaluation seeds (non-negative)")
+    p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
     p.add_argument("--no-robustness", action="store_true", help="skip the robustness suites")
-    p.add_argument("--out", default="results")
+    p.add_argument("--out", default="results", help="output folder")
     p.set_defaults(func=_cmd_demo)
+    for command in sub.choices.values():  # every subcommand's help shows its defaults
+        command.formatter_class = _Help
     return parser
+
+
+def _no_log_file() -> None:
+    """MuJoCo prints its warnings and also appends them to ``MUJOCO_LOG.TXT`` in the working
+    directory: a command shows them (and flags a diverged episode in ``info``) but leaves no stray
+    file where it was run.  (A library user's process keeps MuJoCo's own setting.)"""
+    import mujoco
+
+    if hasattr(mujoco, "MjLogConfig"):
+        config = mujoco.MjLogConfig.get()
+        config.logto_file = False
+        config.set()
 
 
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
     args.argv = argv
+    _no_log_file()
     try:
         return args.func(args)
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except ImportError as exc:  # an optional extra that is not installed: which one to install
+        from gaitgym.extras import MissingExtra, missing_extra
+
+        message = str(exc) if isinstance(exc, MissingExtra) else missing_extra(exc)
+        if message is None:
+            raise
+        print(f"error: {message}", file=sys.stderr)
         return 2
     except OSError as exc:  # a full disk, a folder it may not write: the file and what went wrong, no traceback
         print(f"error: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "), file=sys.stderr)
