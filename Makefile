@@ -14,14 +14,14 @@ CPU_SENSITIVE_TESTS := tests/test_agreement.py tests/test_envs_generic.py tests/
 	tests/test_pretrained.py
 GENERIC_CPU_CACHE ?= $(CURDIR)/.numba-generic-cpu
 
-.PHONY: demo test test-slow test-generic-cpu install lint clean
+.PHONY: demo test test-slow test-generic-cpu install lint clean docs
 
 $(STAMP): pyproject.toml
 	tools/ensure_headless_gl.sh
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet torch==2.13.0
-	$(BIN)/python -m pip install --quiet -e ".[dev,train,sweep,video,zoo]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,train,sweep,video,zoo,docs]"
 	$(BIN)/gaitgym compile
 	touch $(STAMP)
 
@@ -45,4 +45,8 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 
 clean:
-	rm -rf $(VENV) results build dist *.egg-info $(GENERIC_CPU_CACHE)
+	rm -rf $(VENV) results build dist *.egg-info $(GENERIC_CPU_CACHE) docs/_build docs/_generated
+
+# the documentation site (Sphinx + MyST + Furo), warnings as errors: docs/_build/html/index.html
+docs: $(STAMP)
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html

@@ -1,6 +1,6 @@
 """Benchmark output: printed, and kept under ``results/benchmarks/<name>.md`` with the machine it
-ran on, where ``tools/update_readme_results.py`` copies it into the README (timings in the README
-are a benchmark run's own output, never typed in)."""
+ran on, where ``tools/update_readme_results.py`` copies it into ``docs/benchmarks.md`` (timings
+there are a benchmark run's own output, never typed in)."""
 
 from __future__ import annotations
 

@@ -25,7 +25,7 @@ lowest objective).  :func:`optimize_swing` caches solutions per (configuration, 
 How local: ``start_perturbation`` multiplies the start guesses by ``1 + e``, ``e`` uniform in
 +-start_perturbation from ``perturbation_seed`` -- at 1e-12 a change of the size another CPU's
 last bits make.  ``python tools/pelvis_findings.py --sensitivity`` solves each variant unperturbed
-and perturbed so and reports the spread (README, PelvisSwingAssist-v0 Baselines): the bounded
+and perturbed so and reports the spread (docs/envs/PelvisSwingAssist-v0.md, Baselines): the bounded
 optimum does not move, ``optimal_no_ground`` jumps between optima tens of millimetres apart.
 """
 

@@ -1,4 +1,5 @@
-"""The README documents what the code has: every env id, every config argument, the quick start."""
+"""The README and the documentation pages document what the code has: every env id, every config
+argument and observation, the quick start; the README stays a landing page."""
 
 import dataclasses
 from pathlib import Path
@@ -10,23 +11,40 @@ from gymnasium.envs.registration import load_env_creator
 from gaitgym.envs import ALL_ENV_IDS
 from gaitgym.envs.core.config import shared_fields
 
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text()
+DOCS = ROOT / "docs"
 
 
 def test_quick_start_commands():
     assert "make demo" in README and "make test" in README
 
 
+def test_the_readme_is_a_landing_page_that_links_every_documentation_page():
+    """The README is what it is, the two commands, the tour and links (<= 20 kB); every page it
+    links exists, and every page of the site is linked from it."""
+    import re
+
+    assert len(README.encode()) <= 20_000, f"the README is {len(README.encode())} bytes; move reference material into docs/"
+    links = set(re.findall(r"\]\((docs/[^)#]+\.md)\)", README))
+    for link in links:
+        assert (ROOT / link).is_file(), link
+    pages = {str(p.relative_to(ROOT)) for p in DOCS.rglob("*.md") if not {"_build", "_generated"} & set(p.parts)}
+    assert pages - {"docs/index.md", "docs/cards.md"} <= links, sorted(pages - links)
+
+
 def test_the_shared_arguments_are_documented_with_the_conventions():
-    conventions = README.split("Shared conventions, for every env:", 1)[1].split("\n## ", 1)[0]
+    conventions = (DOCS / "envs" / "conventions.md").read_text()
     for name in shared_fields():
         assert f"`{name}`" in conventions, f"shared argument {name} is not documented"
 
 
 @pytest.mark.parametrize("env_id", ALL_ENV_IDS)
 def test_every_argument_and_observation_is_documented(env_id):
-    assert f"## {env_id}" in README
-    section = README.split(f"## {env_id}", 1)[1].split("\n## ", 1)[0]
+    """In the env's hand-written page (its generated reference, the docstring, is tested below)."""
+    page = DOCS / "envs" / f"{env_id.split('/')[-1]}.md"
+    section = page.read_text()
+    assert section.startswith(f"# {env_id}\n") and "{include} ../_generated/help/" in section
     cls = load_env_creator(gym.spec(env_id).entry_point)
     shared = shared_fields()  # documented once, with the shared conventions
     for f in dataclasses.fields(cls.config_class):
@@ -78,7 +96,7 @@ def test_the_readme_check_reports_rows_past_their_tolerance_and_passes_the_rest(
     last printed digit, its section's relative tolerance or (in a ``mean [low, high]`` cell) its
     interval's width reproduces; more, a changed word, or a lost row is reported by name."""
     tool = _readme_tool()
-    readme = README
+    readme = (DOCS / "results.md").read_text()
     assert tool.differences(readme, readme) == []
     assert tool._cell_agrees("0.0895", "0.0896", 0.01) and tool._cell_agrees("1694", "1700", 0.01)
     assert not tool._cell_agrees("0.0895", "0.0915", 0.01) and not tool._cell_agrees("yes", "no", 0.01)
@@ -90,4 +108,4 @@ def test_the_readme_check_reports_rows_past_their_tolerance_and_passes_the_rest(
     moved = "|".join(cells[:2] + [" 999 "] + cells[3:])
     bad = tool.differences(readme, readme.replace(row, moved, 1))
     assert len(bad) == 1 and "| pd:" in bad[0] and "-> 999" in bad[0]
-    assert any("only in the README" in line for line in tool.differences(readme, readme.replace(row + "\n", "", 1)))
+    assert any("only in the file" in line for line in tool.differences(readme, readme.replace(row + "\n", "", 1)))

@@ -364,7 +364,7 @@ def test_optimal_swing_reproduces_the_source_findings():
     swivels further); at 0.45 s the ground constraint holds the foot a centimetre above the belt,
     and the optimum without it swings the foot lower.  (Whether that one grazes the belt and lands
     far off -- the source's finding -- depends on which local optimum SLSQP reaches: it did on the
-    per-physics-step passive model, not on the linearized one; README, "What reproduces".)"""
+    per-physics-step passive model, not on the linearized one; docs/envs/PelvisSwingAssist-v0.md, "What reproduces".)"""
     from gaitgym.policies.swing_optimization import optimize_swing
 
     slow, fast = SwingConfig(swing_duration=0.6), SwingConfig()
@@ -389,7 +389,7 @@ def test_a_start_perturbation_is_seeded_checked_and_keyed():
 
 @pytest.mark.slow
 def test_the_bounded_optimum_does_not_move_with_the_last_bits_of_its_start():
-    """The README's sensitivity table: the bounded optimum reached from a start guess moved by a
+    """The sensitivity table (docs/envs/PelvisSwingAssist-v0.md): the bounded optimum reached from a start guess moved by a
     relative 1e-12 (another CPU's last bits) is the unperturbed one within 0.1 mm of heel error, 0.1 %
     of the objective and 0.5 % of effort -- a property of the problem, not of SLSQP's path (the
     no-ground ablation moves by tens of millimetres and doubles its objective)."""

@@ -7,8 +7,8 @@ Scores the optimization baselines (``optimal``, ``optimal_unbounded``, ``optimal
 and the hip-hiking PD with ``gaitgym``'s evaluation loop at ``swing_duration`` 0.45 and 0.60 s
 (the source's two) and writes ``results/PelvisSwingAssist-v0/findings.md``: the tilt's share of
 the effort, the peak swivel against its +-30 deg bound, the foot's clearance and scuffing, the
-final heel error.  ``--readme`` also copies the table into the README (between the
-``pelvis-findings`` markers).
+final heel error.  ``--readme`` also copies the table into the pelvis env's documentation page
+(``docs/envs/PelvisSwingAssist-v0.md``, between the ``pelvis-findings`` markers; once the README's).
 
 ``--sensitivity`` asks how far the optimization baselines are a property of the problem rather
 than of SLSQP's path: each variant's plan at the nominal 0.45 s swing is solved unperturbed and
@@ -77,17 +77,18 @@ def sensitivity(perturbations: int) -> str:
 
 
 def _into_readme(markers, body: str) -> None:
-    readme = ROOT / "README.md"
-    head, rest = readme.read_text().split(markers[0], 1)
+    """Write ``body`` between ``markers`` in the page that holds them (the pelvis env's)."""
+    page = ROOT / "docs" / "envs" / "PelvisSwingAssist-v0.md"
+    head, rest = page.read_text().split(markers[0], 1)
     _, tail = rest.split(markers[1], 1)
-    readme.write_text(f"{head}{markers[0]}\n{body}\n{markers[1]}{tail}")
-    print(f"updated {readme}")
+    page.write_text(f"{head}{markers[0]}\n{body}\n{markers[1]}{tail}")
+    print(f"updated {page.relative_to(ROOT)}")
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
-    parser.add_argument("--readme", action="store_true", help="also write the table into README.md")
+    parser.add_argument("--readme", action="store_true", help="also write the table into docs/envs/PelvisSwingAssist-v0.md")
     parser.add_argument("--sensitivity", action="store_true", help="the optimization variants under last-bit start perturbations")
     parser.add_argument("--perturbations", type=int, default=4, help="--sensitivity: perturbed starts per variant (default 4)")
     args = parser.parse_args(argv)

@@ -1,13 +1,14 @@
 """Copy the comparison tables of ``results/<EnvName>/compare.md`` and ``robustness.md`` into the
-README's Results section, the shipped policies' model cards into its learned-vs-classical table,
-the output of ``gaitgym limit-cycle --continuation`` into the CompassGait section, and the last
-runs of ``benchmarks/env_step.py``, ``benchmarks/vec_env.py`` and ``benchmarks/cold_start.py``
-(``results/benchmarks/``, where present) into its Benchmarks section.
+documentation's results page (``docs/results.md``), the shipped policies' model cards into the
+learned-vs-classical table (there and in the README), the output of ``gaitgym limit-cycle
+--continuation`` into the CompassGait page, and the last runs of ``benchmarks/env_step.py``,
+``benchmarks/vec_env.py`` and ``benchmarks/cold_start.py`` (``results/benchmarks/``, where
+present) into the benchmarks page: each between its markers, in whichever file holds them.
 
-make demo && python tools/update_readme_results.py            # rewrite the README's sections
+make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
 
-``--check`` regenerates the sections without writing and compares them with the README row by row
+``--check`` regenerates the sections without writing and compares them with the files row by row
 (a row: its table's title and header, and its first cell; for the limit cycles its first three).
 Every number of a row must reproduce within :data:`TOLERANCE` of its section -- a relative share
 of the README's value, or one unit of its last printed digit, whichever is larger -- and a
@@ -88,7 +89,8 @@ def learned_vs_classical() -> str:
 
 
 def _section(text: str, markers) -> str:
-    return text.split(markers[0], 1)[1].split(markers[1], 1)[0]
+    """What lies between ``markers`` in ``text`` ("" where the file does not hold that section)."""
+    return text.split(markers[0], 1)[1].split(markers[1], 1)[0] if markers[0] in text else ""
 
 
 def _rows(section: str) -> dict[tuple, list[str]]:
@@ -139,7 +141,8 @@ def _cell_agrees(old: str, new: str, rel: float) -> bool:
 
 
 def differences(readme: str, regenerated: str) -> list[str]:
-    """What of the checked sections of ``readme`` the ``regenerated`` text does not reproduce."""
+    """What of the checked sections of ``readme`` (the README or a page) the ``regenerated`` text
+    does not reproduce."""
     out = []
     for name, markers in SECTIONS.items():
         old, new = _rows(_section(readme, markers)), _rows(_section(regenerated, markers))
@@ -147,7 +150,7 @@ def differences(readme: str, regenerated: str) -> list[str]:
             where = " ".join(k for k in key[:2] if k) + ("" if key[2] == "text" else " | " + " | ".join(key[3:]))
             label = f"{name}: {where.strip()}".replace("**", "")
             if key not in new or key not in old:
-                out.append(f"{label}: {'only in the README' if key not in new else 'not in the README'}")
+                out.append(f"{label}: {'only in the file' if key not in new else 'not in the file'}")
                 continue
             heads = key[2].strip("|").split("|") if key[2] != "text" else [""]
             bad = [(h, a, b) for h, a, b in zip(heads, old[key], new[key]) if not _cell_agrees(a, b, TOLERANCE[name])]
@@ -158,9 +161,10 @@ def differences(readme: str, regenerated: str) -> list[str]:
     return sorted(out)
 
 
-def regenerate(text: str) -> str | None:
-    """The README ``text`` with its sections regenerated from ``results/`` and the model cards
-    (None, with a message, where ``make demo`` has not written them)."""
+def generated() -> dict[tuple[str, str], str] | None:
+    """Every generated section's content by its markers, from ``results/`` and the model cards
+    (None, with a message, where ``make demo`` has not written them); a benchmark table whose
+    report is missing is left out (its page keeps its last one)."""
     from gaitgym.envs import ALL_ENV_IDS
 
     parts, robust = [], []
@@ -174,35 +178,58 @@ def regenerate(text: str) -> str | None:
         sections = (folder / "robustness.md").read_text().split("\n## ")[1:]  # drop the file's title and preamble
         titled = [f"*{head}*\n{body}" for head, _, body in (section.strip().partition("\n") for section in sections)]
         robust.append(f"**{env_id}**\n\n" + "\n\n".join(titled))
-    text = _replace(text, (START, END), "\n\n".join(parts))
-    text = _replace(text, ROBUSTNESS, "\n\n".join(robust))
-    text = _replace(text, LEARNED, learned_vs_classical())
+    out = {(START, END): "\n\n".join(parts), ROBUSTNESS: "\n\n".join(robust), LEARNED: learned_vs_classical()}
     for name, markers in BENCHMARKS.items():
         report = ROOT / "results" / "benchmarks" / f"{name}.md"
         if report.is_file():
-            text = _replace(text, markers, report.read_text().strip())
+            out[markers] = report.read_text().strip()
         else:
-            print(f"no {report.relative_to(ROOT)}: the README keeps its last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
-    return _replace(text, CYCLES, limit_cycles())
+            print(f"no {report.relative_to(ROOT)}: the docs keep the last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
+    out[CYCLES] = limit_cycles()
+    return out
+
+
+def apply(text: str, sections: dict) -> str:
+    """``text`` with each generated section it holds replaced (the others are not its)."""
+    for markers, content in sections.items():
+        if markers[0] in text:
+            text = _replace(text, markers, content)
+    return text
+
+
+def regenerate(text: str) -> str | None:
+    """``text`` (the README or a documentation page) with its generated sections regenerated."""
+    sections = generated()
+    return None if sections is None else apply(text, sections)
+
+
+def documents() -> list[Path]:
+    """The files that hold generated sections: the README and the documentation's pages."""
+    pages = [p for p in sorted((ROOT / "docs").rglob("*.md")) if not {"_build", "_generated"} & set(p.relative_to(ROOT / "docs").parts)]
+    return [ROOT / "README.md", *pages]
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description="Copy make demo's tables into the README, or check that they reproduce it.")
+    parser = argparse.ArgumentParser(description="Copy make demo's tables into the README and the docs, or check that they reproduce.")
     parser.add_argument("--check", action="store_true", help="write nothing; list the rows that differ by more than their tolerance")
     args = parser.parse_args(argv)
-    readme = ROOT / "README.md"
-    text = readme.read_text()
-    regenerated = regenerate(text)
-    if regenerated is None:
+    sections = generated()
+    if sections is None:
         return 1
+    bad = []
+    for path in documents():
+        text = path.read_text()
+        regenerated = apply(text, sections)
+        if args.check:
+            bad += [f"{path.relative_to(ROOT)}: {line}" for line in differences(text, regenerated)]
+        elif regenerated != text:
+            path.write_text(regenerated)
+            print(f"updated {path.relative_to(ROOT)}")
     if args.check:
-        bad = differences(text, regenerated)
         for line in bad:
             print(line)
         print(f"{len(bad)} row(s) differ by more than their tolerance" if bad else "every checked table reproduces within its tolerance")
         return 1 if bad else 0
-    readme.write_text(regenerated)
-    print(f"updated {readme}")
     return 0
 
 
