@@ -313,3 +313,24 @@ def test_version_and_defaults_in_help(capsys):
         main(["compare", "--help"])
     out = " ".join(capsys.readouterr().out.split())
     assert "episodes per seed (default: 1)" in out and "(default: 0 1 2)" in out and "output folder (default: results)" in out
+
+
+@pytest.mark.parametrize("algo, kwargs, asked", [("ppo", {"n_envs": 2, "n_steps": 128, "batch_size": 64}, 300), ("sac", {"n_envs": 2}, 5)])
+def test_a_timestep_budget_sb3_rounds_up_is_said_and_predicted(algo, kwargs, asked, tmp_path, capsys):
+    """A sweep's ``--timesteps 4096`` trained 8192 steps without a word: SB3 stops only between
+    rollouts (or vector steps); ``trained_steps`` predicts what ``learn`` then trains, and the run says so."""
+    import yaml
+
+    from gaitgym.training.run_config import resolve
+    from gaitgym.training.train import make_model, make_venv, say_rounding, trained_steps
+
+    hp = tmp_path / "hp.yml"
+    hp.write_text(yaml.safe_dump({"gaitgym/CompassGait-v0": kwargs}))
+    cfg = resolve("gaitgym/CompassGait-v0", algo, timesteps=asked, hyperparams=hp)
+    model = make_model(cfg, make_venv(cfg, cfg.n_envs, 0))
+    predicted = trained_steps(model, asked)
+    say_rounding(model, asked)
+    err = capsys.readouterr().err
+    assert f"--timesteps {asked} is no whole number of" in err and f"trains {predicted} steps" in err
+    model.learn(asked)
+    assert model.num_timesteps == predicted > asked

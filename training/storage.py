@@ -12,13 +12,12 @@
 * :func:`save_replay_buffer` / :func:`load_replay_buffer` -- the off-policy replay buffer as
   arrays in ``.npz`` (no pickle).
 * :func:`valid_checkpoint` -- whether a checkpoint zip is complete and readable.
-* :class:`RunLock` -- an exclusive ``flock`` on ``<run>/.lock`` while a process trains a run;
-  the kernel releases it when the process dies, even by ``kill -9``.
+* :class:`RunLock` -- an exclusive lock (``filelock``) on ``<run>/.lock`` while a process trains a
+  run; the operating system releases it when the process dies, even by ``kill -9``.
 """
 
 from __future__ import annotations
 
-import fcntl
 import io
 import json
 import os
@@ -154,27 +153,24 @@ class RunBusy(ValueError):
 
 
 class RunLock:
-    """Exclusive lock on a run directory while this process trains it (released on exit or death)."""
+    """Exclusive lock on a run directory while this process trains it: ``filelock`` on
+    ``<run>/.lock`` (``flock`` on POSIX, ``msvcrt`` on Windows), which the operating system releases
+    when the process dies, even by ``kill -9``."""
 
     def __init__(self, run_dir: Path):
+        from filelock import FileLock
+
         self.path = Path(run_dir) / ".lock"
-        self._fd: int | None = None
+        self._lock = FileLock(self.path)
 
     def __enter__(self) -> RunLock:
-        fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        from filelock import Timeout
+
         try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = os.read(fd, 64).decode(errors="replace").strip() or "?"
-            os.close(fd)
-            raise RunBusy(f"{self.path.parent} is being trained by another process (pid {holder}); wait for it or stop it first") from None
-        os.ftruncate(fd, 0)
-        os.write(fd, str(os.getpid()).encode())
-        self._fd = fd
+            self._lock.acquire(timeout=0)
+        except Timeout:
+            raise RunBusy(f"{self.path.parent} is being trained by another process; wait for it or stop it first") from None
         return self
 
     def __exit__(self, *exc) -> None:
-        if self._fd is not None:
-            fcntl.flock(self._fd, fcntl.LOCK_UN)
-            os.close(self._fd)
-            self._fd = None
+        self._lock.release()

@@ -28,13 +28,13 @@ values on top of the env's entry in ``<algo>.yml``; search spaces are in
 
 from __future__ import annotations
 
-import fcntl
 import os
 import re
 import secrets
 import socket
 import sys
 import time
+import warnings
 import zlib
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
@@ -102,7 +102,7 @@ def _objective(cfg_for, root: Path):
         from stable_baselines3.common.vec_env import VecNormalize
 
         from gaitgym.training.callbacks import EpisodeInfoCallback, SaveBestCallback, TrialEvalCallback
-        from gaitgym.training.train import _eval_env, make_model, make_venv
+        from gaitgym.training.train import _eval_env, make_model, make_venv, say_rounding
 
         cfg: RunConfig = cfg_for(trial)
         run_dir = root / f"trial_{trial.number}"
@@ -120,6 +120,7 @@ def _objective(cfg_for, root: Path):
             deterministic=True,
             callback_on_new_best=SaveBestCallback(run_dir / "best_model.zip"),
         )
+        say_rounding(model, cfg.n_timesteps, f"trial {trial.number}: --timesteps")
         try:
             model.learn(cfg.n_timesteps, callback=[EpisodeInfoCallback(), evaluation])
         finally:
@@ -173,29 +174,35 @@ def _bind_to_storage(folder: Path, study_name: str, storage_url: str) -> None:
     record.write_text(yaml.safe_dump({"study": study_name, "storage": shown}, sort_keys=False))
 
 
-@contextmanager
 def _file_lock(path: Path):
-    with open(path, "a+") as f:
-        fcntl.flock(f, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(f, fcntl.LOCK_UN)
+    """A blocking inter-process lock (``filelock``: POSIX and Windows)."""
+    from filelock import FileLock
+
+    return FileLock(path)
+
+
+@contextmanager
+def _quiet_optuna(optuna):
+    """Optuna warns that heartbeats and the constant liar are experimental at every worker start:
+    nothing a user can act on (the features are what a shared sweep needs), so not shown."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        yield
 
 
 def _open_study(optuna, storage_url: str, study_name: str, sampler, pruner, heartbeat: float, lock: Path | None):
     """Create or join the study; concurrent creators are serialized (SQLite) or retried (servers)."""
-    from optuna.storages import RDBStorage, RetryFailedTrialCallback
+    from optuna.storages import RDBStorage, RetryHeartbeatStaleTrialCallback
     from sqlalchemy.exc import IntegrityError, OperationalError, ProgrammingError
 
     for attempt in range(5):
         try:
-            with _file_lock(lock) if lock is not None else nullcontext():
+            with _file_lock(lock) if lock is not None else nullcontext(), _quiet_optuna(optuna):
                 storage = RDBStorage(
                     storage_url,
                     heartbeat_interval=heartbeat,
                     grace_period=2 * heartbeat,
-                    failed_trial_callback=RetryFailedTrialCallback(max_retry=1),
+                    heartbeat_stale_trial_callback=RetryHeartbeatStaleTrialCallback(max_retry=1),
                 )
                 return optuna.create_study(study_name=study_name, storage=storage, load_if_exists=True, direction="maximize",
                                            sampler=sampler, pruner=pruner)  # fmt: skip
@@ -240,7 +247,8 @@ def sweep(
     _bind_to_storage(folder / study_name, study_name, storage)
     sampler_seed = worker_seed(seed)
     print(f"sweep worker {socket.gethostname()}:{os.getpid()}: TPE sampler seed {sampler_seed}", file=sys.stderr)
-    sampler = optuna.samplers.TPESampler(seed=sampler_seed, constant_liar=True)
+    with _quiet_optuna(optuna):
+        sampler = optuna.samplers.TPESampler(seed=sampler_seed, constant_liar=True)
     pruner = optuna.pruners.MedianPruner(n_startup_trials=2, n_warmup_steps=1)
     study = _open_study(optuna, storage, study_name, sampler, pruner, heartbeat, lock)
 

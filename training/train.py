@@ -62,7 +62,9 @@ __all__ = [
     "make_venv",
     "new_run_dir",
     "resume",
+    "say_rounding",
     "train",
+    "trained_steps",
     "versions",
 ]
 
@@ -141,6 +143,23 @@ def make_model(cfg: RunConfig, venv, verbose: int = 0, **extra):
         raise ValueError(f"bad hyperparameters for {cfg.algo}: {exc}") from None
     setattr(model, INTERFACE_ATTRIBUTE, cfg.model_record())  # every zip of it carries what it was trained with
     return model
+
+
+def trained_steps(model, steps: int) -> int:
+    """How many environment steps ``model.learn(steps)`` runs from where the model stands: SB3 stops
+    only between rollouts (on-policy: ``n_steps`` x ``n_envs`` each) or vector steps (``n_envs``),
+    so a total that is no multiple of them is rounded up."""
+    chunk = int(getattr(model, "n_steps", 1)) * int(model.n_envs)
+    done = int(model.num_timesteps)
+    return done + -(-(steps - done) // chunk) * chunk if steps > done else done
+
+
+def say_rounding(model, steps: int, what: str = "--timesteps") -> None:
+    """Tell the user where SB3 will train past ``steps`` (rather than overshooting without a word)."""
+    end = trained_steps(model, steps)
+    if end != steps:
+        chunk = f"{model.n_steps} steps x {model.n_envs} envs" if hasattr(model, "n_steps") else f"{model.n_envs} envs"
+        print(f"{what} {steps} is no whole number of {type(model).__name__} rollouts ({chunk}): trains {end} steps", file=sys.stderr)
 
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
@@ -297,6 +316,7 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
         RollingCheckpointCallback(max(cfg.checkpoint_freq // n, 1), str(run_dir / "checkpoints"), name_prefix="model"),
         evaluation,
     ]
+    say_rounding(model, steps + (0 if reset else int(model.num_timesteps)))
     status, signum, reason = "completed", None, None
     with _Signals() as signals:
         try:
