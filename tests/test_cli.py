@@ -334,3 +334,57 @@ def test_a_timestep_budget_sb3_rounds_up_is_said_and_predicted(algo, kwargs, ask
     assert f"--timesteps {asked} is no whole number of" in err and f"trains {predicted} steps" in err
     model.learn(asked)
     assert model.num_timesteps == predicted > asked
+
+
+def test_every_table_says_which_env_settings_it_scored(tmp_path, capsys):
+    """Nothing said which settings a table scored: the header names the arguments that differ from
+    the env's defaults (an explicit one, a trained policy's interface), or says "defaults"."""
+    base = ["compare", "--env", "gaitgym/CompassGait-v0", "--policies", "hipswing", "--seeds", "0", "--no-plots", "--out", str(tmp_path)]
+    assert main(base) == 0
+    assert "Env settings scored: defaults." in capsys.readouterr().out
+    assert main([*base, "--env-kwargs", "n_steps=5", "max_torque=0.2"]) == 0
+    out = capsys.readouterr().out
+    assert "Env settings scored: max_torque=0.2, n_steps=5." in out
+    assert "Env settings scored: max_torque=0.2, n_steps=5." in (tmp_path / "CompassGait-v0" / "compare.md").read_text()
+
+
+def test_terminal_tables_fit_the_terminal_and_files_keep_everything():
+    """Terminal tables ran 363 characters wide: a table wider than the terminal loses its intervals
+    there, and if still too wide is transposed; text that fits is left alone."""
+    from gaitgym.training.cli import fit_tables
+
+    row = "| pd | " + " | ".join(f"{k}.25 [{k}.1, {k}.4]" for k in range(8)) + " |"
+    header = "| policy | " + " | ".join(f"metric_{k} (m)" for k in range(8)) + " |"
+    text = "\n".join(["# title", "", header, "|" + "---|" * 9, row, row.replace("pd", "smc")])
+    assert fit_tables(text, 400) == text
+    means = fit_tables(text, 150)
+    assert max(map(len, means.splitlines())) <= 150 and "| pd | 0.25 | 1.25 |" in means and "[" not in means.split("\n", 1)[1]
+    narrow = fit_tables(text, 60)
+    assert max(len(line) for line in narrow.splitlines() if line.startswith("|")) <= 60
+    assert "| metric (unit) | pd | smc |" in narrow and "| metric_3 (m) | 3.25 | 3.25 |" in narrow
+    assert narrow.endswith("(means only, to fit the terminal: the intervals are in the written .md file)")
+
+
+@pytest.mark.parametrize("env_id, field, unit, nominal", [("gaitgym/BionicAnkle-v0", "robot_mass", "kg", 60.0),
+                                                           ("gaitgym/CompassGait-v0", "leg_mass", "", 0.5)])  # fmt: skip
+def test_robustness_plots_carry_the_fields_unit_and_its_nominal_value(env_id, field, unit, nominal, tmp_path, monkeypatch):
+    """The mismatch plots lacked the varied field's unit and where the nominal model lies (the
+    compass walker's leg mass is its preset's where the config leaves it None)."""
+    import gymnasium as gym
+    import matplotlib.figure
+
+    from gaitgym.training.evaluate import Summary
+    from gaitgym.training.robustness import field_unit_and_nominal, plot_vary
+
+    u = gym.make(env_id).unwrapped
+    got_unit, at = field_unit_and_nominal(u.config, field)
+    at = at if at is not None else u.nominal_value(field)
+    assert (got_unit, at) == (unit, nominal)
+    figures = []
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", lambda self, *a, **k: figures.append(self))
+    rows = [(v, [Summary("pd", "rmse", "deg", 1.0 + v, 0.9 + v, 1.1 + v, 3)]) for v in (0.8 * nominal, 1.2 * nominal)]
+    plot_vary(field, rows, "rmse", "title", tmp_path / "p.png", got_unit, at)
+    (ax,) = figures[0].axes
+    assert ax.get_xlabel() == (f"{field} ({unit})" if unit else field) and ax.get_ylabel() == "rmse (deg)"
+    dashed = [line for line in ax.get_lines() if line.get_linestyle() == "--"]
+    assert len(dashed) == 1 and list(dashed[0].get_xdata()) == [nominal, nominal]

@@ -669,6 +669,10 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     base = ["eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--no-plots", "--out", str(tmp_path / "results")]
     refused = cli(*base, check=False)
     assert refused.returncode == 2 and "vecnormalize.pkl" in refused.stderr and "--trust" in refused.stderr
-    assert f"| {run.name} |" in cli(*base, "--trust").stdout
+    scored = cli(*base, "--trust").stdout
+    assert f"| {run.name} |" in scored
+    # scored in the env settings of the run's args.yml, as rl-zoo's enjoy scores it, and the table says so
+    assert "Env settings scored: n_cycles=1, preview_times=[0.1]." in scored
+    assert "Env settings scored: preview_times=[0.1]." in cli(*base, "--trust", "--default-settings").stdout
     clash = cli(*base, "--trust", "--env-kwargs", "preview_times=[0.05]", check=False)
     assert clash.returncode == 2 and "preview_times=[0.05] (trained with [0.1])" in clash.stderr

@@ -148,11 +148,12 @@ def _progress(total: int, desc: str, unit: str):
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False)
 
 
-def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str, trust: bool = False) -> str:
+def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plots: bool, stem: str, trust: bool = False,
+             trained_settings: bool = False) -> str:  # fmt: skip
     import gymnasium as gym
 
     from gaitgym.policies import model_path
-    from gaitgym.training.evaluate import count_episodes, evaluate, metric_units, summarize, write_csv, write_markdown
+    from gaitgym.training.evaluate import count_episodes, describe_settings, evaluate, metric_units, summarize, write_csv, write_markdown
 
     for spec in policies:  # an unknown name or a missing file is refused before any progress bar starts
         model_path(str(spec), env_id)
@@ -163,11 +164,12 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
             bar.set_postfix_str(f"{policy} seed {seed}", refresh=False)
             bar.update()
 
-        results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance, trust=trust)
+        results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance, trust=trust,
+                           trained_settings=trained_settings)  # fmt: skip
     env = gym.make(env_id, **env_kwargs)
     rows = summarize(results, metric_units(env))
     folder = out / _env_name(env_id)
-    text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, env_kwargs)
+    text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, describe_settings(results))
     write_csv(folder / f"{stem}.csv", rows)
     if plots:
         from gaitgym.training.plots import plot_trace
@@ -177,6 +179,58 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
                 plot_trace(env, r.trace, f"{env_id}: {r.policy} (seed {r.seed})", folder / "plots" / f"{r.policy}.png")
     env.close()
     return text
+
+
+def fit_tables(text: str, width: int) -> str:
+    """``text`` with every Markdown table wider than ``width`` made to fit a terminal: its cells'
+    ``[low, high]`` intervals dropped (the written ``.md`` file keeps them), and where it is still
+    too wide, transposed (one row per metric, one column per policy)."""
+    out, changed, table = [], False, []
+
+    def flush():
+        nonlocal changed
+        if table and max(map(len, table)) > width:
+            changed = True
+            rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in table]
+            means = [[re.sub(r" \[[^\]]*\]$", "", c) for c in row] for row in rows]
+            lines = _markdown(means)
+            if max(map(len, lines)) > width and len(means) > 2:
+                body = [row for k, row in enumerate(means) if k != 1]  # without the |---| rule
+                transposed = [list(col) for col in zip(*body)]
+                transposed[0][0] = "metric (unit)"
+                lines = _markdown(transposed)
+            out.extend(lines)
+        else:
+            out.extend(table)
+        table.clear()
+
+    import re
+
+    for line in text.splitlines():
+        if line.startswith("|"):
+            table.append(line)
+            continue
+        flush()
+        out.append(line)
+    flush()
+    if changed:
+        out.append("(means only, to fit the terminal: the intervals are in the written .md file)")
+    return "\n".join(out)
+
+
+def _markdown(rows: list[list[str]]) -> list[str]:
+    """Rows of cells as Markdown lines, the first a header (a rule row among them is rebuilt)."""
+    cells = [r for r in rows if not all(set(c) <= {"-"} for c in r)]
+    lines = ["| " + " | ".join(r) + " |" for r in cells]
+    lines.insert(1, "|" + "---|" * len(cells[0]))
+    return lines
+
+
+def _show(text: str) -> None:
+    """Print a result: in a terminal, with its tables fitted to the terminal's width (``fit_tables``)."""
+    import shutil
+
+    print(fit_tables(text, shutil.get_terminal_size().columns) if sys.stdout.isatty() else text)
 
 
 def _cmd_list(args) -> int:
@@ -196,12 +250,16 @@ def _cmd_eval(args) -> int:
 
         check_video_support(args.video)  # before the evaluation, not after it
     stem = f"eval_{policy_label(args.policy)}"
-    text = _compare(args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, stem, args.trust)
-    print(text)
+    # an rl-zoo run alone meets the env settings it was trained in, as rl-zoo's enjoy does; --env-kwargs override
+    text = _compare(args.env, [args.policy], args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, stem, args.trust,
+                    trained_settings=not args.default_settings)  # fmt: skip
+    _show(text)
     if args.video:
+        from gaitgym.training.evaluate import policy_env_kwargs
         from gaitgym.training.video import record_video
 
-        video = record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=kwargs, trust=args.trust)
+        scored = policy_env_kwargs(args.policy, args.env, kwargs, not args.default_settings)
+        video = record_video(args.env, args.policy, args.video, seed=args.seeds[0], env_kwargs=scored, trust=args.trust)
         print(f"video: {video}")
     return 0
 
@@ -216,7 +274,7 @@ def _cmd_compare(args) -> int:
     if args.vary or args.randomize or args.suite:
         return _robustness(args, policies, kwargs)
     text = _compare(args.env, policies, args.seeds, args.episodes, kwargs, Path(args.out), not args.no_plots, "compare", args.trust)
-    print(text)
+    _show(text)
     print(f"written under {Path(args.out) / _env_name(args.env)}/")
     return 0
 
@@ -240,7 +298,7 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
     with _progress(total, f"{_env_name(env_id)} robustness", "episode") as bar:
         text = run_suite(env_id, policies, args.seeds, args.episodes, kwargs, Path(args.out), getattr(args, "trust", False),
                          lambda *a: bar.update(), vary_spec=vary, randomize_spec=spec or {})  # fmt: skip
-    print(text)
+    _show(text)
     return 0
 
 
@@ -561,6 +619,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("eval", help="evaluate one policy")
     _add_eval_args(p, multi=False)
     p.add_argument("--video", type=Path, metavar="FILE", help="also render the first episode to FILE (.mp4 or .gif), headless")
+    p.add_argument("--default-settings", action="store_true", help="score an rl-baselines3-zoo run in the env's defaults (and "
+                   "--env-kwargs), not in the env settings of its args.yml / config.yml (which rl-zoo's enjoy applies)")  # fmt: skip
     p.set_defaults(func=_cmd_eval)
     p = sub.add_parser("compare", help="compare policies on the same seeds (Markdown + CSV + PNG)")
     _add_eval_args(p, multi=True)

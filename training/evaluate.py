@@ -18,12 +18,14 @@ import gymnasium as gym
 import numpy as np
 
 import gaitgym  # noqa: F401  (registers the ids)
-from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy
+from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy, model_path
+from gaitgym.policies.sb3 import training_record
 
 __all__ = [
     "EpisodeResult",
     "Summary",
     "count_episodes",
+    "describe_settings",
     "evaluate",
     "metric_units",
     "policy_label",
@@ -40,6 +42,7 @@ class EpisodeResult:
     episode: int
     metrics: dict[str, float]
     trace: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    env_kwargs: dict = field(default_factory=dict, repr=False)  # the env settings the episode was scored with
 
 
 @dataclass(frozen=True)
@@ -104,16 +107,45 @@ def policy_label(spec) -> str:
     return path.name if path.is_dir() else str(spec)
 
 
-def policy_env_kwargs(spec, env_id: str, env_kwargs: dict | None = None) -> dict:
+def policy_env_kwargs(spec, env_id: str, env_kwargs: dict | None = None, trained: bool = False) -> dict:
     """``env_kwargs`` plus the arguments a trained policy needs (its action mode, ...); an explicit
-    argument that contradicts the policy's training is an error."""
+    argument that contradicts the policy's training is an error.  ``trained=True`` starts an
+    rl-baselines3-zoo run from the env arguments it was trained with (its ``args.yml`` and
+    ``config.yml`` ``env_kwargs``, as rl-zoo's ``enjoy`` does), which ``env_kwargs`` then override;
+    gaitgym's own runs are scored in the env's defaults either way (their training settings, such as
+    randomized episodes or reward shaping, are not the conditions a comparison scores)."""
     env_kwargs = dict(env_kwargs or {})
     needed = interface_kwargs(str(spec), env_id)
     clash = interface_mismatch(needed, env_kwargs)
     if clash:
         detail = ", ".join(f"{k}={given!r} (trained with {v!r})" for k, (given, v) in clash.items())
         raise ValueError(f"policy {spec} cannot run with {detail}")
-    return env_kwargs | needed
+    path = model_path(str(spec), env_id) if trained else None
+    record = training_record(path) if path is not None else None
+    base = dict(record.env_kwargs) if record is not None and record.source == "rl-zoo" else {}
+    return base | env_kwargs | needed
+
+
+def _non_default(settings: dict, env) -> dict:
+    """The env arguments among ``settings`` whose values differ from the env's defaults."""
+    from gaitgym.envs.core.config import as_dict
+
+    config = getattr(env.unwrapped, "config", None)
+    if config is None:
+        return dict(settings)
+    defaults = as_dict(type(config)())
+    return {k: v for k, v in settings.items() if k not in defaults or interface_mismatch({k: v}, defaults)}
+
+
+def describe_settings(results: list[EpisodeResult]) -> str:
+    """Which env settings each policy was scored with (every table says it)."""
+    by_policy: dict[str, dict] = {}
+    for r in results:
+        by_policy.setdefault(r.policy, r.env_kwargs)
+    shown = {p: ", ".join(f"{k}={v!r}" for k, v in sorted(kw.items())) or "defaults" for p, kw in by_policy.items()}
+    if len(set(shown.values())) == 1:
+        return f"Env settings scored: {next(iter(shown.values()))}."
+    return "Env settings scored: " + "; ".join(f"{p}: {text}" for p, text in shown.items()) + "."
 
 
 def evaluate(
@@ -125,11 +157,14 @@ def evaluate(
     record: bool = True,
     progress=None,
     trust: bool = False,
+    trained_settings: bool = False,
 ) -> list[EpisodeResult]:
     """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds.
 
     ``trust=True`` allows loading models or statistics that can only be unpickled (which runs
-    their code): only for files from a trusted source (:mod:`gaitgym.policies.sb3`)."""
+    their code): only for files from a trusted source (:mod:`gaitgym.policies.sb3`).
+    ``trained_settings=True`` scores an rl-zoo run in the env settings it was trained with
+    (:func:`policy_env_kwargs`); by default every policy meets the same env."""
     seeds = list(seeds)
     if not seeds or any(isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0 for s in seeds):
         raise ValueError(f"seeds must be one or more non-negative integers, got {seeds!r}")
@@ -149,13 +184,15 @@ def evaluate(
     for spec in policies:
         name = policy_label(spec)
         for m, member in enumerate(_expand(spec)):
-            env = gym.make(env_id, **policy_env_kwargs(member, env_id, env_kwargs))
+            settings = policy_env_kwargs(member, env_id, env_kwargs, trained_settings)
+            env = gym.make(env_id, **settings)
             policy = make_policy(member, env, env_id, trust=trust)
+            settings = _non_default(settings, env)
             for i, seed in enumerate(seeds):
                 for episode in range(episodes):
                     first = m == 0 and i == 0 and episode == 0  # the trace of the first episode is kept for plots
                     metrics, trace = run_episode(env, policy, seed if episode == 0 else None, record and first)
-                    results.append(EpisodeResult(name, int(seed), episode, metrics, trace))
+                    results.append(EpisodeResult(name, int(seed), episode, metrics, trace, settings))
                     if progress is not None:
                         progress(name, seed, episode)
             env.close()
@@ -229,16 +266,15 @@ def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str
     return "\n".join(lines)
 
 
-def write_markdown(path: Path, env_id: str, rows: list[Summary], seeds, episodes: int, env_kwargs=None) -> str:
+def write_markdown(
+    path: Path, env_id: str, rows: list[Summary], seeds, episodes: int, settings: str = "Env settings scored: defaults."
+) -> str:
+    """``rows`` as a Markdown page with its n, seeds and the env settings scored (``describe_settings``)."""
     n = len(seeds) * episodes
     text = (
         f"# {canonical_id(env_id)}: policy comparison\n\n"
         f"{n} episodes per policy (seeds {list(seeds)}, {episodes} per seed), deterministic actions; "
-        f"mean [95 % bootstrap CI over episodes].\n"
-        + (f"Env arguments: {env_kwargs}\n" if env_kwargs else "")
-        + "\n"
-        + markdown_table(rows)
-        + "\n"
+        f"mean [95 % bootstrap CI over episodes].\n" + f"{settings}\n" + "\n" + markdown_table(rows) + "\n"
     )
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)

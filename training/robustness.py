@@ -59,7 +59,24 @@ def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
     return f"{metric} ({unit}), mean [95 % CI]:\n\n" + "\n".join(lines)
 
 
-def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: str, title: str, path: Path) -> Path:
+def field_unit_and_nominal(config, field: str) -> tuple[str, float | None]:
+    """The unit of a config field (``""`` where it has none) and its nominal value (None where it is
+    not a number: a group field's ``<field>.<group>`` reads its group's value)."""
+    import dataclasses
+
+    base, _, group = field.partition(".")
+    f = next((f for f in dataclasses.fields(config) if f.name == base), None)
+    value = getattr(config, base, None)
+    if group and isinstance(value, dict):
+        value = value.get(group, 0.0)
+    unit = f.metadata.get("unit", "") if f is not None else ""
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    return unit, float(value) if number else None
+
+
+def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: str, title: str, path: Path,
+              unit: str = "", nominal: float | None = None) -> Path:  # fmt: skip
+    """The primary metric of each policy against the varied ``field`` (in ``unit``), the nominal value marked."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -72,9 +89,11 @@ def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: 
         mean = np.array([r.mean for r in rows])
         ax.errorbar(values, mean, yerr=[mean - [r.ci_low for r in rows], [r.ci_high for r in rows] - mean], marker="o", capsize=3,
                     label=policy)  # fmt: skip
-    unit = next((r.unit for _, rs in per_value for r in rs if r.metric == metric), "")
-    ax.set_xlabel(field)
-    ax.set_ylabel(f"{metric} ({unit})")
+    metric_unit = next((r.unit for _, rs in per_value for r in rs if r.metric == metric), "")
+    if nominal is not None:  # where the controllers' model is: the mismatch is the distance from this line
+        ax.axvline(nominal, color="0.5", linestyle="--", linewidth=1, label=f"nominal {nominal:g} {unit}".rstrip())
+    ax.set_xlabel(f"{field} ({unit})" if unit else field)
+    ax.set_ylabel(f"{metric} ({metric_unit})")
     if all(r.mean > 0 for _, rs in per_value for r in rs if r.metric == metric):
         ax.set_yscale("log")  # policies differ by orders of magnitude
     ax.set_title(title, fontsize=10)
@@ -112,6 +131,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     vary_spec = suite.get("vary", {}) if vary_spec is None else vary_spec
     randomize_spec = suite.get("randomize") if randomize_spec is None else randomize_spec
     metric, units = u.primary_metric, metric_units(env)
+    nominal_config, nominal_of = u.config, getattr(u, "nominal_value", lambda field: None)
     env.close()
     folder = Path(out) / env_id.split("/")[-1]
     if nominal is None:
@@ -130,7 +150,9 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
         columns = [("nominal", nominal)] + [(f"{field} = {v:g}", rows) for v, rows in per_value]
         conditions += columns[1:]
         sections.append(f"## Varying `{field}`\n\n" + primary_table(columns, metric))
-        plot_vary(field, per_value, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png")
+        unit, at = field_unit_and_nominal(nominal_config, field)
+        at = at if at is not None else nominal_of(field)
+        plot_vary(field, per_value, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png", unit, at)
     if randomize_spec:
         rows = summarize(randomized(env_id, policies, randomize_spec, seeds, episodes, env_kwargs, trust, progress), units)
         _write(folder / "robustness", "randomized", rows, f"# {env_id}: randomized episodes, randomize = {randomize_spec}")

@@ -173,13 +173,20 @@ class CompassGaitEnv(gym.Env):
         self._sensing, self._delay = Sensing(cfg, self.observation_layout), ActionDelay(cfg.action_latency, 1)
         self._reset_episode(self.start)
 
+    # the config fields that override a preset's walker parameter, by parameter name
+    OVERRIDES = (("gamma", "gamma"), ("M", "hip_mass"), ("m", "leg_mass"), ("r", "foot_radius"))
+
     @staticmethod
     def parameters(cfg):
         """The walker's parameters: the preset with the config's overrides."""
-        changes = {
-            k: v for k, v in (("gamma", cfg.gamma), ("M", cfg.hip_mass), ("m", cfg.leg_mass), ("r", cfg.foot_radius)) if v is not None
-        }
+        changes = {k: getattr(cfg, name) for k, name in CompassGaitEnv.OVERRIDES if getattr(cfg, name) is not None}
         return replace(PRESETS[cfg.model], **changes)
+
+    def nominal_value(self, field: str) -> float | None:
+        """The nominal value of a config field that overrides a walker parameter (the preset's where
+        the config leaves it None), in the walker's units; None for other fields."""
+        name = dict((f, k) for k, f in self.OVERRIDES).get(field)
+        return None if name is None else float(getattr(self.parameters(self.config), name))
 
     def _use_config(self, cfg) -> None:
         """An episode of ``cfg`` (a draw of ``randomize``): its walker, sensing and latency; the
