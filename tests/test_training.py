@@ -649,6 +649,8 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
             "--eval-freq", "-1", "-f", str(tmp_path / "logs"), "--seed", "0"]  # fmt: skip
     out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", *args], cwd=tmp_path, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-3000:]
+    enjoy = subprocess.run([sys.executable, "-m", "rl_zoo3.enjoy", "--help"], capture_output=True, text=True)
+    assert enjoy.returncode == 0, enjoy.stderr[-2000:]  # the [zoo] extra covers what rl-zoo's scripts import (requests)
     (run,) = (tmp_path / "logs" / "ppo").glob("gaitgym-BionicAnkle-v0_*")
     assert (run / "gaitgym-BionicAnkle-v0.zip").is_file()
     assert "gaitgym" in (run / "gaitgym-BionicAnkle-v0" / "args.yml").read_text()  # the package rl-zoo3 imported

@@ -283,7 +283,7 @@ def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
         + _history_line(card["eval_during_training"])
         + f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
         f"MuJoCo {versions.get('mujoco')}\n"
-        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; mean [95 % bootstrap CI]\n\n"
+        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; mean [95 % t-interval of the mean]\n\n"
         f"## Primary metric\n\n`{p['name']}` ({p['unit']}): {p['pretrained']:.4g} against the best baseline's "
         f"{p['best_baseline_value']:.4g} "
         f"({p['best_baseline']}), ratio {p['ratio_to_best_baseline']:.3g}.  Along training (every checkpoint at nominal settings, "

@@ -593,7 +593,8 @@ def _add_eval_args(p, multi: bool):
         p.add_argument("--policies", nargs="+", help="baseline names, run dirs or model .zip files (default: all baselines)")
     else:
         p.add_argument("--policy", required=True, help="baseline name, 'pretrained', run dir or model .zip")
-    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2], help="evaluation seeds (non-negative)")
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=list(range(20)), help="evaluation seeds (non-negative; the default "
+                   "0 ... 19 gives the 20 episodes an interval needs to hold its coverage)")  # fmt: skip
     p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
     p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env config overrides")
     p.add_argument("--out", default="results", help="output folder")

@@ -3,7 +3,15 @@
 Each policy runs ``episodes`` episodes for every seed in ``seeds`` (the first reset of a seed is
 seeded, later ones continue its random stream), with deterministic actions.  Per episode the
 env's published ``episode_metrics`` are computed from ``info``; the summary gives the mean and a
-95 % bootstrap confidence interval over episodes.
+95 % Student-t interval of the mean over the n episodes (:func:`mean_interval`).
+
+The interval: a percentile bootstrap over 3 episodes -- the default before -- covers the mean about
+3 times in 4 (over 2, half the time; over 1 it is a point).  The t-interval holds its coverage at
+small n where episodes are normal or moderately skewed: simulated at n = 3, 5 and 20 it covers
+0.95 of normal and >= 0.93 of gamma(4) (skewness 1) samples (``tests/test_evaluate.py``); on
+strongly skewed data it undercovers (exponential: 0.89 at n = 3 to 0.92 at n = 20), which more
+episodes, not another formula, repair.  With one episode there is no interval (NaN, shown as
+"n = 1: no interval"); ``eval`` and ``compare`` score 20 episodes by default.
 """
 
 from __future__ import annotations
@@ -27,9 +35,12 @@ __all__ = [
     "count_episodes",
     "describe_settings",
     "evaluate",
+    "format_cell",
+    "mean_interval",
     "metric_units",
     "policy_label",
     "summarize",
+    "t_intervals",
     "write_csv",
     "write_markdown",
 ]
@@ -218,18 +229,33 @@ def _expand(spec) -> list[str]:
     return matches
 
 
-def bootstrap_ci(values, level: float = 0.95, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
-    """Percentile bootstrap interval of the mean of ``values``."""
+def mean_interval(values, level: float = 0.95) -> tuple[float, float]:
+    """Student-t interval of the mean of ``values`` (the finite ones): NaN for fewer than two
+    values, which allow no interval; a point where they do not vary."""
     values = np.asarray(values, dtype=float)
     values = values[np.isfinite(values)]
-    if len(values) == 0:
+    if len(values) < 2:
         return math.nan, math.nan
-    if len(values) == 1:
-        return float(values[0]), float(values[0])
-    rng = np.random.default_rng(seed)
-    means = rng.choice(values, (resamples, len(values)), replace=True).mean(axis=1)
-    alpha = (1.0 - level) / 2.0
-    return float(np.quantile(means, alpha)), float(np.quantile(means, 1.0 - alpha))
+    low, high = t_intervals(values[None], level)
+    return float(low[0]), float(high[0])
+
+
+def t_intervals(samples: np.ndarray, level: float = 0.95) -> tuple[np.ndarray, np.ndarray]:
+    """Student-t intervals of the mean of each row of ``samples`` (``scipy.stats.t``; rows of at
+    least two finite values)."""
+    from scipy import stats
+
+    n = samples.shape[-1]
+    mean = samples.mean(axis=-1)
+    half = stats.t.ppf(0.5 + level / 2, n - 1) * samples.std(axis=-1, ddof=1) / math.sqrt(n)
+    return mean - half, mean + half
+
+
+def format_cell(r: Summary) -> str:
+    """``mean [low, high]``, or ``mean (n = 1: no interval)`` where one episode allows none."""
+    if not (math.isfinite(r.ci_low) and math.isfinite(r.ci_high)) and r.n < 2:
+        return f"{_fmt(r.mean)} (n = {r.n}: no interval)"
+    return f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]"
 
 
 def summarize(results: list[EpisodeResult], units: dict[str, str]) -> list[Summary]:
@@ -238,7 +264,7 @@ def summarize(results: list[EpisodeResult], units: dict[str, str]) -> list[Summa
         mine = [r for r in results if r.policy == policy]
         for metric in mine[0].metrics:
             values = [r.metrics[metric] for r in mine]
-            low, high = bootstrap_ci(values)
+            low, high = mean_interval(values)
             rows.append(Summary(policy, metric, units.get(metric, ""), float(np.nanmean(values)), low, high, len(values)))
     return rows
 
@@ -251,7 +277,7 @@ def _fmt(x: float) -> str:
 
 
 def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str:
-    """Policies as rows, metrics as columns: ``mean [95 % CI]``."""
+    """Policies as rows, metrics as columns: ``mean [95 % t-interval]`` (:func:`format_cell`)."""
     metrics = metrics or list(dict.fromkeys(r.metric for r in rows if r.metric not in ("steps", "unstable")))
     units = {r.metric: r.unit for r in rows}
     header = "| policy | " + " | ".join(f"{m} ({units[m]})" for m in metrics) + " |"
@@ -261,7 +287,7 @@ def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str
         cells = []
         for m in metrics:
             r = by.get((policy, m))
-            cells.append("" if r is None else f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]")
+            cells.append("" if r is None else format_cell(r))
         lines.append(f"| {policy} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -274,7 +300,7 @@ def write_markdown(
     text = (
         f"# {canonical_id(env_id)}: policy comparison\n\n"
         f"{n} episodes per policy (seeds {list(seeds)}, {episodes} per seed), deterministic actions; "
-        f"mean [95 % bootstrap CI over episodes].\n" + f"{settings}\n" + "\n" + markdown_table(rows) + "\n"
+        f"mean [95 % Student-t interval of the mean over the n = {n} episodes].\n" + f"{settings}\n" + "\n" + markdown_table(rows) + "\n"
     )
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.training.evaluate import Summary, _fmt, evaluate, markdown_table, metric_units, summarize
+from gaitgym.training.evaluate import Summary, _fmt, evaluate, format_cell, markdown_table, metric_units, summarize
 
 __all__ = ["parse_randomize_args", "parse_vary_args", "primary_table", "randomized", "run_suite", "suite_means", "vary"]
 
@@ -45,11 +45,11 @@ def randomized(env_id, policies, spec: dict, seeds, episodes=1, env_kwargs=None,
 
 
 def _cell(r: Summary | None) -> str:
-    return "" if r is None else f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]"
+    return "" if r is None else format_cell(r)
 
 
 def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
-    """Policies as rows, one column per condition: the primary metric's mean [95 % CI]."""
+    """Policies as rows, one column per condition: the primary metric's mean [95 % t-interval]."""
     unit = next((r.unit for _, rows in columns for r in rows if r.metric == metric), "")
     lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
     policies = list(dict.fromkeys(r.policy for _, rows in columns for r in rows))
@@ -137,7 +137,8 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     if nominal is None:
         nominal = summarize(evaluate(env_id, policies, seeds, episodes, env_kwargs, record=False, progress=progress, trust=trust), units)
     sections = [f"# {env_id}: robustness", f"Policies scored where the simulated device is not the nominal model the controllers "
-                f"read; {len(seeds)} seeds x {episodes} episode(s) per condition."]  # fmt: skip
+                f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: mean [95 % Student-t interval of the mean over "
+                f"the n = {len(seeds) * episodes} episodes]."]  # fmt: skip
     conditions: list[tuple[str, list[Summary]]] = []  # (label, summaries) of every mismatched condition
     for field, values in vary_spec.items():
         per_value = [
