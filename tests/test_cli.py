@@ -312,7 +312,7 @@ def test_version_and_defaults_in_help(capsys):
     with pytest.raises(SystemExit):
         main(["compare", "--help"])
     out = " ".join(capsys.readouterr().out.split())
-    assert "episodes per seed (default: 1)" in out and "(default: 0 1 2)" in out and "output folder (default: results)" in out
+    assert "episodes per seed (default: 1)" in out and "the default 0 ... 19" in out and "output folder (default: results)" in out
 
 
 @pytest.mark.parametrize("algo, kwargs, asked", [("ppo", {"n_envs": 2, "n_steps": 128, "batch_size": 64}, 300), ("sac", {"n_envs": 2}, 5)])
