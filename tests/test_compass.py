@@ -244,3 +244,28 @@ def test_limit_cycle_cli_refuses_non_finite_parameters(capsys):
             main(["limit-cycle", *argv])
         assert exit_info.value.code == 2
         assert f"argument {argv[0]}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("kwargs", [{"model": "passive_slope", "gamma": 0.012}, {"model": "passive_slope", "leg_mass": 2.0},
+                                    {"leg_mass": 0.6}])  # fmt: skip
+def test_a_walker_given_its_own_parameters_starts_on_its_own_gait(kwargs):
+    """With a slope or a mass given, the start fell back to a fixed (0.2, 0.25, 0.2) and the passive
+    walker fell at its first step: it now starts on that walker's fixed point -- one stride from
+    it (the source's stride function, under the flat preset's Hipswing for the flat walker)
+    returns to it -- and walks its episode without falling."""
+    from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING, stride
+
+    env = gym.make("gaitgym/CompassGait-v0", reset_noise_scale=0.0, **kwargs)
+    u = env.unwrapped
+    assert u.starts_on_gait and not np.allclose(u.start, START[kwargs.get("model", "flat_hip")], atol=1e-4)
+    controller = FLAT_HIPSWING if kwargs.get("model", "flat_hip") == "flat_hip" else None
+    np.testing.assert_allclose(stride(CompassWalker(u.params), u.start, controller), u.start, atol=1e-8)
+    policy = make_policy("hipswing" if controller else "zero", env)
+    metrics, _ = run_episode(env, policy, 0)
+    assert metrics["heel_strikes"] == u.config.n_steps  # truncated after its steps, never terminated by a fall
+
+
+def test_a_walker_without_a_gait_warns_and_says_so():
+    with pytest.warns(UserWarning, match="no period-1 gait of this passive_slope walker"):
+        env = gym.make("gaitgym/CompassGait-v0", model="passive_slope", gamma=-0.05)
+    assert not env.unwrapped.starts_on_gait and tuple(env.unwrapped.start) == (0.2, 0.25, 0.2)

@@ -23,13 +23,15 @@ DummyVecEnv.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassWalker
+from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
 from gaitgym.envs.core.contract import RewardComposer, check_action, check_not_ended, check_reset
 from gaitgym.envs.core.docs import document_arguments
@@ -46,6 +48,22 @@ PRESETS = {"flat_hip": FLAT_HIP, "passive_slope": PASSIVE_SLOPE}
 # post-impact fixed points (theta, theta1', theta2') of the presets' period-1 gaits (limit_cycle.py;
 # flat_hip under the source's Hipswing/Hipfree with P = 0.2, D = 0.1, q3ref = 0.4); tested there
 START = {"flat_hip": (0.20310595, 0.27538992, 0.20767207), "passive_slope": (0.20016107, 0.19990606, 0.18410059)}
+# where a walker has no period-1 gait near its preset's (a slope too steep, a passive walker uphill)
+NO_GAIT_START = (0.2, 0.25, 0.2)
+
+
+@lru_cache(maxsize=64)
+def gait_start(params: CompassParameters, model: str) -> tuple[float, float, float] | None:
+    """The post-impact fixed point of this walker's period-1 gait (passive, or under the flat
+    preset's Hipswing/Hipfree controller), found from its preset's; None where there is none
+    near it.  Cached: a root solve costs a few seconds."""
+    from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING, fixed_point
+
+    try:
+        z, _ = fixed_point(params, START[model], FLAT_HIPSWING if model == "flat_hip" else None)
+    except ValueError:
+        return None
+    return tuple(float(v) for v in z)
 
 
 @dataclass(frozen=True)
@@ -117,8 +135,13 @@ class CompassGaitEnv(gym.Env):
 
     ## Starting State
 
-    On the preset's period-1 limit cycle just after a heel strike, times (1 + uniform noise of
-    relative size ``reset_noise_scale``).
+    On this walker's period-1 limit cycle just after a heel strike -- the preset's, or for a walker
+    whose ``gamma``, ``hip_mass``, ``leg_mass`` or ``foot_radius`` is given, its own fixed point,
+    solved at construction from the preset's (passive, or under the flat preset's Hipswing/Hipfree
+    controller; cached per walker) -- times (1 + uniform noise of relative size
+    ``reset_noise_scale``).  Where no gait is found the env warns, ``starts_on_gait`` is False and
+    episodes start from (0.2, 0.25, 0.2).  A randomized episode starts from the nominal walker's
+    fixed point: its draw is a perturbation of that gait.
 
     ## Episode End
 
@@ -167,8 +190,16 @@ class CompassGaitEnv(gym.Env):
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
         self._rewards = RewardComposer(cfg.reward_weights, self.reward_terms, type(self).__name__)
-        overridden = any(v is not None for v in (cfg.gamma, cfg.hip_mass, cfg.leg_mass, cfg.foot_radius))
-        self.start = np.asarray(START[cfg.model] if not overridden else (0.2, 0.25, 0.2), dtype=float)
+        overridden = self.params != PRESETS[cfg.model]
+        start = START[cfg.model] if not overridden else gait_start(self.params, cfg.model)
+        self.starts_on_gait = start is not None  # False: no period-1 gait was found for this walker
+        if start is None:
+            warnings.warn(
+                f"CompassGait-v0: no period-1 gait of this {cfg.model} walker ({self.params}) near its preset's: episodes start "
+                f"from {NO_GAIT_START}, and a passive walker falls within a few steps", stacklevel=2,
+            )  # fmt: skip
+            start = NO_GAIT_START
+        self.start = np.asarray(start, dtype=float)
         self._episode_config, self._draws = cfg, {}
         self._sensing, self._delay = Sensing(cfg, self.observation_layout), ActionDelay(cfg.action_latency, 1)
         self._reset_episode(self.start)

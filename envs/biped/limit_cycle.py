@@ -31,6 +31,7 @@ __all__ = [
     "basin_samples",
     "continuation",
     "find_limit_cycle",
+    "fixed_point",
     "flat_hipswing_cycle",
     "passive_slope_cycle",
     "passive_slope_cycles",
@@ -93,8 +94,9 @@ class LimitCycle:
         return self.step_length / self.step_period
 
 
-def find_limit_cycle(params: CompassParameters, guess, controller=None) -> LimitCycle:
-    """Period-1 fixed point near ``guess`` with its eigenvalues, step length and period."""
+def fixed_point(params: CompassParameters, guess, controller=None) -> tuple[np.ndarray, float]:
+    """The period-1 fixed point of the stride function near ``guess`` and its residual (a
+    ValueError where the root finder finds none)."""
     walker = CompassWalker(params)
 
     def g(z):
@@ -105,9 +107,16 @@ def find_limit_cycle(params: CompassParameters, guess, controller=None) -> Limit
     residual = float(np.abs(g(sol.x)).max())
     if not sol.success and residual > 1e-8:
         raise ValueError(f"no fixed point found near {guess}: {sol.message} (residual {residual:.2e})")
-    step = walker.step(_state(sol.x), controller)
-    eig = np.linalg.eigvals(stride_jacobian(walker, sol.x, controller))
-    return LimitCycle(sol.x, eig, step.length, step.duration, residual)
+    return sol.x, residual
+
+
+def find_limit_cycle(params: CompassParameters, guess, controller=None) -> LimitCycle:
+    """Period-1 fixed point near ``guess`` with its eigenvalues, step length and period."""
+    z, residual = fixed_point(params, guess, controller)
+    walker = CompassWalker(params)
+    step = walker.step(_state(z), controller)
+    eig = np.linalg.eigvals(stride_jacobian(walker, z, controller))
+    return LimitCycle(z, eig, step.length, step.duration, residual)
 
 
 def passive_slope_cycle(gamma: float = PASSIVE_SLOPE.gamma) -> LimitCycle:
