@@ -388,3 +388,16 @@ def test_robustness_plots_carry_the_fields_unit_and_its_nominal_value(env_id, fi
     assert ax.get_xlabel() == (f"{field} ({unit})" if unit else field) and ax.get_ylabel() == "rmse (deg)"
     dashed = [line for line in ax.get_lines() if line.get_linestyle() == "--"]
     assert len(dashed) == 1 and list(dashed[0].get_xdata()) == [nominal, nominal]
+
+
+def test_a_glob_of_run_directories_passes_the_early_policy_check(tmp_path, capsys):
+    """The check that refuses a missing file before the progress bar starts expands globs first
+    (a glob of run directories is a policy), and refuses one that matches nothing."""
+    from gaitgym.training.evaluate import check_policies
+
+    for name in ("BionicAnkle-v0__ppo__0__x", "BionicAnkle-v0__ppo__1__x"):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "best_model.zip").write_bytes(b"")
+    check_policies(["pd", str(tmp_path / "BionicAnkle-v0__ppo__*")], ID)
+    with pytest.raises(FileNotFoundError, match="no run directory or model matches"):
+        check_policies([str(tmp_path / "nothing__*")], ID)

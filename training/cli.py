@@ -152,11 +152,18 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
              trained_settings: bool = False) -> str:  # fmt: skip
     import gymnasium as gym
 
-    from gaitgym.policies import model_path
-    from gaitgym.training.evaluate import count_episodes, describe_settings, evaluate, metric_units, summarize, write_csv, write_markdown
+    from gaitgym.training.evaluate import (
+        check_policies,
+        count_episodes,
+        describe_settings,
+        evaluate,
+        metric_units,
+        summarize,
+        write_csv,
+        write_markdown,
+    )
 
-    for spec in policies:  # an unknown name or a missing file is refused before any progress bar starts
-        model_path(str(spec), env_id)
+    check_policies(policies, env_id)  # an unknown name or a missing file is refused before any progress bar starts
     total = count_episodes(policies, seeds, episodes)
     with _progress(total, _env_name(env_id), "episode") as bar:
 

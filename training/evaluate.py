@@ -32,6 +32,7 @@ from gaitgym.policies.sb3 import training_record
 __all__ = [
     "EpisodeResult",
     "Summary",
+    "check_policies",
     "count_episodes",
     "describe_settings",
     "evaluate",
@@ -217,6 +218,13 @@ def count_episodes(policies, seeds, episodes: int) -> int:
 
 def _is_glob(spec) -> bool:
     return any(c in str(spec) for c in "*?[")
+
+
+def check_policies(policies, env_id: str) -> None:
+    """Refuse an unknown policy name or a missing file now, before any episode (globs expanded)."""
+    for spec in policies:
+        for member in _expand(spec):
+            model_path(member, env_id)
 
 
 def _expand(spec) -> list[str]:
