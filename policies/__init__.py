@@ -31,6 +31,7 @@ __all__ = [
     "interface_mismatch",
     "interface_of",
     "known_env_id",
+    "plain_value",
     "make_policy",
     "model_path",
     "pretrained_path",
@@ -235,10 +236,16 @@ def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):
     return SB3Policy.load(path, env, env_id, name="pretrained" if spec == "pretrained" else None, trust=trust)
 
 
+def plain_value(value):
+    """A config value as YAML and JSON spell it alike: tuples are lists, integers floats, mappings
+    compared entry by entry -- so a record written by one and read by the other compares equal."""
+    if isinstance(value, dict):
+        return {k: plain_value(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [plain_value(v) for v in value]
+    return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
+
+
 def interface_mismatch(needed: dict, have: dict) -> dict:
-    """``{name: (have, needed)}`` for the arguments in both that differ (YAML turns tuples to lists)."""
-
-    def normal(value):
-        return list(value) if isinstance(value, (tuple, list)) else value
-
-    return {k: (have[k], v) for k, v in needed.items() if k in have and normal(have[k]) != normal(v)}
+    """``{name: (have, needed)}`` for the arguments in both that differ (:func:`plain_value`)."""
+    return {k: (have[k], v) for k, v in needed.items() if k in have and plain_value(have[k]) != plain_value(v)}

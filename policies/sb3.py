@@ -374,12 +374,12 @@ def _check_agrees(path: Path, own: dict, record: TrainingRecord | None) -> None:
     (edited, or another run's) is refused, naming the field and both values."""
     if record is None or record.source == "rl-zoo":
         return
-    from gaitgym.policies import canonical_id
+    from gaitgym.policies import canonical_id, plain_value
 
     said = {name: getattr(record, attr) for name, attr in _OWN_FIELDS}
     if record.env_id is not None:
         said["env_id"] = canonical_id(record.env_id)
-    refuse_disagreement(record.path, path, {k: (v, own[k]) for k, v in said.items() if k in own and _plain(v) != _plain(own[k])})
+    refuse_disagreement(record.path, path, {k: (v, own[k]) for k, v in said.items() if k in own and plain_value(v) != plain_value(own[k])})
 
 
 def refuse_disagreement(record_path: Path, path: Path, wrong: dict) -> None:
@@ -388,15 +388,6 @@ def refuse_disagreement(record_path: Path, path: Path, wrong: dict) -> None:
         detail = ", ".join(f"{k}={have!r} where the model was trained with {want!r}" for k, (have, want) in wrong.items())
         raise ValueError(f"{record_path} disagrees with the model it describes ({Path(path).name}'s own record): {detail}; "
                          "refusing to score it")  # fmt: skip
-
-
-def _plain(value):
-    """YAML and JSON spell a record alike: tuples are lists, 0.2 and 0.2 are equal however written."""
-    if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
 
 
 def _check_fits(path, data, record, own, env_id, obs_shape, act_shape) -> None:

@@ -192,45 +192,31 @@ def fit_tables(text: str, width: int) -> str:
     """``text`` with every Markdown table wider than ``width`` made to fit a terminal: its cells'
     ``[low, high]`` intervals dropped (the written ``.md`` file keeps them), and where it is still
     too wide, transposed (one row per metric, one column per policy)."""
-    out, changed, table = [], False, []
-
-    def flush():
-        nonlocal changed
-        if table and max(map(len, table)) > width:
-            changed = True
-            rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in table]
-            means = [[re.sub(r" \[[^\]]*\]$", "", c) for c in row] for row in rows]
-            lines = _markdown(means)
-            if max(map(len, lines)) > width and len(means) > 2:
-                body = [row for k, row in enumerate(means) if k != 1]  # without the |---| rule
-                transposed = [list(col) for col in zip(*body)]
-                transposed[0][0] = "metric (unit)"
-                lines = _markdown(transposed)
-            out.extend(lines)
-        else:
-            out.extend(table)
-        table.clear()
-
+    import itertools
     import re
 
-    for line in text.splitlines():
-        if line.startswith("|"):
-            table.append(line)
+    out, changed = [], False
+    for is_table, block in itertools.groupby(text.splitlines(), key=lambda line: line.startswith("|")):
+        lines = list(block)
+        if not is_table or max(map(len, lines)) <= width:
+            out += lines
             continue
-        flush()
-        out.append(line)
-    flush()
+        changed = True
+        rows = [[re.sub(r" \[[^\]]*\]$", "", c.strip()) for c in line.strip().strip("|").split("|")] for line in lines]
+        rows = [r for r in rows if not all(set(c) <= {"-"} for c in r)]  # without the |---| rule
+        if max(map(len, _markdown(rows))) > width and len(rows) > 1:
+            rows = [list(column) for column in zip(*rows)]
+            rows[0][0] = "metric (unit)"
+        out += _markdown(rows)
     if changed:
         out.append("(means only, to fit the terminal: the intervals are in the written .md file)")
     return "\n".join(out)
 
 
 def _markdown(rows: list[list[str]]) -> list[str]:
-    """Rows of cells as Markdown lines, the first a header (a rule row among them is rebuilt)."""
-    cells = [r for r in rows if not all(set(c) <= {"-"} for c in r)]
-    lines = ["| " + " | ".join(r) + " |" for r in cells]
-    lines.insert(1, "|" + "---|" * len(cells[0]))
-    return lines
+    """Rows of cells as Markdown lines, the first a header."""
+    lines = ["| " + " | ".join(r) + " |" for r in rows]
+    return lines[:1] + ["|" + "---|" * len(rows[0])] + lines[1:]
 
 
 def _show(text: str) -> None:

@@ -26,7 +26,7 @@ import gymnasium as gym
 import numpy as np
 
 import gaitgym  # noqa: F401  (registers the ids)
-from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy, model_path
+from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy, model_path, plain_value
 from gaitgym.policies.sb3 import training_record
 
 __all__ = [
@@ -146,7 +146,7 @@ def _non_default(settings: dict, env) -> dict:
     if config is None:
         return dict(settings)
     defaults = as_dict(type(config)())
-    return {k: v for k, v in settings.items() if k not in defaults or interface_mismatch({k: v}, defaults)}
+    return {k: v for k, v in settings.items() if k not in defaults or plain_value(v) != plain_value(defaults[k])}
 
 
 def describe_settings(results: list[EpisodeResult]) -> str:

@@ -355,9 +355,8 @@ _DISK_FULL = (errno.ENOSPC, errno.EDQUOT)
 
 def _disk_full(run_dir: Path, model, exc: OSError) -> str:
     """What to tell the user when the disk holding a run filled up: what failed, what was kept."""
-    found = (run_dir / "checkpoints").glob("model_*_steps.zip")
-    kept = sorted((int(m.group(1)), p.name) for p in found if (m := _CHECKPOINT.search(p.name)))
-    last = f"the last complete checkpoint, checkpoints/{kept[-1][1]}, is kept" if kept else "no checkpoint had been written yet"
+    kept = _checkpoints(run_dir)
+    last = f"the last complete checkpoint, checkpoints/{kept[-1][1].name}, is kept" if kept else "no checkpoint had been written yet"
     return (
         f"the disk holding {run_dir} is full ({exc.strerror or exc} writing {exc.filename or 'a log file'}): training stopped at step "
         f"{int(model.num_timesteps)}; the partial file was removed and {last}. Free space, then continue with "
@@ -399,6 +398,12 @@ def _start(cfg: RunConfig, run_dir: Path, steps: int, quiet: bool, progress: boo
 _CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
 
 
+def _checkpoints(run_dir: Path) -> list[tuple[int, Path]]:
+    """A run's checkpoints ``model_<n>_steps.zip`` as (n, path), oldest first."""
+    found = Path(run_dir, "checkpoints").glob("model_*_steps.zip")
+    return sorted((int(m.group(1)), p) for p in found if (m := _CHECKPOINT.search(p.name)))
+
+
 def usable_checkpoint(cfg: RunConfig, run_dir: Path, trust: bool = False) -> Path:
     """The newest checkpoint of a run that restores completely -- its zip whole, its ``data`` JSON
     and counters readable, its statistics (where the run normalizes) valid and of the env's
@@ -409,7 +414,7 @@ def usable_checkpoint(cfg: RunConfig, run_dir: Path, trust: bool = False) -> Pat
 
     normalized = cfg.normalize is not None
     folder = Path(run_dir) / "checkpoints"
-    found = sorted((int(m.group(1)), p) for p in folder.glob("model_*_steps.zip") if (m := _CHECKPOINT.search(p.name)))
+    found = _checkpoints(run_dir)
     if not found:
         raise FileNotFoundError(f"no checkpoint in {folder} (expected model_<n>_steps.zip)")
     reference, skipped = None, 0
@@ -484,7 +489,7 @@ def resume(
         if done is not None and done >= target:
             print(f"{run_dir} already completed {done} steps (final_model.zip); nothing to train", file=sys.stderr)
             return TrainResult(run_dir, "completed", done)
-        if not (run_dir / "final_model.zip").is_file() and not list((run_dir / "checkpoints").glob("model_*_steps.zip")):
+        if not (run_dir / "final_model.zip").is_file() and not _checkpoints(run_dir):
             # stopped before its first checkpoint (a signal or kill -9 while it was being set up): start it again
             print(f"{run_dir} has no checkpoint yet (it was stopped before its first one): training it from step 0", file=sys.stderr)
             return _start(cfg, run_dir, target, quiet, progress, _segment(run_dir, 0))
