@@ -38,7 +38,7 @@ def residual_run(tmp_path_factory):
 
     run = tmp_path_factory.mktemp("run")
     env = gym.make("gaitgym/Biped-v0", action_mode="residual")
-    PPO("MlpPolicy", env, n_steps=64, device="cpu").save(run / "best_model.zip")
+    PPO("MlpPolicy", env, n_steps=64, device="cpu", seed=0).save(run / "best_model.zip")  # seeded: its init must not follow other tests
     env.close()
     config = {"env_id": "gaitgym/Biped-v0", "algo": "ppo", "env_kwargs": {"action_mode": "residual", "random_start_phase": True}}
     (run / "config.yaml").write_text(yaml.safe_dump(config))
