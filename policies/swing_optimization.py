@@ -13,7 +13,9 @@ without the ground constraint the belt still stops a foot that touches it):
   returns the closest reachable state when the exact one is not reachable (the source reports
   a final position error);
 * swivel bound and ground clearance are inequality constraints at every control step (the
-  clearance inside the mid-swing window of ``envs/pelvis/task.py``);
+  clearance: the step's lowest over its physics steps inside the mid-swing window of
+  ``envs/pelvis/task.py``, the env's ``window_clearance``, so that no contact between two control
+  samples escapes it);
 * SciPy's SLSQP solves it; gradients by forward differences, all ``1 + 2 knots`` perturbed
   rollouts stepped together on ``mujoco.batch``.
 
@@ -39,7 +41,6 @@ from scipy.optimize import minimize
 
 from gaitgym.envs.core.batch import BatchedSimulation
 from gaitgym.envs.pelvis.env import PelvisSwingAssistEnv
-from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW
 
 __all__ = ["SwingPlan", "optimize_swing", "rollout"]
 
@@ -82,14 +83,18 @@ def _interpolate(z, knots, steps):
 def rollout(sim, actions):
     """Roll out noise-free swings with ``actions`` (B, steps, 2) in ``sim`` (a BatchedSimulation).
 
-    Returns the observations at every control step, (B, steps + 1, n_obs).
+    Returns the observations at every control step, (B, steps + 1, n_obs), and each step's lowest
+    clearance inside the clearance window over its physics steps (m), (B, steps): +inf for the
+    steps outside it.
     """
     b, steps, _ = actions.shape
     obs = np.empty((b, steps + 1, sim.obs.shape[1]))
+    clearance = np.empty((b, steps))
     obs[:, 0] = sim.reset()
     for k in range(steps):
-        obs[:, k + 1] = sim.step(np.clip(actions[:, k], -1.0, 1.0))[0]
-    return obs
+        out = sim.step(np.clip(actions[:, k], -1.0, 1.0))
+        obs[:, k + 1], clearance[:, k] = out[0], out[5]["window_clearance"]
+    return obs, clearance
 
 
 def _pd_guess(config, steps, hike: float):
@@ -137,16 +142,16 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     s = task.observation_layout.slices
     w = task.effort_weights
     dt = task.dt
-    lo, hi = CLEARANCE_WINDOW
-    progress = np.arange(steps + 1) / steps
-    window = (progress >= lo) & (progress <= hi)
+
+    # the control steps with a physics step inside the clearance window (fixed by the clock: the env's +inf elsewhere)
+    window = np.isfinite(rollout(sim, np.zeros((sim.num_envs, steps, 2)))[1][0])
 
     def evaluate(z):
         """Objective and constraints for z and its n forward-difference perturbations."""
         z = np.asarray(z, dtype=float)
         batch = np.vstack([z, z + fd_step * np.eye(n)])
         actions = _interpolate(batch, knots, steps)
-        obs = rollout(sim, actions)
+        obs, clearance = rollout(sim, actions)
         tau = task.action_scale.to_physical(actions)
         effort = np.sum(w * tau**2, axis=(1, 2)) * dt
         final = obs[:, -1]
@@ -157,9 +162,9 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
             swivel = obs[:, 1:, s["q"]][..., 1]
             cons.append(task.bounds[1] ** 2 - swivel**2)
         if ground:
-            cons.append(obs[:, window, s["foot_clearance"]][..., 0] / 0.01)
+            cons.append(clearance[:, window] / 0.01)
         cons = np.concatenate(cons, -1) if cons else np.zeros((len(batch), 0))
-        return objective, cons, obs
+        return objective, cons, (obs, clearance)
 
     cache = {}
 
@@ -167,8 +172,8 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         k = np.asarray(z).tobytes()
         if k not in cache:
             cache.clear()
-            obj, cons, obs = evaluate(z)
-            cache[k] = (obj[0], (obj[1:] - obj[0]) / fd_step, cons[0], (cons[1:] - cons[0]).T / fd_step, obs[0])
+            obj, cons, (obs, clearance) = evaluate(z)
+            cache[k] = (obj[0], (obj[1:] - obj[0]) / fd_step, cons[0], (cons[1:] - cons[0]).T / fd_step, (obs[0], clearance[0]))
         return cache[k]
 
     idx = np.linspace(0, steps - 1, knots).round().astype(int)
@@ -189,7 +194,7 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     result = min(results, key=rank)
     z = result.x
     actions = _interpolate(z[None], knots, steps)[0]
-    obs = get(z)[4]
+    obs, clearance = get(z)[4]
     tau = task.action_scale.to_physical(actions)
     final = obs[-1]
     plan = SwingPlan(
@@ -200,7 +205,7 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         tilt_effort=float(np.sum(w[0] * tau[:, 0] ** 2) * dt),
         final_position_error=float(np.linalg.norm(final[s["heel_error"]])),
         final_joint_error=float(np.sqrt(np.mean(np.square(final[s["q"]] - task.target)))),
-        min_clearance=float(obs[window, s["foot_clearance"]].min()),
+        min_clearance=float(clearance[window].min()),
         peak_swivel=float(np.abs(obs[:, s["q"]][:, 1]).max()),
         objective=float(get(z)[0]),
         success=bool(result.success),

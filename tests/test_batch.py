@@ -257,7 +257,7 @@ def test_the_per_step_methods_of_compiled_tasks_read_their_constants_only_from_k
     import ast
     import inspect
 
-    per_step = {"actuate", "observe", "reward", "metrics", "outcome", "terminated", "needs_substeps", "substep", "near_bounds",
+    per_step = {"actuate", "observe", "reward", "metrics", "outcome", "terminated", "needs_substeps", "substep", "exact_joints",
                 "terminal_error"}  # fmt: skip
     structure = {"_k", "_p", "observation_layout", "reward_terms", "step_outputs", "_leg_joints"}
     for env_id in BATCHABLE:

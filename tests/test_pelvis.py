@@ -81,9 +81,10 @@ def test_simulation_applies_the_passive_moments(env):
     np.testing.assert_allclose(u.model.dof_damping[u.task.leg_v], damping)
     mujoco.mj_forward(u.model, u.data)
     np.testing.assert_allclose(u.data.qfrc_damper[u.task.leg_v], -damping * u.data.qvel[u.task.leg_v], atol=1e-9)
-    # a control step away from the bounds: MuJoCo's joint spring (linearized about the step's
+    # a slow control step away from the bounds: MuJoCo's joint spring (linearized about the step's
     # start) plus the applied moment give the polynomials at the angles the step ends with
     env.reset(seed=0)
+    u.data.qvel[u.task.leg_v] *= 0.2  # (the toe-off knee, 5 rad/s, is fast enough to be simulated exactly)
     env.step(np.zeros(2))
     mujoco.mj_forward(u.model, u.data)
     q = u.data.qpos[leg_q]
@@ -104,6 +105,13 @@ def test_the_linearization_is_the_polynomials_value_and_slope():
         got_m, got_k = passive.linearization_scalar(row.tolist())
         assert_agree(got_m, m, err_msg="moment")
         assert_agree(got_k, k, err_msg="stiffness")
+    # the curvature that decides where the linearization is good enough: central difference of the slope
+    h = 1e-4
+    second = (passive.elastic_moment(q + h) - 2 * passive.elastic_moment(q) + passive.elastic_moment(q - h)) / h**2  # O(h^2) ~1e-6
+    curvature = passive.elastic_curvature(q)
+    np.testing.assert_allclose(curvature, second, rtol=1e-5, atol=1e-3)
+    for row, c in zip(q[:50], curvature[:50]):
+        assert_agree([passive.joint_curvature(j, x) for j, x in enumerate(row.tolist())], c, err_msg="curvature")
 
 
 def _pd_swing(seed, **config):
@@ -116,46 +124,123 @@ def _pd_swing(seed, **config):
     return env, policy, obs
 
 
-def test_the_linearized_spring_applies_the_polynomials_at_every_physics_step():
-    """Along a PD swing, each control step replayed one physics step at a time: the moment MuJoCo
-    applies (joint spring about the step's start + applied moment) against the source's
-    polynomials at that physics step's angles.  The linearization's error is half the curvature
-    times the squared angle change over a 10 ms step; 0.05 N m bounds it (measured 0.03 N m), under
-    0.5 % of the knee's passive moment range."""
-    env, policy, obs = _pd_swing(0)
+def _replay_physics_steps(env, policy, obs, at_each):
+    """Run one episode of ``policy``, every control step first replayed one 1 ms physics step at a
+    time from a saved state (the env's own inputs: ``actuate``, and ``substep`` where it needs it):
+    ``at_each(u, q_before)`` after every ``mj_step``, whose derived fields (contacts, sensors,
+    passive forces) are those of the state ``q_before`` it started from.  Then the env steps.
+    Returns the infos of the env's steps."""
     u, t = env.unwrapped, env.unwrapped.task
     full = mujoco.mjtState.mjSTATE_INTEGRATION
     saved = np.empty(mujoco.mj_stateSize(u.model, full))
-    worst, steps = 0.0, 0
+    infos = []
     while True:
-        action, _ = policy.predict(obs)
+        action, _ = policy.predict(obs, deterministic=True)
         mujoco.mj_getState(u.model, u.data, saved, full)
         t.actuate(u._state, action, u._signals(u._step_index))
         exact = bool(t.needs_substeps(u._state))
         for _ in range(u.frame_skip):
-            q = u.data.qpos[t._leg_q_slice].copy()
+            q = u.data.qpos.copy()
             if exact:
                 t.substep(u._state, u.data.time)
-            mujoco.mj_step(u.model, u.data)  # its passive forces are those of the state it started from
-            applied = u.data.qfrc_applied[t.leg_v] + u.data.qfrc_spring[t.leg_v]
-            worst = max(worst, float(np.abs(applied - passive.passive_scalar(q.tolist())[0]).max()))
+            mujoco.mj_step(u.model, u.data)
+            at_each(u, q)
         mujoco.mj_setState(u.model, u.data, saved, full)
-        obs, _, terminated, truncated, _ = env.step(action)
-        steps += not exact
+        obs, _, terminated, truncated, info = env.step(action)
+        infos.append({**info, "exact": exact})
         if terminated or truncated:
-            break
-    assert steps > 30  # most of the swing is linearized
-    assert worst < 0.05
+            return infos
+
+
+@pytest.mark.parametrize("name", ["pd", "optimal", "pretrained"])
+def test_the_linearized_spring_applies_the_polynomials_at_every_physics_step(name):
+    """Along the swings of the baselines and the shipped policy (the optimum's and the learned
+    policy's are the fastest: knee and ankle up to 10 rad/s), the passive moment MuJoCo applies
+    (joint spring about the step's start + applied moment) at every physics step against the
+    source's polynomials at that step's angles.  The linearization misses by about half the
+    curvature times the squared angle change over a 10 ms step -- 0.24 N m on the knee at 10 rad/s
+    -- so joints that fast are simulated exactly (``LINEARIZATION_TOLERANCE``, 0.03 N m predicted):
+    0.05 N m bounds the error (measured 0.028 N m), under 0.5 % of the knee's passive moment range."""
+    from gaitgym.policies import make_policy
+
+    env = gym.make(ID)
+    policy = make_policy(name, env)
+    policy.reset(0)
+    obs, _ = env.reset(seed=0)
+    leg_q, leg_v, worst = env.unwrapped.task._leg_q_slice, env.unwrapped.task.leg_v, [0.0]
+
+    def check(u, q):
+        applied = u.data.qfrc_applied[leg_v] + u.data.qfrc_spring[leg_v]
+        worst[0] = max(worst[0], float(np.abs(applied - passive.passive_scalar(q[leg_q].tolist())[0]).max()))
+
+    infos = _replay_physics_steps(env, policy, obs, check)
+    assert sum(not i["exact"] for i in infos) > 10  # the linearization is in use
+    assert worst[0] < 0.05
+
+
+@pytest.mark.parametrize("name", ["pd", "zero"])
+def test_contacts_between_control_samples_are_seen(name):
+    """The contact metrics against a 1 ms replay that reads MuJoCo's contacts itself: the normal
+    force of every contact on the belt (``mj_contactForce``) and the sole spheres' lowest points
+    (geom positions) at every physics step.  The PD swing's toe brushes the belt for ~3 ms at ~1.1
+    kN between two 10 ms samples, which the control samples alone never show."""
+    from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW, SCUFF_START, TOUCH_FORCE
+    from gaitgym.policies import make_policy
+
+    env = gym.make(ID)
+    u = env.unwrapped
+    policy = make_policy(name, env)
+    policy.reset(0)
+    obs, _ = env.reset(seed=0)
+    t, m = u.task, u.model
+    belt, soles = m.geom("belt_surface").id, [m.geom("heel").id, m.geom("toe").id]
+    top = u.data.geom_xpos[belt, 2] + m.geom_size[belt, 2]
+    force6 = np.zeros(6)
+    steps = []  # (time at the physics step's start, belt normal force, clearance)
+
+    def record(u, q):
+        total = 0.0
+        for i in range(u.data.ncon):
+            c = u.data.contact[i]
+            if belt in (c.geom1, c.geom2):
+                mujoco.mj_contactForce(m, u.data, i, force6)
+                total += force6[0]
+        clearance = min(u.data.geom_xpos[g, 2] - m.geom_size[g, 0] for g in soles) - top
+        steps.append((u.data.time - m.opt.timestep, total, clearance))
+
+    infos = _replay_physics_steps(env, policy, obs, record)
+    time, force, clearance = np.array(steps).T
+    progress = time / t.swing_duration
+    scuffing = (progress >= SCUFF_START - 1e-9) & (time < t.swing_duration - u.dt - 1e-9)  # not the heel-strike step
+    window = (progress >= CLEARANCE_WINDOW[0] - 1e-9) & (progress <= CLEARANCE_WINDOW[1] + 1e-9)
+    h = m.opt.timestep
+    got = {k: np.array([i[k] for i in infos]) for k in ("scuff_force", "scuff_time", "scuff_impulse", "window_clearance", "belt_force")}
+    # contact forces: the touch sensor sums the same contacts' normal forces (to its solver's last bits)
+    np.testing.assert_allclose(got["scuff_force"].max(), force[scuffing].max(initial=0.0), rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(got["belt_force"].max(), force.max(), rtol=1e-6)
+    np.testing.assert_allclose(got["scuff_impulse"].sum(), force[scuffing].sum() * h, rtol=1e-6, atol=1e-9)
+    assert got["scuff_time"].sum() == pytest.approx(h * np.count_nonzero(force[scuffing] >= TOUCH_FORCE), abs=1e-9)
+    assert np.min(got["window_clearance"]) == pytest.approx(clearance[window].min(), abs=1e-9)
+    if name == "pd":  # brushes the belt between two samples: invisible in the control samples' clearance
+        assert 0.002 <= got["scuff_time"].sum() <= 0.006 and got["scuff_force"].max() > 500.0
+        assert clearance[window].min() < 0.0
+        sampled = np.array([i["swing_progress"] for i in infos])
+        in_window = (sampled >= CLEARANCE_WINDOW[0]) & (sampled <= CLEARANCE_WINDOW[1])
+        at_samples = clearance[u.frame_skip :: u.frame_skip]  # the states the control steps end on (but the last)
+        assert min(c for c, w in zip(at_samples, in_window[:-1]) if w) > 0.0
 
 
 def test_the_linearized_swing_follows_the_exact_one_off_the_belt():
-    """A PD swing that never touches the belt (seed 0), with the polynomials linearized per control
-    step and with them evaluated at every physics step (``passive_substeps``): the same swing within
-    0.15 deg and 0.1 mm (measured 0.08 deg, 0.02 mm).  (A swing that grazes the belt is sensitive to
-    its contact and is not compared.)"""
+    """A PD swing that never touches the belt (0.5 s, hiking 0.4 rad; the default PD swing brushes
+    it, at every physics step it is seen to), with the polynomials linearized per control step and
+    with them evaluated at every physics step (``passive_substeps``): the same swing within 0.15 deg
+    and 0.1 mm.  (A swing that grazes the belt is sensitive to its contact and is not compared.)"""
+    from gaitgym.policies.pelvis import PelvisPD
+
     runs = []
     for exact in (False, True):
-        env, policy, obs = _pd_swing(0, passive_substeps=exact)
+        env = gym.make(ID, swing_duration=0.5, passive_substeps=exact)
+        policy, (obs, _) = PelvisPD(env, hike=0.4), env.reset(seed=0)
         angles, forces = [], []
         while True:
             obs, _, terminated, truncated, info = env.step(policy.predict(obs)[0])
@@ -179,12 +264,12 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
     u.data.qvel[:] = 0.0
     u.data.qpos[t.angle_q[2:]] = passive.RANGES.mean(axis=1)
     t.actuate(state, np.zeros(2), u._signals(0))
-    assert not any(t.near_bounds(state)) and not t.needs_substeps(state)
+    assert not any(t.exact_joints(state)) and not t.needs_substeps(state)
     for j, bound in ((3, 0.0), (4, passive.RANGES[4, 1])):  # the knee near full extension, the ankle near full dorsiflexion
         q = passive.RANGES.mean(axis=1)
         q[j] = bound + (0.01 if j == 3 else -0.01)
         u.data.qpos[t.angle_q[2:]] = q
-        assert t.near_bounds(state) == [k == j for k in range(5)]
+        assert t.exact_joints(state) == [k == j for k in range(5)]
         t.actuate(state, np.zeros(2), u._signals(0))
         assert t.needs_substeps(state)
         stiffness = u.model.jnt_stiffness[t._leg_joints]
@@ -196,7 +281,7 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
     exact = gym.make(ID, passive_substeps=True).unwrapped
     exact.reset(seed=0)
     exact.task.actuate(exact._state, np.zeros(2), exact._signals(0))
-    assert all(exact.task.near_bounds(exact._state)) and exact.task.needs_substeps(exact._state)
+    assert all(exact.task.exact_joints(exact._state)) and exact.task.needs_substeps(exact._state)
 
 
 def test_the_stance_hip_follows_the_prescribed_translation():
@@ -532,7 +617,9 @@ def test_scuffing_is_penalized_and_reported():
         if first:
             assert info["reward/scuff"] == 0.0  # toe-off: the toe leaving the belt is no scuff
             first = False
-        assert info["reward/scuff"] == pytest.approx(weights.scuff * info["scuff_force"] / leg_weight)
+        dt = env.unwrapped.dt  # the step's mean scuff force, from its impulse over every physics step
+        assert info["reward/scuff"] == pytest.approx(weights.scuff * info["scuff_impulse"] / (dt * leg_weight))
+        assert info["scuff_impulse"] <= info["scuff_force"] * dt + 1e-12
         terms.append(info["reward/scuff"])
     assert min(terms) < 0 and terms[-1] == 0.0  # scuffs cost; the heel-strike step is not one
 

@@ -126,5 +126,6 @@
     <framelinvel name="heel_velocity" objtype="site" objname="heel"/>
     <framelinvel name="toe_velocity" objtype="site" objname="toe"/>
     <touch name="belt_normal_force" site="belt_touch"/>
+    <jointvel name="belt_velocity" joint="belt"/>
   </sensor>
 </mujoco>

@@ -130,6 +130,10 @@ class GaitEnv(MujocoEnv):
         self._weights, self._reward_keys = self._rewards.weights, self._rewards.keys
         self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
         self._state.update({name: getattr(self.model, name) for name in self.task.model_fields})
+        # fields recorded after every physics step (Task.recorded_fields): (source view, (frame_skip, size) buffer) pairs
+        self._records = [(getattr(self.data, name), np.zeros((self.frame_skip, getattr(self.data, name).size)))
+                         for name in self.task.recorded_fields]  # fmt: skip
+        self._state.update({f"physics_{name}": buffer for name, (_, buffer) in zip(self.task.recorded_fields, self._records)})
         self.observation_layout = self.task.observation_layout
         self.observation_structure = self.observation_layout.slices
         self.observation_space = spaces.Box(-np.inf, np.inf, (self.observation_layout.size,), dtype=np.float64)
@@ -265,6 +269,7 @@ class GaitEnv(MujocoEnv):
         self._schedule = task.signals(task.phase(self._phase0, np.arange(self._episode_steps + 1)))
         qpos, qvel = task.initial_state(self.np_random, self._episode_config.reset_noise_scale, self._phase0)
         self.set_state(qpos, qvel)
+        self._fill_records()
         self._prev_action = np.zeros(self.action_space.shape[0])
         self._delay.reset()
         # the start's observation and metrics through the step's own kernel (its reward terms unused):
@@ -286,8 +291,9 @@ class GaitEnv(MujocoEnv):
         warnings = self._bad_state_warnings() if t_min < self._dt else None
         task = self._task
         task.actuate(self._state, self._delay.push(a), self._signals(k))
-        if task.has_substep and task.needs_substeps(self._state):
-            self._substeps()
+        substeps = task.has_substep and task.needs_substeps(self._state)
+        if substeps or self._records:
+            self._physics_steps(substeps)
         else:
             mujoco.mj_step(self.model, data, nstep=self.frame_skip)
         if data.time < t_min or (warnings is not None and self._bad_state_warnings() != warnings):
@@ -309,12 +315,22 @@ class GaitEnv(MujocoEnv):
         self._ended = bool(terminated) or truncated
         return obs, reward, bool(terminated), truncated, info
 
-    def _substeps(self) -> None:
-        """A control step whose inputs follow the state or the time at every physics step (``Task.substep``)."""
-        task = self._task
-        for _ in range(self.frame_skip):
-            task.substep(self._state, self.data.time)
-            mujoco.mj_step(self.model, self.data)
+    def _physics_steps(self, substeps: bool) -> None:
+        """A control step one physics step at a time: inputs that follow the state or the time at every
+        physics step (``Task.substep``, where ``substeps``), the fields recorded after each
+        (``Task.recorded_fields``)."""
+        task, model, data, records = self._task, self.model, self.data, self._records
+        for i in range(self.frame_skip):
+            if substeps:
+                task.substep(self._state, data.time)
+            mujoco.mj_step(model, data)
+            for source, buffer in records:
+                buffer[i] = source
+
+    def _fill_records(self) -> None:
+        """Every physics-step record set to the current values (a reset: no physics step yet)."""
+        for source, buffer in self._records:
+            buffer[:] = source
 
     def _bad_state_warnings(self) -> int:
         return int(self.data.warning.number[_BAD_STATE].sum())
@@ -339,6 +355,7 @@ class GaitEnv(MujocoEnv):
         self._use_config(state["config"])
         mujoco.mj_setState(self.model, self.data, state["physics"], mujoco.mjtState.mjSTATE_INTEGRATION)
         mujoco.mj_forward(self.model, self.data)
+        self._fill_records()
         for k, v in state["episode"].items():
             setattr(self, k, v)
         self._np_random = state["np_random"]

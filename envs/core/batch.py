@@ -87,6 +87,9 @@ class BatchedSimulation:
         self.batch = mujoco.batch.Batch(env.model, n, nthread)
         self.state = {name: self.batch.bind(name) for name in self.task.state_fields}
         self.state.update({name: self.batch.expand(name) for name in self.task.model_fields})
+        # fields recorded after every physics step (Task.recorded_fields), (N, frame_skip, size), as Batch.rollout records them
+        self._records = {name: np.zeros((n, self.frame_skip, self.batch.bind(name).shape[1])) for name in self.task.recorded_fields}
+        self.state.update({f"physics_{name}": buffer for name, buffer in self._records.items()})
         self._time = self.batch.bind("time")
         self._time_before, self._warnings_before = np.empty(n), np.empty(n, dtype=np.int64)  # before_physics' notes for settle
         self.rewards = env._rewards
@@ -261,6 +264,8 @@ class BatchedSimulation:
         self.batch.qpos[ids] = qpos
         self.batch.qvel[ids] = qvel
         self.batch.forward(ids)
+        for name, buffer in self._records.items():  # no physics step yet: every record holds the reset state's values
+            buffer[ids] = self.batch.bind(name)[ids][:, None]
         self.steps[ids] = 0
         self._current = None
         self.previous_action[ids] = 0.0
@@ -318,13 +323,17 @@ class BatchedSimulation:
             else:
                 need = np.array([bool(self.tasks[i].needs_substeps(self._row(self.state, i))) for i in ids])
         if self.task.has_substep and need.any():
-            for _ in range(self.frame_skip):
+            for k in range(self.frame_skip):
                 if task is not None:
                     task.substep(self.state, self._time, need)
                 else:
                     for i in np.flatnonzero(need):
                         self.tasks[i].substep(self._row(self.state, i), self._time[i])
                 self.batch.step(nstep=1)
+                for name, buffer in self._records.items():
+                    buffer[:, k] = self.state[name] if name in self.state else self.batch.bind(name)
+        elif self._records:
+            self.batch.rollout(self.frame_skip, record=tuple(self._records), out=self._records)
         else:
             self.batch.step(nstep=self.frame_skip)
         self._current = signals = self._gather(1)  # steps += 1, and the new step's signals

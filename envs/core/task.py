@@ -29,7 +29,12 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   that need it (the others' inputs stay as they are).
 
 ``state`` maps the MjData field names in ``state_fields`` to arrays (views of ``MjData`` or of a
-``mujoco.batch.Batch``'s bound fields).  Derived fields (``site_xpos``, ``actuator_force``) are
+``mujoco.batch.Batch``'s bound fields).  Events between control samples (a toe brushing the belt
+for 3 ms of a 10 ms step) are seen through ``recorded_fields``: MjData fields recorded after every
+physics step of the control step, ``state["physics_<field>"]`` of shape ``(..., frame_skip,
+size)`` (record ``i`` as the field reads after the step's ``i``-th ``mj_step``: for sensors, the
+state the step started from; ``mujoco.batch.Batch.rollout`` records them in a batch); at a reset
+every record holds the reset state's values.  Derived fields (``site_xpos``, ``actuator_force``) are
 one physics substep behind the state, as after ``mj_step``.  ``model_fields`` names MjModel
 fields a task changes during an episode (e.g. ``dof_damping``); ``state`` holds them too, as the
 single env's model arrays or the batch's per-simulation copies (``Batch.expand``).
@@ -69,6 +74,7 @@ class Task:
     state_fields: tuple[str, ...] = ("qpos", "qvel", "ctrl")
     model_fields: tuple[str, ...] = ()
     has_substep: bool = False
+    recorded_fields: tuple[str, ...] = ()  # MjData fields recorded at every physics step: state["physics_<field>"]
     reward_terms: tuple[str, ...] = ()
     observation_layout: Layout
     stride_frequency: float = 1.0  # Hz

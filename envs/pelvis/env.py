@@ -31,13 +31,14 @@ import math
 from dataclasses import dataclass
 
 import mujoco
+import numpy as np
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
-from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW, SwingTask
+from gaitgym.envs.pelvis.task import SwingTask
 
 __all__ = ["PelvisSwingAssistEnv", "SwingConfig", "SwingRewardWeights", "vector_env"]
 
@@ -50,7 +51,7 @@ class SwingRewardWeights(RewardWeights):
     terminal_error: float = param(-1.0, high=0.0, doc="heel-strike angle and heel position error (last step)")
     effort: float = param(-0.5, high=0.0, doc="sum w tau^2 of the robot moments, normalized by the limit")
     pelvis_bound: float = param(-10.0, high=0.0, doc="squared excursion (rad^2) of tilt/swivel past their bounds")
-    scuff: float = param(-0.5, high=0.0, doc="belt normal force (in leg weights) while the foot scuffs, before heel strike")
+    scuff: float = param(-0.5, high=0.0, doc="the step's mean belt normal force (in leg weights, every physics step) while the foot scuffs")
     action_rate: float = param(-0.05, high=0.0, doc="mean squared change of the normalized moments")
 
 
@@ -93,9 +94,10 @@ class SwingConfig(GaitConfig):
 
 
 def _window_min(values):
-    p = values["swing_progress"]
-    inside = (p >= CLEARANCE_WINDOW[0]) & (p <= CLEARANCE_WINDOW[1])
-    return values["foot_clearance"][inside].min() if inside.any() else float("nan")
+    """The lowest clearance (m) inside the clearance window, over every physics step (NaN: no step in it)."""
+    window = values["window_clearance"]
+    window = window[np.isfinite(window)]
+    return window.min() if window.size else float("nan")
 
 
 @document_arguments
@@ -145,12 +147,17 @@ class PelvisSwingAssistEnv(GaitEnv):
     (last step only: angle errors over ``terminal_angle_scale`` and heel error over
     ``terminal_position_scale``, squared; -1), ``effort`` (sum w tau^2 normalized by the limit,
     ``effort_weights``; -0.5), ``pelvis_bound`` (squared excursion past +-``tilt_bound``,
-    +-``swivel_bound``; -10), ``scuff`` (the belt's normal force in leg weights while the foot
-    touches it from 10 % of the swing until the step before heel strike; -0.5), ``action_rate``
-    (-0.05).  Metrics in ``info``: heel position and joint errors, the moments, pelvis tilt and
-    swivel, foot clearance (a real gap: the belt is simulated), stance-hip servo force, heel slip
-    against the belt, ``belt_force`` (N), ``scuff_force`` (N), ``scuff_time`` (s), ``foot_slip``
-    (m/s of the sole against the belt where it touches).
+    +-``swivel_bound``; -10), ``scuff`` (the step's mean belt normal force in leg weights while
+    the foot touches it from 10 % of the swing until the step before heel strike; -0.5),
+    ``action_rate`` (-0.05).  Metrics in ``info``: heel position and joint errors, the moments,
+    pelvis tilt and swivel, stance-hip servo force, heel slip against the belt.  The contact
+    metrics see every 1 ms physics step of the 10 ms control step, not only its end (a toe can
+    brush the belt for 3 ms between two samples): ``foot_clearance`` (m, the step's lowest gap
+    between sole and belt -- a real gap: the belt is simulated; negative: pressed into the belt's
+    soft contact), ``window_clearance`` (the lowest inside the mid-swing clearance window; +inf
+    outside it), ``belt_force`` (N, the step's peak), ``scuff_force`` (N, peak), ``scuff_time``
+    (s) and ``scuff_impulse`` (N s) of the scuffing, ``foot_slip`` (m/s, the fastest the sole
+    slides against the belt where it touches).
 
     ## Starting State
 
@@ -187,13 +194,14 @@ class PelvisSwingAssistEnv(GaitEnv):
         ),  # fmt: skip
         EpisodeMetric("peak_tilt", "pelvis_tilt", "max_abs", "deg", _DEG),
         EpisodeMetric("peak_swivel", "pelvis_swivel", "max_abs", "deg", _DEG),
-        EpisodeMetric("min_foot_clearance", "foot_clearance", _window_min, "mm", 1e3, keys=("foot_clearance", "swing_progress")),
+        EpisodeMetric("min_foot_clearance", "window_clearance", _window_min, "mm", 1e3, keys=("window_clearance",)),
         EpisodeMetric("peak_tilt_moment", "tilt_moment", "max_abs", "N m"),
         EpisodeMetric("peak_swivel_moment", "swivel_moment", "max_abs", "N m"),
         EpisodeMetric("peak_stance_hip_force", "stance_hip_force", "max_abs", "N"),
         EpisodeMetric("heel_strike_slip", "heel_slip", "final", "m/s"),
         EpisodeMetric("peak_scuff_force", "scuff_force", "max", "N"),
         EpisodeMetric("scuff_duration", "scuff_time", "sum", "s"),
+        EpisodeMetric("scuff_impulse", "scuff_impulse", "sum", "N s"),
         EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s"),
     )
     primary_metric = "final_position_error"

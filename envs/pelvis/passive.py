@@ -32,8 +32,10 @@ not recorded in this repository; their signs follow the same rule (tested):
   is stiffer in dorsiflexion, Achilles tendon); hip rotation mirrors its constant term (+q^2).
 
 The simulation applies the polynomials through their linearization about each control step's
-angles (:func:`elastic_linearization`: value and stiffness, a MuJoCo joint spring) and the hard
-limits exactly, at every physics step, where a joint nears a bound (``envs/pelvis/task.py``).
+angles (:func:`elastic_linearization`: value and stiffness, a MuJoCo joint spring), and the
+polynomials and hard limits exactly, at every physics step, where a joint nears a bound or moves
+fast enough for the linearization to miss by more than 0.03 N m (:func:`elastic_curvature`;
+``envs/pelvis/task.py``).
 
 The two polynomials printed under "hip external/internal rotation" are assigned as the source's
 misplaced heading suggests: the first (0.6837, ...) to rotation, the second (0.0542, ...) to
@@ -47,8 +49,9 @@ import numpy as np
 from gaitgym.envs.core.kernels import kernel
 
 __all__ = [
-    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_linearization", "elastic_moment",
-    "joint_linearization", "joint_passive", "limit_moment", "linearization_scalar", "passive_moment", "passive_scalar",
+    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_curvature", "elastic_linearization",
+    "elastic_moment", "joint_curvature", "joint_linearization", "joint_passive", "limit_moment", "linearization_scalar",
+    "passive_moment", "passive_scalar",
 ]  # fmt: skip
 
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
@@ -95,6 +98,18 @@ def elastic_linearization(q):
     return moment, -slope
 
 
+def elastic_curvature(q):
+    """Second derivative ``d^2 moment / d q^2`` (N m/rad^2) of the elastic moments at ``q`` (..., 5):
+    the linearization's error over an angle change dq is about ``curvature dq^2 / 2``."""
+    q = np.asarray(q, dtype=float)
+    moment, slope, curvature = np.zeros_like(q), np.zeros_like(q), np.zeros_like(q)
+    for c in _COEFFS.T[::-1]:  # Horner, with the first and second derivatives alongside
+        curvature = curvature * q + slope
+        slope = slope * q + moment
+        moment = moment * q + c
+    return 2.0 * curvature
+
+
 def blend(d):
     """The source's C^2 blend beta(d) of the excursion ``d`` >= 0 past a bound (0 for d <= 0)."""
     d = np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), BLEND_WIDTH)  # (np.clip is slower on small arrays)
@@ -128,6 +143,18 @@ def joint_linearization(j, x):
         slope = slope * x + m
         m = m * x + c
     return m, -slope
+
+
+@kernel
+def joint_curvature(j, x):
+    """:func:`elastic_curvature` of leg joint ``j`` at angle ``x`` (compiled, the same operations in
+    the same order)."""
+    m = slope = curvature = 0.0
+    for c in _HORNER[j]:
+        curvature = curvature * x + slope
+        slope = slope * x + m
+        m = m * x + c
+    return 2.0 * curvature
 
 
 @kernel

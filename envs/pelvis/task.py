@@ -29,9 +29,11 @@ None -- the normative swing duration ``(1 - s_TO) / stride_frequency(speed)``.
 Passive leg moments (envs/pelvis/passive.py) inside MuJoCo.  Each control step linearizes the
 polynomial springs about the step's start angles ``q0``: the applied moment ``m(q0)`` plus a joint
 spring of stiffness ``-m'(q0)`` about ``q0`` (``jnt_stiffness``, ``qpos_spring``), which MuJoCo
-evaluates at every physics step, so one ``mj_step(nstep=frame_skip)`` runs the control step.  The
-error is ``m''(q) dq^2 / 2`` over a step's angle change dq: under 0.05 N m along a swing
-(tested against the polynomials at every physics step).  The C^2 hard limits begin at the bounds,
+evaluates at every physics step.  The error is ``m''(q) dq^2 / 2`` over a step's angle change dq:
+0.24 N m on the knee at the 10 rad/s of the fastest swings, so a joint whose predicted error
+``|m''(q)| (q' dt)^2 / 2`` exceeds ``LINEARIZATION_TOLERANCE`` (0.03 N m) is simulated exactly
+instead: under 0.05 N m on the swings of every baseline and the shipped policy (measured 0.028 N
+m; tested against the polynomials at every physics step).  The C^2 hard limits begin at the bounds,
 where no linearization from inside sees them: a joint that could reach a bound's blend within the
 control step (within twice its travel at the current rate plus ``LIMIT_MARGIN``) gets no spring
 and its exact moments at every physics step instead (``substep``: polynomial and hard-limit
@@ -41,6 +43,14 @@ does so for every joint everywhere (the reference the linearization is tested ag
 integrate their ctrl into their target (their activation): each control step sets the target
 where the prescribed translation is and its rate to where it will be at the step's end, so the
 target moves continuously, not in 10 ms stairs.
+
+Contacts between control samples.  A toe can brush the belt for 3 ms between two 10 ms samples
+(the default PD swing does, at 1.1 kN), so the sensors are recorded at every physics step
+(``recorded_fields``) and the contact metrics, the ``scuff`` reward term and the optimal
+baseline's ground constraint read all of them (:func:`_events`): the step's peak and impulse of
+the scuff force, its duration, the lowest clearance (overall and inside ``CLEARANCE_WINDOW``),
+the peak belt force and the fastest sole slip (tested against a 1 ms replay that reads MuJoCo's
+contacts itself).  The observation stays the control sample: what a controller sees.
 """
 
 from __future__ import annotations
@@ -55,7 +65,7 @@ from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task, as_slice
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
-from gaitgym.envs.pelvis.passive import RANGES, joint_linearization, joint_passive
+from gaitgym.envs.pelvis.passive import RANGES, joint_curvature, joint_linearization, joint_passive
 
 __all__ = ["ANGLES", "SwingTask"]
 
@@ -73,12 +83,16 @@ _START_TRIES = 100  # draws of the start noise before falling back to the noise-
 # signal columns of the stance hip servos' targets at the step's start and their rates over the step
 _SERVO_TARGET, _SERVO_RATE = slice(18, 21), slice(21, 24)
 LIMIT_MARGIN = 0.02  # rad: a leg joint this close to a bound (plus twice its travel per step) is simulated exactly
+# N m: a leg joint whose linearized spring could miss its polynomial by more than this within the step is simulated exactly
+LINEARIZATION_TOLERANCE = 0.03
+RATE_MARGIN = 1.0  # the travel the tolerance is checked over: this many times the joint's rate times the control period
 
 
 class SwingTask(Task):
     state_fields = ("qpos", "qvel", "ctrl", "act", "qfrc_applied", "sensordata", "actuator_force")
     model_fields = ("dof_damping", "jnt_stiffness", "qpos_spring")
     has_substep = True
+    recorded_fields = ("sensordata",)  # contacts between control samples: events are read at every physics step
     reward_terms = ("leg_tracking", "terminal_error", "effort", "pelvis_bound", "scuff", "action_rate")
 
     def __init__(self, config, model, dt, action_scale):
@@ -152,12 +166,13 @@ class SwingTask(Task):
             *np.arange(model.nu)[self.ctrl_index], self.treadmill.drive, *self.servo_ctrl, *self.servo_act, leg_q.start, leg_v.start,
             self._leg_joints.start, self._angle_q.start, self._angle_v.start, self._slide_q.start, self._heel.start, self._toe.start,
             self._heel_vel.start, self._toe_vel.start, self.treadmill.force, self.treadmill.belt_v, int(config.passive_substeps),
+            adr("belt_velocity"),
         ], dtype=np.int64)  # fmt: skip
         assert s["reference"].start == _REF_OBS and s["previous_action"].start == _PREVIOUS_OBS  # the kernels' layout
         self._p = np.concatenate([
             action_scale.centre, action_scale.half_range, self.base_damping, self.target, self.heel_target, self.sole_radius,
             self.effort_weights, self._effort_root, self.bounds,
-            [self.belt_speed, self.dt, self.belt_height, *self.scales, self.leg_weight],
+            [self.belt_speed, self.dt, self.belt_height, *self.scales, self.leg_weight, self.swing_duration],
         ])[None]  # fmt: skip
 
     # -- references ------------------------------------------------------------------------------
@@ -210,7 +225,7 @@ class SwingTask(Task):
         The stance hip servos' targets (their activations) start the step on the prescribed
         translation and move at its rate (their ctrl) to where it is at the step's end.  The
         passive leg: the elastic moments linearized about the step's start, a joint spring MuJoCo
-        applies at every physics step -- except for the joints near a bound (:meth:`near_bounds`):
+        applies at every physics step -- except for the joints near a bound or moving fast (:meth:`exact_joints`):
         no spring, their exact moments at every physics step (:meth:`substep`; a zero stiffness
         marks them).
         """
@@ -218,18 +233,19 @@ class SwingTask(Task):
                  as_rows(state["qfrc_applied"]), as_rows(state["jnt_stiffness"]), as_rows(state["qpos_spring"]),
                  as_rows(state["dof_damping"]), as_rows(signals), as_rows(action), self._k, self._p)  # fmt: skip
 
-    def near_bounds(self, state):
+    def exact_joints(self, state):
         """The leg joints simulated exactly this control step, (..., 5) bool (a list for one env):
         all with ``passive_substeps``, else those that could reach a hard limit's blend within the
-        step (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound)."""
+        step (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound) and
+        those fast enough for the linearization to miss by more than ``LINEARIZATION_TOLERANCE``."""
         q = state["qpos"]
-        near = np.empty(q.shape[:-1] + (len(LEG_JOINTS),), dtype=bool)
-        _near_bounds(as_rows(q), as_rows(state["qvel"]), self._k, self._p, as_rows(near))
-        return near.tolist() if q.ndim == 1 else near
+        exact = np.empty(q.shape[:-1] + (len(LEG_JOINTS),), dtype=bool)
+        _exact_joints(as_rows(q), as_rows(state["qvel"]), self._k, self._p, as_rows(exact))
+        return exact.tolist() if q.ndim == 1 else exact
 
     def needs_substeps(self, state):
         """Whether :meth:`actuate` left a leg joint to be simulated exactly this control step (a
-        joint without a linearized spring: zero stiffness; :meth:`near_bounds`)."""
+        joint without a linearized spring: zero stiffness; :meth:`exact_joints`)."""
         stiffness = state["jnt_stiffness"][..., self._leg_joints]
         return 0.0 in stiffness.tolist() if stiffness.ndim == 1 else np.logical_or.reduce(stiffness == 0.0, -1)
 
@@ -264,13 +280,13 @@ class SwingTask(Task):
 
     def reward(self, obs, action, previous_action, signals, state):
         terms = np.empty(obs.shape[:-1] + (len(self.reward_terms),))
-        _reward(as_rows(obs), as_rows(action), as_rows(previous_action), as_rows(signals), as_rows(state["sensordata"]),
+        _reward(as_rows(obs), as_rows(action), as_rows(previous_action), as_rows(signals), as_rows(state["physics_sensordata"], 2),
                 self._k, self._p, as_rows(terms))  # fmt: skip
         return terms
 
     def metrics(self, obs, state):
         values = np.empty(obs.shape[:-1] + (len(METRICS),))
-        _metrics(as_rows(obs), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]),
+        _metrics(as_rows(obs), as_rows(state["sensordata"]), as_rows(state["physics_sensordata"], 2), as_rows(state["actuator_force"]),
                  self._k, self._p, as_rows(values))  # fmt: skip
         return named(METRICS, values)
 
@@ -278,8 +294,9 @@ class SwingTask(Task):
         q = state["qpos"]
         lead = q.shape[:-1]
         obs, terms, values = self.step_outputs(lead, len(METRICS))
-        _step(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["actuator_force"]), as_rows(signals),
-              as_rows(action), as_rows(previous_action), self._k, self._p, as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
+        _step(as_rows(q), as_rows(state["qvel"]), as_rows(state["sensordata"]), as_rows(state["physics_sensordata"], 2),
+              as_rows(state["actuator_force"]), as_rows(signals), as_rows(action), as_rows(previous_action), self._k, self._p,
+              as_rows(obs), as_rows(terms), as_rows(values))  # fmt: skip
         return obs, terms, named(METRICS, values), not_terminated(lead)
 
     # -- reset -------------------------------------------------------------------------------------
@@ -315,7 +332,8 @@ class SwingTask(Task):
 # -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
 METRICS = (
     "swing_progress", "tilt_moment", "swivel_moment", "effort", "pelvis_tilt", "pelvis_swivel", "position_error", "joint_error",
-    "foot_clearance", "heel_slip", "stance_hip_force", "belt_force", "scuff_force", "scuff_time", "foot_slip",
+    "foot_clearance", "heel_slip", "stance_hip_force", "belt_force", "scuff_force", "scuff_time", "foot_slip", "scuff_impulse",
+    "window_clearance",
 )  # fmt: skip
 NL = len(LEG_JOINTS)
 _LOW, _HIGH = RANGES[:, 0].copy(), RANGES[:, 1].copy()
@@ -325,18 +343,23 @@ _PROGRESS_OBS, _REMAINING_OBS, _REF_OBS, _TARGET_OBS, _HEEL_OBS, _CLEARANCE_OBS,
 # joint starts; the angles' qpos and dof and the slides' qpos starts; sensordata starts; the belt; passive_substeps
 _TILT_CTRL, _SWIVEL_CTRL, _DRIVE, _SERVO, _SERVO_ACT = 0, 1, 2, 3, 6
 _LEG_Q, _LEG_V, _LEG_JOINT, _ANGLE_Q, _ANGLE_V, _SLIDE_Q, _HEEL, _TOE, _HEEL_VEL, _TOE_VEL, _TOUCH, _BELT_V, _EVERY = range(9, 22)
+_BELT_VEL = 22  # sensordata address of the belt's velocity
 # SwingTask._p, one row: moment centre (2), half range (2); leg base damping (5); target angles (7), heel (3); sole radii (2);
-# effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight
+# effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight, swing duration
 _CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFORT_ROOT, _BOUNDS = 0, 2, 4, 9, 16, 19, 21, 23, 25
-_BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT = range(27, 34)
+_BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT, _SWING = range(27, 35)
 
 
 @kernel(inner=True)
-def _near_row(q, v, k, p, j):
-    """Whether leg joint ``j`` could reach a bound's blend within the step (SwingTask.near_bounds)."""
+def _exact_row(q, v, k, p, j):
+    """Whether leg joint ``j`` is simulated exactly this step (SwingTask.exact_joints): it could reach
+    a bound's blend, or move so fast that its linearized spring could miss the polynomial by more
+    than ``LINEARIZATION_TOLERANCE`` (half the curvature times the squared travel)."""
     x, w = q[k[_LEG_Q] + j], v[k[_LEG_V] + j]
     reach = abs(w) * (2.0 * p[_DT]) + LIMIT_MARGIN
-    return k[_EVERY] != 0 or x - _LOW[j] < reach or _HIGH[j] - x < reach
+    travel = RATE_MARGIN * abs(w) * p[_DT]
+    fast = 0.5 * abs(joint_curvature(j, x)) * travel * travel > LINEARIZATION_TOLERANCE
+    return k[_EVERY] != 0 or x - _LOW[j] < reach or _HIGH[j] - x < reach or fast
 
 
 @kernel(inner=True)
@@ -351,7 +374,7 @@ def _actuate_row(ctrl, act, q, v, applied, stiffness, spring, damping, signals, 
         x = q[k[_LEG_Q] + j]
         moment, spring_k = joint_linearization(j, x)
         applied[k[_LEG_V] + j] = moment
-        stiffness[k[_LEG_JOINT] + j] = 0.0 if _near_row(q, v, k, p, j) else spring_k
+        stiffness[k[_LEG_JOINT] + j] = 0.0 if _exact_row(q, v, k, p, j) else spring_k
         spring[k[_LEG_Q] + j] = x
         damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j]
 
@@ -398,9 +421,44 @@ def _terminal_error(obs, p):
 
 
 @kernel(inner=True)
-def _reward_row(obs, action, previous_action, signals, s, k, p, terms):
+def _events(rec, obs, k, p):
+    """The contacts of the control step that ended at ``obs``, from its physics steps' sensor
+    records ``rec`` (frame_skip, n_sensordata): record i is the state at progress
+    ``p_end - (frame_skip - i) / frame_skip * dt / swing_duration``.
+
+    Returns the scuff force's peak (N), the scuff's duration (s) and impulse (N s) -- belt contact
+    from ``SCUFF_START`` on, in every step but the heel-strike one --, the lowest clearance inside
+    ``CLEARANCE_WINDOW`` (m; +inf where no record is in it), the lowest clearance and the highest
+    belt force of the step, and the fastest sole slip against the belt (m/s)."""
+    n = rec.shape[0]
+    h = p[_DT] / n
+    end = obs[_PROGRESS_OBS]
+    landing = obs[_REMAINING_OBS] <= 0.5 * p[_DT]  # the heel-strike step: the foot arriving is the goal
+    peak = duration = impulse = belt = slip = 0.0
+    window = lowest = np.inf
+    for i in range(n):
+        s = rec[i]
+        progress = end - (n - i) * h / p[_SWING]
+        force = s[k[_TOUCH]]
+        clearance = min(_clearance(s, k, p, 0), _clearance(s, k, p, 1))
+        lowest = min(lowest, clearance)
+        belt = max(belt, force)
+        slip = max(slip, _foot_slip(s, k, p))
+        if CLEARANCE_WINDOW[0] <= progress <= CLEARANCE_WINDOW[1]:
+            window = min(window, clearance)
+        if progress >= SCUFF_START and not landing:
+            peak = max(peak, force)
+            impulse += force * h
+            if force >= TOUCH_FORCE:
+                duration += h
+    return peak, duration, impulse, window, lowest, belt, slip
+
+
+@kernel(inner=True)
+def _reward_row(obs, action, previous_action, signals, rec, k, p, terms):
     """Leg tracking exp(-mean((error / scale)^2)), the heel-strike error at the last step, effort (w tau^2),
-    squared excursion past the pelvis bounds, scuffing (belt force in leg weights), action rate."""
+    squared excursion past the pelvis bounds, scuffing (the step's mean scuff force, from every physics
+    step, in leg weights), action rate."""
     tracking = 0.0
     for i in range(2, 7):
         e = (obs[i] - obs[_REF_OBS + i]) / p[_TRACKING_SCALE]
@@ -415,15 +473,16 @@ def _reward_row(obs, action, previous_action, signals, s, k, p, terms):
         effort += z * z
         rate += d * d
         bound += excess * excess
+    impulse = _events(rec, obs, k, p)[2]
     terms[0] = np.exp(-tracking / NL)
     terms[1] = 0.0 if final == 0.0 else final * _terminal_error(obs, p)
     terms[2], terms[3] = effort / 2, bound
-    terms[4] = signals[_OBSERVED_SIGNALS + 1] * s[k[_TOUCH]] / p[_LEG_WEIGHT]
+    terms[4] = impulse / (p[_DT] * p[_LEG_WEIGHT])
     terms[5] = rate / 2
 
 
 @kernel(inner=True)
-def _foot_slip(v, s, k, p):
+def _foot_slip(s, k, p):
     """Horizontal speed of the sole against the belt (m/s) where it touches (heel, toe: the faster), else 0."""
     if s[k[_TOUCH]] < TOUCH_FORCE:
         return 0.0
@@ -431,12 +490,13 @@ def _foot_slip(v, s, k, p):
     for i in range(2):
         if _clearance(s, k, p, i) <= 1e-3:
             vel = k[_HEEL_VEL] if i == 0 else k[_TOE_VEL]
-            slip = max(slip, np.hypot(s[vel] - v[k[_BELT_V]], s[vel + 1]))
+            slip = max(slip, np.hypot(s[vel] - s[k[_BELT_VEL]], s[vel + 1]))
     return slip
 
 
 @kernel(inner=True)
-def _metrics_row(obs, v, s, force, k, p, m):
+def _metrics_row(obs, s, rec, force, k, p, m):
+    """The step's metrics; its events (belt force, scuffs, clearances, slip) over every physics step (:func:`_events`)."""
     tilt = p[_CENTRE] + p[_HALF] * obs[_PREVIOUS_OBS]
     swivel = p[_CENTRE + 1] + p[_HALF + 1] * obs[_PREVIOUS_OBS + 1]
     heel = joint = servo = 0.0
@@ -447,16 +507,12 @@ def _metrics_row(obs, v, s, force, k, p, m):
     for i in range(7):
         e = obs[i] - p[_TARGET + i]
         joint += e * e
-    belt = s[k[_TOUCH]]
-    progress, remaining = obs[_PROGRESS_OBS], obs[_REMAINING_OBS]
-    in_window = progress >= SCUFF_START and remaining > 0.5 * p[_DT]
-    m[0], m[1], m[2] = progress, tilt, swivel
+    peak, duration, impulse, window, lowest, belt, slip = _events(rec, obs, k, p)
+    m[0], m[1], m[2] = obs[_PROGRESS_OBS], tilt, swivel
     m[3] = (p[_EFFORT_W] * tilt * tilt + p[_EFFORT_W + 1] * swivel * swivel) * p[_DT]  # N^2 m^2 s this step
     m[4], m[5], m[6], m[7] = obs[0], obs[1], np.sqrt(heel), np.sqrt(joint / 7)
-    m[8], m[9], m[10], m[11] = obs[_CLEARANCE_OBS], s[k[_HEEL_VEL]] - v[k[_BELT_V]], np.sqrt(servo), belt
-    m[12] = belt if in_window else 0.0
-    m[13] = p[_DT] if in_window and belt >= TOUCH_FORCE else 0.0  # s of scuffing this step
-    m[14] = _foot_slip(v, s, k, p)
+    m[8], m[9], m[10], m[11] = lowest, s[k[_HEEL_VEL]] - s[k[_BELT_VEL]], np.sqrt(servo), belt
+    m[12], m[13], m[14], m[15], m[16] = peak, duration, slip, impulse, window
 
 
 @kernel
@@ -467,11 +523,11 @@ def _actuate(ctrl, act, q, v, applied, stiffness, spring, damping, signals, acti
 
 
 @kernel
-def _near_bounds(q, v, k, p, near):
+def _exact_joints(q, v, k, p, exact):
     for r in range(q.shape[0]):
         pr = p[r % p.shape[0]]
         for j in range(NL):
-            near[r, j] = _near_row(q[r], v[r], k, pr, j)
+            exact[r, j] = _exact_row(q[r], v[r], k, pr, j)
 
 
 @kernel
@@ -497,23 +553,23 @@ def _terminal_errors(obs, p, error):
 
 
 @kernel
-def _reward(obs, action, previous_action, signals, s, k, p, terms):
+def _reward(obs, action, previous_action, signals, rec, k, p, terms):
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, pr, terms[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], rec[r], k, pr, terms[r])
 
 
 @kernel
-def _metrics(obs, v, s, force, k, p, m):
+def _metrics(obs, s, rec, force, k, p, m):
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
-        _metrics_row(obs[r], v[r], s[r], force[r], k, pr, m[r])
+        _metrics_row(obs[r], s[r], rec[r], force[r], k, pr, m[r])
 
 
 @kernel
-def _step(q, v, s, force, signals, action, previous_action, k, p, obs, terms, m):
+def _step(q, v, s, rec, force, signals, action, previous_action, k, p, obs, terms, m):
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
         _observe_row(q[r], v[r], s[r], signals[r], action[r], k, pr, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], s[r], k, pr, terms[r])
-        _metrics_row(obs[r], v[r], s[r], force[r], k, pr, m[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], rec[r], k, pr, terms[r])
+        _metrics_row(obs[r], s[r], rec[r], force[r], k, pr, m[r])
