@@ -93,6 +93,28 @@ def test_simulation_applies_the_passive_moments(env):
     np.testing.assert_allclose(applied, passive.elastic_moment(q), atol=0.05)
 
 
+def test_the_stance_hip_carries_the_hips_passive_moments(env):
+    """tau_msd4, tau_msd5: the stance hip's adduction is the pelvis tilt (+ = swing side down) and
+    its internal rotation the swivel (the stance femur stands still), so the tilt and swivel joints
+    carry the hip's adduction and rotation moments (polynomial and hard limit) at those angles --
+    a few N m against the robot's hundreds: 6.3 N m at the 30 deg tilt bound."""
+    u = env.unwrapped
+    env.reset(seed=0)
+    t = u.task
+    for tilt, swivel in ((0.3, -0.4), (-0.2, 0.5), (np.radians(31.0), np.radians(-62.0))):  # the last two past the hard limits
+        u.data.qpos[t.angle_q[:2]] = tilt, swivel
+        u.model.jnt_stiffness[t._passive_joints] = 0.0  # every joint exact (as actuate leaves a joint near a bound)
+        t.substep(u._state, u.data.time)
+        moments = passive.passive_moment(np.array([0.0, tilt, swivel, 0.5, 0.0]), np.zeros(5))  # hip adduction, rotation
+        np.testing.assert_allclose(u.data.qfrc_applied[t.angle_v[:2]], moments[1:3], rtol=1e-12)
+    assert passive.elastic_moment(np.array([0.0, np.radians(30.0), 0.0, 0.5, 0.0]))[1] == pytest.approx(-6.3, abs=0.05)
+    # the geometry behind the mapping: + tilt lowers the swing (right, -y) hip, i.e. adducts the stance (left) hip
+    u.data.qpos[t.angle_q] = 0.0
+    u.data.qpos[t.angle_q[0]] = 0.2
+    mujoco.mj_kinematics(u.model, u.data)
+    assert u.data.xpos[u.model.body("thigh").id, 2] < u.data.site("stance_hip").xpos[2]
+
+
 def test_the_linearization_is_the_polynomials_value_and_slope():
     rng = np.random.default_rng(1)
     q = rng.uniform(passive.RANGES[:, 0] - 0.1, passive.RANGES[:, 1] + 0.1, (500, 5))
@@ -269,7 +291,7 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
         q = passive.RANGES.mean(axis=1)
         q[j] = bound + (0.01 if j == 3 else -0.01)
         u.data.qpos[t.angle_q[2:]] = q
-        assert t.exact_joints(state) == [k == j for k in range(5)]
+        assert t.exact_joints(state) == [False, False] + [k == j for k in range(5)]  # (the stance hip's tilt and swivel first)
         t.actuate(state, np.zeros(2), u._signals(0))
         assert t.needs_substeps(state)
         stiffness = u.model.jnt_stiffness[t._leg_joints]
@@ -278,6 +300,8 @@ def test_joints_near_a_bound_are_simulated_exactly(env):
         moment, damping = passive.passive_scalar(q.tolist())
         assert_agree(u.data.qfrc_applied[t.leg_v[j]], moment[j])
         assert_agree(np.delete(u.data.qfrc_applied[t.leg_v], j), np.delete(passive.elastic_moment(q), j))  # kernel vs NumPy
+    u.data.qpos[t.angle_q[0]] = passive.RANGES[1, 1] - 0.01  # the stance hip near full adduction (the tilt: right side down)
+    assert t.exact_joints(state)[0]
     exact = gym.make(ID, passive_substeps=True).unwrapped
     exact.reset(seed=0)
     exact.task.actuate(exact._state, np.zeros(2), exact._signals(0))
@@ -527,6 +551,41 @@ def test_printed_hip_flexion_signs_are_not_a_passive_spring():
     ours = np.polynomial.Polynomial(passive.POLYNOMIALS[0])
     assert np.all(ours.deriv()(q) < 0)
     assert np.degrees(q[np.argmin(np.abs(ours(q)))]) == pytest.approx(22.9, abs=0.05)
+
+
+def test_each_printed_polynomial_is_read_in_the_convention_that_makes_it_a_passive_spring():
+    """The four sign conventions of a printed polynomial (own moment, holding moment, mirrored
+    angle, both).  The ankle's (all "+"): only the holding moment and the mirrored angle are passive
+    springs, and only the holding moment is stiffer in dorsiflexion (the Achilles tendon): that is
+    the one used.  The hip flexion's: no convention is, and of its single-coefficient sign changes
+    only the linear term's makes one."""
+    ankle = passive.readings(passive.PRINTED["ankle_dorsiflexion"])
+    springs = {name for name, c in ankle.items() if passive.is_passive_spring(c, passive.RANGES[4])}
+    assert springs == {"-P(q)", "P(-q)"}
+    for name in springs:
+        m = np.polynomial.Polynomial(ankle[name])
+        stiffer_in_dorsiflexion = abs(m(np.radians(20.0))) > abs(m(np.radians(-20.0)))
+        assert stiffer_in_dorsiflexion == (name == "-P(q)")
+    np.testing.assert_array_equal(passive.POLYNOMIALS[4], ankle["-P(q)"])
+    hip = passive.PRINTED["hip_flexion"]
+    assert not any(passive.is_passive_spring(c, passive.RANGES[0]) for c in passive.readings(hip).values())
+    flips = [tuple(-c if i == k else c for i, c in enumerate(hip)) for k in range(len(hip))]
+    assert [passive.is_passive_spring(c, passive.RANGES[0]) for c in flips] == [False, True, False, False]
+    np.testing.assert_array_equal(passive.POLYNOMIALS[0], flips[1])
+
+
+def test_rest_angles():
+    """Each elastic moment's one equilibrium inside its range (deg), from the polynomial's roots:
+    hip 22.9 flexion, 6.0 abduction, 24.6 external rotation; knee 53.4 flexion; ankle 1.9
+    plantarflexion.  A relaxed leg (lying on its side, gravity-free) rests with the hip and knee
+    flexed, the hip slightly abducted and externally rotated, the ankle near neutral."""
+    expected = (22.91, -6.04, -24.55, 53.36, -1.89)
+    for j, want in enumerate(expected):
+        roots = np.polynomial.Polynomial(passive.POLYNOMIALS[j]).roots()
+        real = roots[np.abs(roots.imag) < 1e-12].real
+        inside = real[(real >= passive.RANGES[j, 0]) & (real <= passive.RANGES[j, 1])]
+        assert len(inside) == 1, passive.JOINTS[j]
+        assert np.degrees(inside[0]) == pytest.approx(want, abs=0.01), passive.JOINTS[j]
 
 
 # -- the treadmill ---------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
     python tools/pelvis_findings.py [--seeds 0 1 2] [--readme]
     python tools/pelvis_findings.py --sensitivity [--perturbations 4] [--readme]
+    python tools/pelvis_findings.py --starts [--hikes 0 0.1 0.2 0.3 0.4] [--seeds 0 1 2] [--readme]
 
 Scores the optimization baselines (``optimal``, ``optimal_unbounded``, ``optimal_no_ground``)
 and the hip-hiking PD with ``gaitgym``'s evaluation loop at ``swing_duration`` 0.45 and 0.60 s
@@ -16,6 +17,15 @@ from ``--perturbations`` start guesses perturbed by a relative 1e-12 (seeds 1, 2
 the last-bit differences another CPU makes), and the spread of the plan's heel error, effort and
 objective is written to ``results/PelvisSwingAssist-v0/sensitivity.md`` (``--readme``: between the
 ``pelvis-sensitivity`` markers).  A variant whose spread is wide has no reproducible value.
+
+``--starts`` makes each finding a distribution: every variant is solved from each of ``--hikes``
+PD start guesses alone (hip-hiking amplitudes, rad) at both swing durations and on both passive
+models (the springs linearized per control step, and ``passive_substeps``: exact at every physics
+step), and each solution is replayed on ``--seeds`` (start noise) and scored.  It writes
+``results/PelvisSwingAssist-v0/starts.md`` (``--readme``: between the ``pelvis-starts`` markers):
+per variant the heel error over starts and seeds (min, median, max), the best optimum's (the start
+with the lowest objective), the share of episodes that scuff, and -- per finding -- in how many of
+the paired (start, seed) episodes and for the best optima the finding holds.
 """
 
 from __future__ import annotations
@@ -23,6 +33,8 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+
+import numpy as np
 
 from gaitgym.training.evaluate import evaluate, summarize
 
@@ -41,6 +53,8 @@ START, END = "<!-- pelvis-findings:start -->", "<!-- pelvis-findings:end -->"
 SENSITIVITY = "<!-- pelvis-sensitivity:start -->", "<!-- pelvis-sensitivity:end -->"
 VARIANTS = (("optimal", {}), ("optimal_unbounded", {"swivel_bounded": False}), ("optimal_no_ground", {"ground": False}))
 LAST_BITS = 1e-12  # relative start perturbation: another CPU's last bits
+STARTS = "<!-- pelvis-starts:start -->", "<!-- pelvis-starts:end -->"
+MODELS = (("linearized", False), ("exact", True))
 
 
 def table(seeds) -> str:
@@ -76,6 +90,59 @@ def sensitivity(perturbations: int) -> str:
     return "\n".join(lines)
 
 
+def _solutions(duration: float, exact: bool, hikes, seeds) -> dict:
+    """{variant: [(objective, [episode metrics per seed]) per start]} at one swing duration and passive model."""
+    import gymnasium as gym
+
+    from gaitgym.policies.pelvis import OptimalSwing
+    from gaitgym.training.evaluate import run_episode
+
+    out = {}
+    for name, options in VARIANTS:
+        out[name] = []
+        for hike in hikes:
+            env = gym.make(ID, swing_duration=duration, passive_substeps=exact)
+            policy = OptimalSwing(env, starts=(hike,), **options)
+            episodes = [run_episode(env, policy, seed)[0] for seed in seeds]
+            out[name].append((policy.plan.objective, episodes))
+            env.close()
+            print(f"{duration:.2f} s {'exact' if exact else 'linearized'} {name} hike {hike}: objective {policy.plan.objective:.4g}, "
+                  f"heel {np.mean([e['final_position_error'] for e in episodes]):.1f} mm", file=sys.stderr, flush=True)  # fmt: skip
+    return out
+
+
+# the source's findings as comparisons of paired episodes (same start guess, same seed): (label, variant, baseline, holds)
+FINDINGS = (
+    ("ground: without the constraint the heel lands farther", "optimal_no_ground", "optimal", lambda a, b: a > b),
+    ("swivel bound: without it the heel lands closer", "optimal_unbounded", "optimal", lambda a, b: a < b),
+)
+
+
+def starts_table(hikes, seeds) -> str:
+    """Each variant's heel error as a distribution over start guesses and seeds, both passive models."""
+    lines = ["| swing | passive model | variant | heel error (mm): min | median | max | best optimum | episodes scuffing |",
+             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    verdicts = ["| swing | passive model | finding | paired episodes where it holds | best optima |", "|---|---|---|---|---|"]
+    for duration in (0.45, 0.60):
+        for model, exact in MODELS:
+            solved = _solutions(duration, exact, hikes, seeds)
+            errors, best = {}, {}
+            for name, _ in VARIANTS:
+                runs = solved[name]
+                errors[name] = np.array([[e["final_position_error"] for e in episodes] for _, episodes in runs])  # (starts, seeds)
+                best[name] = float(errors[name][int(np.argmin([objective for objective, _ in runs]))].mean())
+                scuffing = np.mean([e["scuff_duration"] > 0 for _, episodes in runs for e in episodes])
+                q = np.percentile(errors[name], [0, 50, 100])
+                lines.append(f"| {duration:.2f} s | {model} | {name} | {q[0]:.1f} | {q[1]:.1f} | {q[2]:.1f} | {best[name]:.1f} "
+                             f"| {scuffing:.0%} |")  # fmt: skip
+            for label, variant, base, holds in FINDINGS:
+                paired = holds(errors[variant], errors[base])
+                verdicts.append(f"| {duration:.2f} s | {model} | {label} | {paired.sum()} of {paired.size} "
+                                f"| {'holds' if holds(best[variant], best[base]) else 'does not hold'} "
+                                f"({best[variant]:.1f} vs {best[base]:.1f} mm) |")  # fmt: skip
+    return "\n".join(lines) + "\n\n" + "\n".join(verdicts)
+
+
 def _into_readme(markers, body: str) -> None:
     """Write ``body`` between ``markers`` in the page that holds them (the pelvis env's)."""
     page = ROOT / "docs" / "envs" / "PelvisSwingAssist-v0.md"
@@ -91,7 +158,23 @@ def main(argv=None) -> int:
     parser.add_argument("--readme", action="store_true", help="also write the table into docs/envs/PelvisSwingAssist-v0.md")
     parser.add_argument("--sensitivity", action="store_true", help="the optimization variants under last-bit start perturbations")
     parser.add_argument("--perturbations", type=int, default=4, help="--sensitivity: perturbed starts per variant (default 4)")
+    parser.add_argument("--starts", action="store_true", help="each finding over start guesses, seeds and both passive models")
+    parser.add_argument("--hikes", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4],
+                        help="--starts: the PD hip-hiking amplitudes (rad) whose moments start SLSQP, one solve each")  # fmt: skip
     args = parser.parse_args(argv)
+    if args.starts:
+        text = starts_table(args.hikes, args.seeds)
+        note = (f"Each variant solved from each PD start guess alone (hip hiking {', '.join(f'{h:g}' for h in args.hikes)} rad) "
+                f"and replayed on seeds {args.seeds} (±0.02 rad start noise): {len(args.hikes) * len(args.seeds)} episodes per row; "
+                "best optimum: the start with the lowest objective, mean over the seeds; a finding is compared on paired episodes "
+                "(same start guess, same seed). From `python tools/pelvis_findings.py --starts`.")  # fmt: skip
+        out = ROOT / "results" / "PelvisSwingAssist-v0" / "starts.md"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(f"{text}\n\n{note}\n")
+        print(text)
+        if args.readme:
+            _into_readme(STARTS, f"{text}\n\n{note}")
+        return 0
     if args.sensitivity:
         if args.perturbations < 1:
             parser.error(f"--perturbations must be at least 1, got {args.perturbations}")

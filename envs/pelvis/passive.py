@@ -14,12 +14,25 @@ Signs (deviation from the source).  Joint conventions are those of the MJCF: hip
 adduction, hip internal rotation, knee flexion and ankle dorsiflexion positive.  A passive joint
 moment must be restoring -- positive at the lower bound, negative at the upper bound, with one
 equilibrium inside the range -- and strictly decreasing over the range (positive stiffness: a
-tissue that pushed harder the further it is moved would be a source of energy).  Where the
-printed signs break that rule they are overridden: the printed hip-flexion polynomial
-``1.0863 + 1.5721 q + 6.3488 q^2 - 23.0405 q^3`` (rest angle 31.7 deg) is restoring at the bounds
-but has negative stiffness between -4.9 and 15.4 deg, around neutral standing, so its linear
-term's sign is flipped (rest angle 22.9 deg; tested).  The other polynomials' printed signs are
-not recorded in this repository; their signs follow the same rule (tested):
+tissue that pushed harder the further it is moved would be a source of energy).  A printed
+polynomial ``P`` is read in one of four conventions: as the joint's own moment ``P(q)``; as the
+dynamometer's holding moment, the joint's negated, ``-P(q)``; with the angle measured the other
+way, ``P(-q)``; or both, ``-P(-q)`` (:data:`PRINTED`, :func:`readings`; tested):
+
+* the ankle's, printed with all signs "+": ``P(q)`` and ``-P(-q)`` push away from neutral
+  (negative stiffness everywhere); ``-P(q)`` and ``P(-q)`` are passive springs, mirror images
+  of each other; ``-P(q)``, the holding moment, is stiffer in dorsiflexion (2.0 against 1.3 N m
+  at +-20 deg: the Achilles tendon, as measured ankles are) and rests 1.9 deg plantarflexed,
+  ``P(-q)`` the reverse.  The ankle's moment is therefore the printed polynomial negated;
+* the hip flexion's, printed ``1.0863 + 1.5721 q + 6.3488 q^2 - 23.0405 q^3``: in none of the
+  four conventions is it a passive spring -- as printed (rest angle 31.7 deg) it restores at the
+  bounds but has negative stiffness between -4.9 and 15.4 deg, around neutral standing, and the
+  other three do not restore at a bound.  The source's signs are thus not one convention, and one
+  hip coefficient is misprinted; of the four single-coefficient sign changes only the linear
+  term's makes a passive spring, which is what is used (rest angle 22.9 deg).
+
+The other polynomials' printed signs are not recorded in this repository; their signs follow the
+same rule (tested):
 
 * odd powers carry a minus sign (a stiffening restoring spring);
 * the constant term pushes from q = 0 towards the middle of the range (positive for hip flexion,
@@ -37,6 +50,13 @@ polynomials and hard limits exactly, at every physics step, where a joint nears 
 fast enough for the linearization to miss by more than 0.03 N m (:func:`elastic_curvature`;
 ``envs/pelvis/task.py``).
 
+Stance hip (tau_msd4, tau_msd5).  The source gives the stance hip passive moments too; the stance
+leg is not modelled, its femur taken as standing still, so the stance hip's adduction is the
+pelvis tilt (+ = swing side down: the stance hip adducts) and its internal rotation the swivel
+(+ = the pelvis turning towards the stance side over the femur), and the tilt and swivel joints
+carry the hip adduction and rotation moments of :data:`STANCE_HIP` at those angles, hard limits
+included (6.3 N m at the 30 deg tilt bound, against robot moments of up to 300 N m).
+
 The two polynomials printed under "hip external/internal rotation" are assigned as the source's
 misplaced heading suggests: the first (0.6837, ...) to rotation, the second (0.0542, ...) to
 abduction/adduction.
@@ -49,12 +69,15 @@ import numpy as np
 from gaitgym.envs.core.kernels import kernel
 
 __all__ = [
-    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "RANGES", "blend", "elastic_curvature", "elastic_linearization",
-    "elastic_moment", "joint_curvature", "joint_linearization", "joint_passive", "limit_moment", "linearization_scalar",
-    "passive_moment", "passive_scalar",
+    "JOINTS", "LIMIT_DAMPING", "LIMIT_STIFFNESS", "POLYNOMIALS", "PRINTED", "RANGES", "STANCE_HIP", "blend", "elastic_curvature",
+    "elastic_linearization", "elastic_moment", "is_passive_spring", "joint_curvature", "joint_linearization", "joint_passive",
+    "limit_moment", "linearization_scalar", "passive_moment", "passive_scalar", "readings",
 ]  # fmt: skip
 
 JOINTS = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_flexion", "ankle_dorsiflexion")
+# the stance hip's passive moments tau_msd4, tau_msd5 (module docstring): its adduction is the pelvis tilt,
+# its internal rotation the swivel, with the hip's adduction and rotation properties
+STANCE_HIP = {"pelvis_tilt": JOINTS.index("hip_adduction"), "pelvis_swivel": JOINTS.index("hip_rotation")}
 
 _DEG = np.pi / 180.0
 # joint ranges (q1, q2) in rad, from the printed (deg) ranges in the MJCF sign conventions
@@ -68,6 +91,30 @@ POLYNOMIALS = (
     (24.9343, -53.1584, 37.5211, -9.8685),
     (-0.1305, -3.99564, -1.5596, -4.7881, -2.4229, -6.2372, -5.6802, -19.5304),
 )
+
+# the two polynomials whose printed signs this repository records (q^0 .. q^n), and the reading used (module docstring)
+PRINTED = {
+    "hip_flexion": (1.0863, 1.5721, 6.3488, -23.0405),
+    "ankle_dorsiflexion": (0.1305, 3.99564, 1.5596, 4.7881, 2.4229, 6.2372, 5.6802, 19.5304),
+}
+
+
+def readings(coefficients) -> dict:
+    """The four sign conventions a printed polynomial ``P`` (q^0 .. q^n) can be read in, as
+    coefficient tuples of the joint's own moment: ``P(q)``, ``-P(q)`` (a holding moment), ``P(-q)``
+    (the angle the other way), ``-P(-q)``."""
+    c = np.asarray(coefficients, dtype=float)
+    mirrored = c * (-1.0) ** np.arange(len(c))
+    return {"P(q)": tuple(c), "-P(q)": tuple(-c), "P(-q)": tuple(mirrored), "-P(-q)": tuple(-mirrored)}
+
+
+def is_passive_spring(coefficients, bounds, samples: int = 2001) -> bool:
+    """Whether the polynomial (q^0 .. q^n) restores into ``bounds`` (rad: positive at the lower,
+    negative at the upper) and strictly decreases over them (positive stiffness)."""
+    q = np.linspace(*bounds, samples)
+    m = np.polynomial.Polynomial(coefficients)
+    return bool(m(q[0]) > 0 > m(q[-1]) and np.all(m.deriv()(q) < 0))
+
 
 LIMIT_STIFFNESS = 1e4  # N m / rad
 LIMIT_DAMPING = 5e2  # N m s / rad

@@ -65,7 +65,7 @@ from gaitgym.envs.core.normative import normative_gait
 from gaitgym.envs.core.task import Task, as_slice
 from gaitgym.envs.core.treadmill import Treadmill
 from gaitgym.envs.pelvis.passive import JOINTS as LEG_JOINTS
-from gaitgym.envs.pelvis.passive import RANGES, joint_curvature, joint_linearization, joint_passive
+from gaitgym.envs.pelvis.passive import RANGES, STANCE_HIP, joint_curvature, joint_linearization, joint_passive
 
 __all__ = ["ANGLES", "SwingTask"]
 
@@ -114,9 +114,10 @@ class SwingTask(Task):
         if np.any(model.actuator_dyntype[self.servo_ctrl] != mujoco.mjtDyn.mjDYN_INTEGRATOR):
             raise ValueError("pelvis MJCF: the stance hip servos must integrate their ctrl into their target (dyntype integrator)")
         leg_joints = [model.joint(j).id for j in LEG_JOINTS]
-        self._servo_slice, self._servo_act, self._leg_q_slice, self._leg_v_slice, self._leg_joints = (
-            as_slice(i) for i in (self.servo_ctrl, self.servo_act, self.angle_q[2:], self.leg_v, leg_joints)
-        )
+        self._servo_slice, self._servo_act, self._leg_q_slice, self._leg_v_slice, self._leg_joints, self._passive_joints = (
+            as_slice(i) for i in (self.servo_ctrl, self.servo_act, self.angle_q[2:], self.leg_v, leg_joints,
+                                  [model.joint(j).id for j in ANGLES])
+        )  # fmt: skip
         kp = model.actuator_gainprm[self.servo_ctrl, 0]
         kv = -model.actuator_biasprm[self.servo_ctrl, 2]
         self.servo_lead = kv / kp  # target = q_ref + (kv / kp) v_ref: the servo tracks position and rate
@@ -133,7 +134,7 @@ class SwingTask(Task):
         self.leg_weight = float(sum(model.body_mass[model.body(b).id] for b in ("thigh", "shank", "foot")) * -model.opt.gravity[2])
         self.effort_weights = np.asarray(config.effort_weights, dtype=float)
         self._effort_root = np.sqrt(self.effort_weights)
-        self.base_damping = model.dof_damping[self.leg_v].copy()
+        self.base_damping = model.dof_damping[self.angle_v].copy()  # of the 7 passive joints (stance hip, leg)
         self.qpos0 = model.qpos0.copy()
         self.nv = model.nv
         self.bounds = np.radians([config.tilt_bound, config.swivel_bound])
@@ -158,13 +159,13 @@ class SwingTask(Task):
         ))  # fmt: skip
         self._s = self.observation_layout.slices
         self.scales = (config.tracking_scale, config.terminal_angle_scale, config.terminal_position_scale)
-        leg_q, leg_v = self._leg_q_slice, self._leg_v_slice
-        if not all(isinstance(i, slice) for i in (self._angle_q, self._angle_v, self._slide_q, leg_q, leg_v, self._leg_joints)):
+        ordered = (self._angle_q, self._angle_v, self._slide_q, self._leg_q_slice, self._leg_v_slice, self._passive_joints)
+        if not all(isinstance(i, slice) for i in ordered):
             raise ValueError("pelvis MJCF: the pelvis and leg joints and the stance hip slides must each be in order")
         s = self._s
         self._k = np.array([
-            *np.arange(model.nu)[self.ctrl_index], self.treadmill.drive, *self.servo_ctrl, *self.servo_act, leg_q.start, leg_v.start,
-            self._leg_joints.start, self._angle_q.start, self._angle_v.start, self._slide_q.start, self._heel.start, self._toe.start,
+            *np.arange(model.nu)[self.ctrl_index], self.treadmill.drive, *self.servo_ctrl, *self.servo_act,
+            self._passive_joints.start, self._angle_q.start, self._angle_v.start, self._slide_q.start, self._heel.start, self._toe.start,
             self._heel_vel.start, self._toe_vel.start, self.treadmill.force, self.treadmill.belt_v, int(config.passive_substeps),
             adr("belt_velocity"),
         ], dtype=np.int64)  # fmt: skip
@@ -234,19 +235,20 @@ class SwingTask(Task):
                  as_rows(state["dof_damping"]), as_rows(signals), as_rows(action), self._k, self._p)  # fmt: skip
 
     def exact_joints(self, state):
-        """The leg joints simulated exactly this control step, (..., 5) bool (a list for one env):
+        """The passive joints (:data:`ANGLES`: stance hip tilt and swivel, the leg's five) simulated
+        exactly this control step, (..., 7) bool (a list for one env):
         all with ``passive_substeps``, else those that could reach a hard limit's blend within the
         step (within twice their travel at the current rate plus ``LIMIT_MARGIN`` of a bound) and
         those fast enough for the linearization to miss by more than ``LINEARIZATION_TOLERANCE``."""
         q = state["qpos"]
-        exact = np.empty(q.shape[:-1] + (len(LEG_JOINTS),), dtype=bool)
+        exact = np.empty(q.shape[:-1] + (NP,), dtype=bool)
         _exact_joints(as_rows(q), as_rows(state["qvel"]), self._k, self._p, as_rows(exact))
         return exact.tolist() if q.ndim == 1 else exact
 
     def needs_substeps(self, state):
-        """Whether :meth:`actuate` left a leg joint to be simulated exactly this control step (a
+        """Whether :meth:`actuate` left a passive joint to be simulated exactly this control step (a
         joint without a linearized spring: zero stiffness; :meth:`exact_joints`)."""
-        stiffness = state["jnt_stiffness"][..., self._leg_joints]
+        stiffness = state["jnt_stiffness"][..., self._passive_joints]
         return 0.0 in stiffness.tolist() if stiffness.ndim == 1 else np.logical_or.reduce(stiffness == 0.0, -1)
 
     def substep(self, state, time, rows=None):
@@ -336,26 +338,31 @@ METRICS = (
     "window_clearance",
 )  # fmt: skip
 NL = len(LEG_JOINTS)
+NP = len(ANGLES)  # the passive joints: the stance hip's tilt and swivel (tau_msd4, tau_msd5), then the leg's
+_PROPERTY = np.array([STANCE_HIP[a] for a in PELVIS_JOINTS] + list(range(NL)))  # each one's row in envs/pelvis/passive.py
 _LOW, _HIGH = RANGES[:, 0].copy(), RANGES[:, 1].copy()
 # the observation's layout (SwingTask.observation_layout; checked at construction)
 _PROGRESS_OBS, _REMAINING_OBS, _REF_OBS, _TARGET_OBS, _HEEL_OBS, _CLEARANCE_OBS, _PREVIOUS_OBS = 17, 18, 19, 33, 40, 43, 44
-# SwingTask._k: the moments' actuators, the belt drive, the servos (3) and their activations (3); the leg's qpos, dof and
-# joint starts; the angles' qpos and dof and the slides' qpos starts; sensordata starts; the belt; passive_substeps
+# SwingTask._k: the moments' actuators, the belt drive, the servos (3) and their activations (3); the passive joints' (the
+# angles') joint start; the angles' qpos and dof and the slides' qpos starts; sensordata starts; the belt; passive_substeps;
+# the belt velocity sensor
 _TILT_CTRL, _SWIVEL_CTRL, _DRIVE, _SERVO, _SERVO_ACT = 0, 1, 2, 3, 6
-_LEG_Q, _LEG_V, _LEG_JOINT, _ANGLE_Q, _ANGLE_V, _SLIDE_Q, _HEEL, _TOE, _HEEL_VEL, _TOE_VEL, _TOUCH, _BELT_V, _EVERY = range(9, 22)
-_BELT_VEL = 22  # sensordata address of the belt's velocity
-# SwingTask._p, one row: moment centre (2), half range (2); leg base damping (5); target angles (7), heel (3); sole radii (2);
-# effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight, swing duration
-_CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFORT_ROOT, _BOUNDS = 0, 2, 4, 9, 16, 19, 21, 23, 25
-_BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT, _SWING = range(27, 35)
+_PASSIVE_JOINT, _ANGLE_Q, _ANGLE_V, _SLIDE_Q, _HEEL, _TOE, _HEEL_VEL, _TOE_VEL, _TOUCH, _BELT_V, _EVERY, _BELT_VEL = range(9, 21)
+# SwingTask._p, one row: moment centre (2), half range (2); the passive joints' base damping (7); target angles (7), heel (3);
+# sole radii (2); effort weights (2) and their roots (2); pelvis bounds (2); belt speed, dt, belt height, scales (3), leg weight,
+# swing duration
+_CENTRE, _HALF, _BASE_DAMPING, _TARGET, _HEEL_TARGET, _RADIUS, _EFFORT_W, _EFFORT_ROOT, _BOUNDS = 0, 2, 4, 11, 18, 21, 23, 25, 27
+_BELT_SPEED, _DT, _BELT_HEIGHT, _TRACKING_SCALE, _ANGLE_SCALE, _POSITION_SCALE, _LEG_WEIGHT, _SWING = range(29, 37)
 
 
 @kernel(inner=True)
-def _exact_row(q, v, k, p, j):
-    """Whether leg joint ``j`` is simulated exactly this step (SwingTask.exact_joints): it could reach
-    a bound's blend, or move so fast that its linearized spring could miss the polynomial by more
-    than ``LINEARIZATION_TOLERANCE`` (half the curvature times the squared travel)."""
-    x, w = q[k[_LEG_Q] + j], v[k[_LEG_V] + j]
+def _exact_row(q, v, k, p, i):
+    """Whether passive joint ``i`` (of :data:`ANGLES`) is simulated exactly this step
+    (SwingTask.exact_joints): it could reach a bound's blend, or move so fast that its linearized
+    spring could miss the polynomial by more than ``LINEARIZATION_TOLERANCE`` (half the curvature
+    times the squared travel)."""
+    j = _PROPERTY[i]
+    x, w = q[k[_ANGLE_Q] + i], v[k[_ANGLE_V] + i]
     reach = abs(w) * (2.0 * p[_DT]) + LIMIT_MARGIN
     travel = RATE_MARGIN * abs(w) * p[_DT]
     fast = 0.5 * abs(joint_curvature(j, x)) * travel * travel > LINEARIZATION_TOLERANCE
@@ -370,22 +377,22 @@ def _actuate_row(ctrl, act, q, v, applied, stiffness, spring, damping, signals, 
     for i in range(3):
         act[k[_SERVO_ACT + i]] = signals[_SERVO_TARGET.start + i]
         ctrl[k[_SERVO + i]] = signals[_SERVO_RATE.start + i]
-    for j in range(NL):
-        x = q[k[_LEG_Q] + j]
-        moment, spring_k = joint_linearization(j, x)
-        applied[k[_LEG_V] + j] = moment
-        stiffness[k[_LEG_JOINT] + j] = 0.0 if _exact_row(q, v, k, p, j) else spring_k
-        spring[k[_LEG_Q] + j] = x
-        damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j]
+    for i in range(NP):
+        x = q[k[_ANGLE_Q] + i]
+        moment, spring_k = joint_linearization(_PROPERTY[i], x)
+        applied[k[_ANGLE_V] + i] = moment
+        stiffness[k[_PASSIVE_JOINT] + i] = 0.0 if _exact_row(q, v, k, p, i) else spring_k
+        spring[k[_ANGLE_Q] + i] = x
+        damping[k[_ANGLE_V] + i] = p[_BASE_DAMPING + i]
 
 
 @kernel(inner=True)
 def _substep_row(q, stiffness, applied, damping, k, p):
-    for j in range(NL):
-        if stiffness[k[_LEG_JOINT] + j] == 0.0:
-            moment, limit_damping = joint_passive(j, q[k[_LEG_Q] + j])
-            applied[k[_LEG_V] + j] = moment
-            damping[k[_LEG_V] + j] = p[_BASE_DAMPING + j] + limit_damping
+    for i in range(NP):
+        if stiffness[k[_PASSIVE_JOINT] + i] == 0.0:
+            moment, limit_damping = joint_passive(_PROPERTY[i], q[k[_ANGLE_Q] + i])
+            applied[k[_ANGLE_V] + i] = moment
+            damping[k[_ANGLE_V] + i] = p[_BASE_DAMPING + i] + limit_damping
 
 
 @kernel(inline=True)
@@ -526,8 +533,8 @@ def _actuate(ctrl, act, q, v, applied, stiffness, spring, damping, signals, acti
 def _exact_joints(q, v, k, p, exact):
     for r in range(q.shape[0]):
         pr = p[r % p.shape[0]]
-        for j in range(NL):
-            exact[r, j] = _exact_row(q[r], v[r], k, pr, j)
+        for i in range(NP):
+            exact[r, i] = _exact_row(q[r], v[r], k, pr, i)
 
 
 @kernel
