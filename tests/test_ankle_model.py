@@ -238,12 +238,27 @@ def test_simplified_model_with_the_exact_slider_ik_meets_the_sources_bounds(dyna
     assert source[0] > 4e-4  # the arc torque's bound is what the source's approximation misses
 
 
-def test_the_velocity_index_reproduces_the_sources_table_3(geometry):
-    """eta_v = mean of 1/cond(J) over +-25 deg, lengths in cm: 0.267, 0.214, 0.178, 0.153, 0.134
-    for r = 4 ... 8 cm (the index is close to 1.07 / r: at theta = 0, cond(J) = r in cm)."""
+SOURCE_TABLE_3 = (0.258, 0.201, 0.158, 0.126, 0.101)  # the source's velocity index for r = 4 ... 8 cm
+
+
+def test_the_velocity_index_does_not_reproduce_the_sources_table_3(geometry):
+    """eta_v = mean of 1/cond(J) over +-25 deg, lengths in cm: 0.267, 0.214, 0.178, 0.153, 0.134 for
+    r = 4 ... 8 cm, 3.5-32 % above the source's Table 3, the gap growing with r: the source's index
+    falls as r^-1.35, while cond(J) is r (in cm) at the neutral pose whatever the slider offset and
+    rod length -- so no index built from this Jacobian's condition number falls faster than about
+    1/r, and the source's definition (its Jacobian or normalization) is not recoverable from its
+    printed values.  The trend (falling with r) is the source's."""
     radii = [0.04, 0.05, 0.06, 0.07, 0.08]
-    eta = [performance_index(replace(geometry, platform_radius=r, slider_offset=r)) for r in radii]
+    eta = np.array([performance_index(replace(geometry, platform_radius=r, slider_offset=r)) for r in radii])
     np.testing.assert_allclose(eta, [0.267, 0.214, 0.178, 0.153, 0.134], atol=6e-4)
+    np.testing.assert_allclose(eta / SOURCE_TABLE_3 - 1, [0.035, 0.064, 0.127, 0.211, 0.323], atol=5e-3)
+    slope = np.polyfit(np.log(radii), np.log(SOURCE_TABLE_3), 1)[0]
+    assert slope == pytest.approx(-1.35, abs=0.02)
+    for r2, rod in ((0.04, 0.11), (0.08, 0.11), (0.06, 0.09), (0.06, 0.14)):
+        for r in radii:
+            jinv = replace(geometry, platform_radius=r, slider_offset=r2, rod_length=rod).inverse_jacobian(np.zeros(2))
+            jinv[1] /= 0.01
+            assert np.linalg.cond(jinv) == pytest.approx(100 * r, rel=1e-9)
 
 
 def test_drive_inertias_are_config_values(ankle_model):

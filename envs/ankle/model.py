@@ -47,7 +47,10 @@ Global performance index ``eta_v`` = mean of ``1/cond(J)`` over the workspace.  
 rad/rad and rad/m entries, so ``cond(J)`` depends on the length unit; the source's trend
 (``eta_v`` falls as r grows from 4 to 8 cm) holds when lengths are expressed in centimetres,
 which the source's tables use, so that is the default ``length_unit``.  (In metres the trend
-reverses: the index is not unit-invariant; see the test.)
+reverses: the index is not unit-invariant; see the test.)  The values do not reproduce the
+source's Table 3: 3.5-32 % above it, the gap growing with r -- its index falls as r^-1.35, while
+cond(J) = r (cm) at the neutral pose for any slider offset and rod length, so its Jacobian or
+normalization differs from this one in a way its printed values do not reveal (tested).
 
 All functions accept a leading batch shape: ``theta`` (..., 2) -> (..., ...).
 """
