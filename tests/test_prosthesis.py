@@ -223,6 +223,49 @@ def test_landed_smc_loads_the_belt_with_a_double_peak_near_the_target(runs):
     assert m["rmse_hip"] < 1.0 and m["rmse_thigh"] < 0.5  # mm, deg
 
 
+def test_the_foot_belt_contact_force_and_where_the_point_foot_lifts_off():
+    """``contact_force`` is the normal force of the foot's contacts on the belt (against
+    ``mj_contactForce`` at every step), never negative, while the deck's support force rebounds to
+    about -40 N after lift-off.  The foot leaves the belt at ~48 % of the cycle, not the normative
+    62 % toe-off: the no-slip stance of a point foot on the prescribed hip height and thigh angle
+    leaves it at 50.8 % from the kinematics alone (31 mm above the belt at 55 %, 122 mm at 60 %:
+    an able-bodied foot stays down by rolling over its toe), so no controller of this rig moves it."""
+    env = gym.make(ID)
+    u = env.unwrapped
+    policy = make_policy("smc", env)
+    policy.reset(0)
+    obs, _ = env.reset(seed=0)
+    belt, force6 = u.model.geom("belt_surface").id, np.zeros(6)
+    contact, deck, phases = [], [], []
+    for _ in range(u.task.episode_steps):
+        obs, _, _, truncated, info = env.step(policy.predict(obs)[0])
+        mujoco.mj_forward(u.model, u.data)  # the contacts of the state the sensors describe
+        total = 0.0
+        for i in range(u.data.ncon):
+            if belt in (u.data.contact[i].geom1, u.data.contact[i].geom2):
+                mujoco.mj_contactForce(u.model, u.data, i, force6)
+                total += force6[0]
+        assert info["contact_force"] >= 0.0
+        contact.append((info["contact_force"], u.data.sensordata[u.model.sensor("belt_normal_force").adr[0]], total))
+        deck.append(info["vertical_grf"])
+        phases.append(info["gait_phase"])
+        if truncated:
+            break
+    contact, deck, phases = np.array(contact), np.array(deck), np.array(phases)
+    off = contact[:, 0] < 1.0
+    assert deck[off].min() < -20.0  # the deck rebounds below zero; the contact cannot pull
+    recomputed = np.abs(contact[:, 1] - contact[:, 2])  # the touch sensor against the contacts at the same state
+    assert np.median(recomputed) < 1e-6 * contact[:, 2].max()
+    task = u.task
+    assert task._path_window[1] == pytest.approx(0.508, abs=0.005)  # the no-slip stance's kinematic exit
+    touching = ~off
+    leaves = phases[1:][touching[:-1] & ~touching[1:]]
+    assert len(leaves) >= 2 and np.all(np.abs(leaves - 0.48) < 0.03)
+    assert np.all(leaves < task.stance_fraction - 0.1)  # 62 % toe-off is out of reach of a point foot
+    m, _ = run_episode(env, policy, 0)
+    assert 45.0 < m["lift_off_phase"] < 51.0 and 430.0 < m["peak_contact_force"] < m["peak_grf"] + 1e-9
+
+
 def test_stance_knee_follows_the_no_slip_geometry(runs):
     """While the belt is loaded the passive knee takes the angle that the stage and the belt leave
     it (RigModel.no_slip_knee along the reference): a stance flexion wave of about 12 deg."""

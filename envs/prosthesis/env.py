@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 import mujoco
+import numpy as np
 
 from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
@@ -74,6 +75,14 @@ class ProsthesisConfig(GaitConfig):
     reward_weights: ProsthesisRewardWeights = param(ProsthesisRewardWeights(), doc="weights of the reward terms")
 
 
+def _lift_off(values):
+    """The gait phase at which the foot leaves the belt (its contact force falling below 1 N), the
+    median over the episode's cycles; NaN if it never does."""
+    touching = values["contact_force"] >= 1.0
+    leaves = np.flatnonzero(touching[:-1] & ~touching[1:]) + 1
+    return float(np.median(values["gait_phase"][leaves])) if leaves.size else float("nan")
+
+
 @document_arguments
 class ProsthesisRigEnv(GaitEnv):
     """A PRR robot emulates a walker's hip over a passive prosthetic knee on a treadmill belt.
@@ -125,8 +134,12 @@ class ProsthesisRigEnv(GaitEnv):
     -0.3), and with weight 0 by default ``knee_fidelity`` (knee vs the able-bodied knee) and
     ``grf_profile`` (belt force vs the normative GRF profile scaled to the target).  Metrics in
     ``info``: ``hip_error`` (m), ``thigh_error`` (rad), ``knee_flexion`` (rad), ``vertical_grf``
-    (N, on the deck's support), ``hip_voltage``, ``thigh_voltage`` (V), ``foot_slip`` (m/s),
-    ``saturated`` (1 while an amplifier is at its limit).
+    (N, on the deck's support, as a force-plate treadmill measures it: the deck's own spring and
+    damper dynamics included, so it overshoots the contact and reads about -40 N as the deck
+    rebounds after lift-off), ``contact_force`` (N, the foot-belt contact's normal force: the
+    belt's touch sensor), ``gait_phase``, ``hip_voltage``, ``thigh_voltage`` (V), ``foot_slip``
+    (m/s), ``saturated`` (1 while an amplifier is at its limit).  Episode metrics include both
+    peaks and ``lift_off_phase`` (% of the cycle at which the contact force falls below 1 N).
 
     ## Starting State
 
@@ -157,6 +170,8 @@ class ProsthesisRigEnv(GaitEnv):
         EpisodeMetric("max_knee_flexion", "knee_flexion", "max", "deg", _DEG),
         EpisodeMetric("min_knee_flexion", "knee_flexion", "min", "deg", _DEG),
         EpisodeMetric("peak_grf", "vertical_grf", "max", "N"),
+        EpisodeMetric("peak_contact_force", "contact_force", "max", "N"),
+        EpisodeMetric("lift_off_phase", "contact_force", _lift_off, "%", 100.0, keys=("contact_force", "gait_phase")),
         EpisodeMetric("peak_hip_voltage", "hip_voltage", "max_abs", "V"),
         EpisodeMetric("peak_thigh_voltage", "thigh_voltage", "max_abs", "V"),
         EpisodeMetric("rms_hip_voltage", "hip_voltage", "rms", "V"),

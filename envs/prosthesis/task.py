@@ -278,7 +278,8 @@ class ProsthesisTask(Task):
 
 
 # -- compiled per-step kernels (envs/core/kernels.py): one env's row, looped over a batch's --------
-METRICS = ("hip_error", "thigh_error", "knee_flexion", "vertical_grf", "hip_voltage", "thigh_voltage", "foot_slip", "saturated")
+METRICS = ("hip_error", "thigh_error", "knee_flexion", "vertical_grf", "hip_voltage", "thigh_voltage", "foot_slip", "saturated",
+           "contact_force", "gait_phase")  # fmt: skip
 # ProsthesisTask._k: actuator ids, sensordata/observation addresses, joint addresses
 _HIP_CTRL, _THIGH_CTRL, _DAMPER, _DRIVE, _LOAD_CELL, _N_SIGNALS, _REF, _DECK_Q, _DECK_V, _TOUCH, _FOOT_VX, _BELT_V = range(12)
 # ProsthesisTask._p, one row: amplifier centre (2), gain (2), rail (2); damper gains; belt speed; kernel scales; deck
@@ -338,6 +339,8 @@ def _metrics_row(obs, q, v, s, ctrl, k, p, m):
     saturated = abs(hip_v - p[_CENTRE]) >= p[_RAIL] or abs(thigh_v - p[_CENTRE + 1]) >= p[_RAIL + 1]
     m[0], m[1], m[2], m[3] = hip, thigh, -obs[2], grf
     m[4], m[5], m[6], m[7] = hip_v, thigh_v, slip, 1.0 if saturated else 0.0
+    m[8] = s[k[_TOUCH]]  # the foot-belt contact's normal force (N): the belt's touch sensor
+    m[9] = (np.arctan2(obs[8], obs[9]) / (2.0 * np.pi)) % 1.0  # the gait phase, from its observed sine and cosine
 
 
 @kernel
