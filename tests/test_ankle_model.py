@@ -236,6 +236,37 @@ def test_simplified_model_with_the_exact_slider_ik_meets_the_sources_bounds(dyna
     source = np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, load=load)).max(0) / peak
     assert exact[0] <= 4e-4 and exact[1] <= 2e-3
     assert source[0] > 4e-4  # the arc torque's bound is what the source's approximation misses
+    # the source's own reading -- the exact Jacobian, the rods tilting by their small branch angles --
+    # meets the slider bound everywhere and the arc torque's except unloaded with the links alone
+    # (4.2e-4 against 4e-4: its small-angle rods, cos u = 1, cost more there than they gain)
+    simplified = d.simplified_inverse_dynamics(theta, rate, accel, load=load, exact_slider=True, rod_rotation=True)
+    reading = np.abs(full - simplified).max(0) / peak
+    assert reading[1] <= 2e-3
+    if loaded or drives:
+        assert reading[0] <= 4e-4
+    else:
+        assert reading[0] == pytest.approx(4.21e-4, rel=0.02)
+
+
+def test_the_rods_small_rotation_is_exact_to_first_order(dynamics):
+    """The source's reading tilts the rods by their small branch angles (phi = rod direction's
+    horizontal part / L; sin u = u, cos u = 1): on a small gravity-free motion about neutral it
+    misses the full model by second-order terms only, where rods that merely translate with the
+    slider miss their first-order tilt -- 10x larger at +-0.2 rad, measured."""
+    from dataclasses import replace
+
+    d = replace(dynamics, armature=0 * dynamics.armature, damping=0 * dynamics.damping, gravity=0.0)
+    t, w = np.linspace(0.0, 1.0, 200), 4 * np.pi
+    theta = 0.2 * np.stack([np.sin(w * t), np.cos(1.3 * w * t)], -1)
+    rate = 0.2 * np.stack([w * np.cos(w * t), -1.3 * w * np.sin(1.3 * w * t)], -1)
+    accel = 0.2 * np.stack([-(w**2) * np.sin(w * t), -((1.3 * w) ** 2) * np.cos(1.3 * w * t)], -1)
+    full = d.inverse_dynamics(theta, rate, accel)
+    peak = np.abs(full).max(0)
+    translating = np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, exact_slider=True)).max(0) / peak
+    tilting = np.abs(full - d.simplified_inverse_dynamics(theta, rate, accel, exact_slider=True, rod_rotation=True)).max(0) / peak
+    assert np.all(tilting < 0.2 * translating), (tilting, translating)
+    with pytest.raises(ValueError, match="exact_slider=True"):
+        d.simplified_inverse_dynamics(theta, rate, accel, rod_rotation=True)
 
 
 SOURCE_TABLE_3 = (0.258, 0.201, 0.158, 0.126, 0.101)  # the source's velocity index for r = 4 ... 8 cm

@@ -168,34 +168,28 @@ def main(argv=None) -> int:
                 f"and replayed on seeds {args.seeds} (±0.02 rad start noise): {len(args.hikes) * len(args.seeds)} episodes per row; "
                 "best optimum: the start with the lowest objective, mean over the seeds; a finding is compared on paired episodes "
                 "(same start guess, same seed). From `python tools/pelvis_findings.py --starts`.")  # fmt: skip
-        out = ROOT / "results" / "PelvisSwingAssist-v0" / "starts.md"
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(f"{text}\n\n{note}\n")
-        print(text)
-        if args.readme:
-            _into_readme(STARTS, f"{text}\n\n{note}")
-        return 0
+        return _publish("starts.md", STARTS, text, note, args.readme)
     if args.sensitivity:
         if args.perturbations < 1:
             parser.error(f"--perturbations must be at least 1, got {args.perturbations}")
         text = sensitivity(args.perturbations)
         note = (f"The plan at the nominal 0.45 s swing, noise-free: unperturbed and from {args.perturbations} start guesses "
                 f"perturbed by a relative {LAST_BITS:g} (`python tools/pelvis_findings.py --sensitivity`).")  # fmt: skip
-        out = ROOT / "results" / "PelvisSwingAssist-v0" / "sensitivity.md"
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(f"{text}\n\n{note}\n")
-        print(text)
-        if args.readme:
-            _into_readme(SENSITIVITY, f"{text}\n\n{note}")
-        return 0
+        return _publish("sensitivity.md", SENSITIVITY, text, note, args.readme)
     text = table(args.seeds)
     note = f"Mean over seeds {args.seeds} (one episode each, ±0.02 rad start noise), from `python tools/pelvis_findings.py`."
-    out = ROOT / "results" / "PelvisSwingAssist-v0" / "findings.md"
+    return _publish("findings.md", (START, END), text, note, args.readme)
+
+
+def _publish(name: str, markers, text: str, note: str, readme: bool) -> int:
+    """Write a table and its note to ``results/PelvisSwingAssist-v0/<name>`` (and, with ``readme``,
+    between ``markers`` on the pelvis page); print the table."""
+    out = ROOT / "results" / "PelvisSwingAssist-v0" / name
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(f"{text}\n\n{note}\n")
     print(text)
-    if args.readme:
-        _into_readme((START, END), f"{text}\n\n{note}")
+    if readme:
+        _into_readme(markers, f"{text}\n\n{note}")
     return 0
 
 

@@ -40,8 +40,9 @@ derivatives are central differences (step 1e-6 rad; truncation error ~1e-12 rela
 Simplified dynamics (source): ``sin u = u, cos u = 1`` for u1, u2, ``u3 = 0`` and
 ``l = L - r cos(theta_x) sin(theta_y)`` (exact only for r2 = r, which the MJCF uses): the rods
 translate with the slider, platform and arc are exact rigid bodies about O, so ``M``, ``C`` and
-``G`` are closed-form.  Its error against the full model and its speed-up are measured by
-``benchmarks/ankle_dynamics.py``.
+``G`` are closed-form.  ``exact_slider`` maps it with the exact Jacobian instead, and
+``rod_rotation`` (the source's reading) also tilts the rods by their small branch angles.  Their
+errors against the full model and speed-ups are measured by ``benchmarks/ankle_dynamics.py``.
 
 Global performance index ``eta_v`` = mean of ``1/cond(J)`` over the workspace.  ``J`` mixes
 rad/rad and rad/m entries, so ``cond(J)`` depends on the length unit; the source's trend
@@ -537,6 +538,56 @@ class AnkleDynamics:
                      d_arc=self.damping[0], d_pitch=self.damping[1], d_slider=self.damping[3])  # fmt: skip
         return cache
 
+    def _anchor_derivatives(self, sa, ca, sb, cb):
+        """The rod's lower joint P = R(theta) (r, 0, 0) relative to the slider line: (P_x - r2, P_y),
+        the first derivatives of (P_x, P_y, P_z) by theta (pairs) and the second ({(i, j): ...})."""
+        r = self.geometry.platform_radius
+        u, v = r * cb - self.geometry.slider_offset, r * sa * sb
+        du, dv, dw = (np.zeros_like(sb), -r * sb), (r * ca * sb, r * sa * cb), (r * sa * sb, -r * ca * cb)
+        ddu = {(0, 0): 0.0, (0, 1): 0.0, (1, 1): -r * cb}
+        ddv = {(0, 0): -r * sa * sb, (0, 1): r * ca * cb, (1, 1): -r * sa * sb}
+        ddw = {(0, 0): r * ca * sb, (0, 1): r * sa * cb, (1, 1): r * ca * sb}
+        return (u, v), (du, dv, dw), (ddu, ddv, ddw)
+
+    @cached_property
+    def _rod_bodies(self):
+        """The rods' bodies as they hang from the slider's joint S at zero branch angles: (mass,
+        centre of mass from S, inertia about it in the rest frame, whether it tilts about y too)."""
+        lower = np.array([0.0, 0.0, -self.geometry.upper_rod_length])
+        plate = np.array([0.0, 0.0, -self.geometry.rod_length])
+        arms = {"rod_upper_cross": 0.0, "rod_upper": 0.0, "rod_lower": lower, "rod_lower_cross": plate}
+        return tuple((self.masses[b], arms[b] + self.coms[b], self.inertias[b], b != "rod_upper_cross") for b in arms)
+
+    def _rod_rotation_forces(self, sa, ca, sb, cb, dtheta, ddtheta, gl, ldd):
+        """Generalized forces (..., 2) of the rods tilting by small angles about S (the source's
+        reading: sin u = u, cos u = 1, u3 = 0), their translation with the slider included.
+
+        The rod's tilt is its direction's horizontal part ``d = (P_x - r2, P_y) / L``: the small
+        rotation ``phi = (d_y, -d_x, 0)`` (the upper cross only about x), a body's centre of mass
+        ``S + c + phi x c``.  Each body contributes ``J^T m (a + g e_z) + Phi^T I phi''`` with
+        ``J = d(S + phi x c)/d theta``, ``a`` its acceleration and ``Phi = d phi / d theta``.
+        """
+        length = self.geometry.rod_length
+        _, (du, dv, _), (ddu, ddv, _) = self._anchor_derivatives(sa, ca, sb, cb)
+        rates = (dtheta[..., 0], dtheta[..., 1])
+        pairs = ((0, 0), (0, 1), (1, 1))
+        quadratic = lambda dd: sum((1 if i == j else 2) * dd[(i, j)] * rates[i] * rates[j] for i, j in pairs)  # noqa: E731
+        dx1 = [du[i] / length for i in range(2)]  # d d_x / d theta_i
+        dy1 = [dv[i] / length for i in range(2)]
+        ddx = (du[0] * ddtheta[..., 0] + du[1] * ddtheta[..., 1] + quadratic(ddu)) / length  # d_x''
+        ddy = (dv[0] * ddtheta[..., 0] + dv[1] * ddtheta[..., 1] + quadratic(ddv)) / length
+        zero = np.zeros_like(ddx)
+        tau = np.zeros(np.shape(ddx) + (2,))
+        for mass, c, inertia, tilts_about_y in self._rod_bodies:
+            ax = np.stack([-c[2] * ddx, -c[2] * ddy, c[0] * ddx + c[1] * ddy + ldd + self.gravity], -1)  # a + g e_z
+            phi_dd = np.stack([ddy, -ddx if tilts_about_y else zero, zero], -1)
+            spin = np.einsum("ij,...j->...i", inertia, phi_dd)
+            for i in range(2):
+                jac = np.stack([-c[2] * dx1[i], -c[2] * dy1[i], c[0] * dx1[i] + c[1] * dy1[i] + gl[..., i]], -1)
+                tilt = np.stack([dy1[i], -dx1[i] if tilts_about_y else zero, zero], -1)
+                tau[..., i] += mass * np.einsum("...k,...k->...", jac, ax) + np.einsum("...k,...k->...", tilt, spin)
+        return tau
+
     def _slider_gradient(self, sa, ca, sb, cb, da, db, exact: bool):
         """dl/dtheta (..., 2) and theta'^T Hess(l) theta' of the slider height: the source's
         ``l = L - r cos(theta_x) sin(theta_y)``, or the exact IK ``l = P_z + sqrt(L^2 - (P_x - r2)^2 - P_y^2)``."""
@@ -545,12 +596,8 @@ class AnkleDynamics:
             gl = np.stack([r * sa * sb, -r * ca * cb], -1)
             return gl, r * ca * sb * (da**2 + db**2) + 2 * r * sa * cb * da * db
         g = self.geometry
-        u, v = r * cb - g.slider_offset, r * sa * sb  # P_x - r2, P_y
+        (u, v), (du, dv, dw), (ddu, ddv, ddw) = self._anchor_derivatives(sa, ca, sb, cb)
         root = np.sqrt(g.rod_length**2 - u * u - v * v)
-        du, dv, dw = (np.zeros_like(sb), -r * sb), (r * ca * sb, r * sa * cb), (r * sa * sb, -r * ca * cb)
-        ddu = {(0, 0): 0.0, (0, 1): 0.0, (1, 1): -r * cb}
-        ddv = {(0, 0): -r * sa * sb, (0, 1): r * ca * cb, (1, 1): -r * sa * sb}
-        ddw = {(0, 0): r * ca * sb, (0, 1): r * sa * cb, (1, 1): r * ca * sb}
         dq = [2 * (u * du[i] + v * dv[i]) for i in range(2)]  # Q = u^2 + v^2
         gl = np.stack([dw[i] - dq[i] / (2 * root) for i in range(2)], -1)
         rates = (da, db)
@@ -561,13 +608,18 @@ class AnkleDynamics:
             hl = hl + (1 if i == j else 2) * lij * rates[i] * rates[j]
         return gl, hl
 
-    def simplified_inverse_dynamics(self, theta, dtheta, ddtheta, load=None, exact_slider: bool = False) -> np.ndarray:
+    def simplified_inverse_dynamics(self, theta, dtheta, ddtheta, load=None, exact_slider: bool = False,
+                                    rod_rotation: bool = False) -> np.ndarray:  # fmt: skip
         """Actuator forces from the source's simplified model (closed form, batch).
 
         ``exact_slider=True`` keeps the simplification of the rods (they translate with the
         slider) but maps the slider with the exact IK instead of the source's
         ``l = L - r cos(theta_x) sin(theta_y)``: that approximation's Jacobian is what limits the
-        source's model (``benchmarks/ankle_dynamics.py``)."""
+        source's model (``benchmarks/ankle_dynamics.py``).  ``rod_rotation=True`` (with
+        ``exact_slider``: the exact Jacobian) is the source's own reading: the rods also tilt about
+        the slider's joint by their small branch angles (:meth:`_rod_rotation_forces`)."""
+        if rod_rotation and not exact_slider:
+            raise ValueError("rod_rotation=True is the source's reading with the exact Jacobian: pass exact_slider=True too")
         k = self._simplified_constants
         theta, dtheta, ddtheta = (np.asarray(x, dtype=float) for x in (theta, dtheta, ddtheta))
         a, b = theta[..., 0], theta[..., 1]
@@ -582,7 +634,7 @@ class AnkleDynamics:
         dm12 = -sb * ip[0, 1] + cb * ip[1, 2]
         # slider and rods translate with l (the source's approximation, or the exact IK)
         gl, hl_dd = self._slider_gradient(sa, ca, sb, cb, da, db, exact_slider)
-        ms = k["m_slider"]
+        ms = k["m_slider"] - (k["m_rod"] - self.masses["slider"] if rod_rotation else 0.0)  # (the rods tilting, below)
         tau0 = m11 * ddtheta[..., 0] + m12 * ddtheta[..., 1] + dm11 * da * db + dm12 * db**2
         tau1 = m12 * ddtheta[..., 0] + m22 * ddtheta[..., 1] - 0.5 * dm11 * da**2
         tau = np.stack([tau0, tau1], -1)
@@ -595,7 +647,11 @@ class AnkleDynamics:
         dz_db = ca * (-cb * c[0] - sb * c[2])
         dza_da = ca * ca_[1] - sa * ca_[2]
         grav = self.gravity * np.stack([k["m_plate"] * dz_da + k["m_arc"] * dza_da, k["m_plate"] * dz_db], -1)
-        tau = tau + grav + self.gravity * k["m_rod"] * gl
+        if rod_rotation:
+            rods = self._rod_rotation_forces(sa, ca, sb, cb, dtheta, ddtheta, gl, ldd)
+            tau = tau + grav + self.gravity * self.masses["slider"] * gl + rods
+        else:
+            tau = tau + grav + self.gravity * k["m_rod"] * gl
         # drive friction on alpha, theta_y and l
         tau = tau + np.stack([k["d_arc"] * da, k["d_pitch"] * db], -1)
         tau = tau + (k["d_slider"] * np.einsum("...i,...i->...", gl, dtheta))[..., None] * gl

@@ -331,7 +331,7 @@ class BatchedSimulation:
                         self.tasks[i].substep(self._row(self.state, i), self._time[i])
                 self.batch.step(nstep=1)
                 for name, buffer in self._records.items():
-                    buffer[:, k] = self.state[name] if name in self.state else self.batch.bind(name)
+                    buffer[:, k] = self.batch.bind(name)
         elif self._records:
             self.batch.rollout(self.frame_skip, record=tuple(self._records), out=self._records)
         else:
