@@ -2,7 +2,7 @@
 
     python tools/pelvis_findings.py [--seeds 0 1 2] [--readme]
     python tools/pelvis_findings.py --sensitivity [--perturbations 4] [--readme]
-    python tools/pelvis_findings.py --starts [--hikes 0 0.1 0.2 0.3 0.4] [--seeds 0 1 2] [--readme]
+    python tools/pelvis_findings.py --starts [--hikes 0 0.1 0.2 0.3 0.4] [--seeds 0 1 2] [--tables-only] [--readme]
 
 Scores the optimization baselines (``optimal``, ``optimal_unbounded``, ``optimal_no_ground``)
 and the hip-hiking PD with ``gaitgym``'s evaluation loop at ``swing_duration`` 0.45 and 0.60 s
@@ -25,12 +25,15 @@ step), and each solution is replayed on ``--seeds`` (start noise) and scored.  I
 ``results/PelvisSwingAssist-v0/starts.md`` (``--readme``: between the ``pelvis-starts`` markers):
 per variant the heel error over starts and seeds (min, median, max), the best optimum's (the start
 with the lowest objective), the share of episodes that scuff, and -- per finding -- in how many of
-the paired (start, seed) episodes and for the best optima the finding holds.
+the paired (start, seed) episodes it holds and the best optima's paired difference over the seeds
+(the finding holds where every seed's difference has its sign and their mean is at least 1 mm).
+The raw results go to ``starts.json`` beside it; ``--tables-only`` rebuilds the tables from them.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -111,35 +114,55 @@ def _solutions(duration: float, exact: bool, hikes, seeds) -> dict:
     return out
 
 
-# the source's findings as comparisons of paired episodes (same start guess, same seed): (label, variant, baseline, holds)
+# the source's findings as comparisons of paired episodes (same start guess, same seed): (label, variant, baseline, sign of
+# variant - baseline heel error that the finding predicts)
 FINDINGS = (
-    ("ground: without the constraint the heel lands farther", "optimal_no_ground", "optimal", lambda a, b: a > b),
-    ("swivel bound: without it the heel lands closer", "optimal_unbounded", "optimal", lambda a, b: a < b),
+    ("ground: without the constraint the heel lands farther", "optimal_no_ground", "optimal", +1),
+    ("swivel bound: without it the heel lands closer", "optimal_unbounded", "optimal", -1),
 )
+SAME = 1.0  # mm: paired differences of the best optima smaller than this (in mean) are no difference
 
 
-def starts_table(hikes, seeds) -> str:
-    """Each variant's heel error as a distribution over start guesses and seeds, both passive models."""
-    lines = ["| swing | passive model | variant | heel error (mm): min | median | max | best optimum | episodes scuffing |",
-             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
-    verdicts = ["| swing | passive model | finding | paired episodes where it holds | best optima |", "|---|---|---|---|---|"]
+def solve_starts(hikes, seeds) -> dict:
+    """Every (swing, passive model, variant, start) solved and replayed: a JSON-ready record."""
+    runs = []
     for duration in (0.45, 0.60):
         for model, exact in MODELS:
-            solved = _solutions(duration, exact, hikes, seeds)
+            for name, solutions in _solutions(duration, exact, hikes, seeds).items():
+                for hike, (objective, episodes) in zip(hikes, solutions):
+                    runs.append({"swing": duration, "model": model, "variant": name, "hike": hike, "objective": objective,
+                                 "heel_error_mm": [e["final_position_error"] for e in episodes],
+                                 "scuff_s": [e["scuff_duration"] for e in episodes]})  # fmt: skip
+    return {"hikes": list(hikes), "seeds": list(seeds), "runs": runs}
+
+
+def starts_table(record: dict) -> str:
+    """Each variant's heel error as a distribution over start guesses and seeds, both passive models,
+    and each finding on paired episodes: over all starts, and for the best optima (lowest objective)."""
+    lines = ["| swing | passive model | variant | heel error (mm): min | median | max | best optimum | episodes scuffing |",
+             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    verdicts = ["| swing | passive model | finding | paired episodes where it holds | best optima: paired difference (mm), "
+                "mean [min, max] over seeds | verdict |", "|---|---|---|---|---|---|"]  # fmt: skip
+    for duration in (0.45, 0.60):
+        for model, _ in MODELS:
             errors, best = {}, {}
             for name, _ in VARIANTS:
-                runs = solved[name]
-                errors[name] = np.array([[e["final_position_error"] for e in episodes] for _, episodes in runs])  # (starts, seeds)
-                best[name] = float(errors[name][int(np.argmin([objective for objective, _ in runs]))].mean())
-                scuffing = np.mean([e["scuff_duration"] > 0 for _, episodes in runs for e in episodes])
+                runs = [r for r in record["runs"] if (r["swing"], r["model"], r["variant"]) == (duration, model, name)]
+                errors[name] = np.array([r["heel_error_mm"] for r in runs])  # (starts, seeds)
+                best[name] = errors[name][int(np.argmin([r["objective"] for r in runs]))]
+                scuffing = np.mean([t > 0 for r in runs for t in r["scuff_s"]])
                 q = np.percentile(errors[name], [0, 50, 100])
-                lines.append(f"| {duration:.2f} s | {model} | {name} | {q[0]:.1f} | {q[1]:.1f} | {q[2]:.1f} | {best[name]:.1f} "
+                lines.append(f"| {duration:.2f} s | {model} | {name} | {q[0]:.1f} | {q[1]:.1f} | {q[2]:.1f} | {best[name].mean():.1f} "
                              f"| {scuffing:.0%} |")  # fmt: skip
-            for label, variant, base, holds in FINDINGS:
-                paired = holds(errors[variant], errors[base])
+            for label, variant, base, sign in FINDINGS:
+                paired = np.sign(errors[variant] - errors[base]) == sign
+                diff = best[variant] - best[base]
+                if abs(diff.mean()) < SAME or len(set(np.sign(diff))) > 1:
+                    verdict = "no consistent difference"
+                else:
+                    verdict = "holds" if np.sign(diff.mean()) == sign else "reversed"
                 verdicts.append(f"| {duration:.2f} s | {model} | {label} | {paired.sum()} of {paired.size} "
-                                f"| {'holds' if holds(best[variant], best[base]) else 'does not hold'} "
-                                f"({best[variant]:.1f} vs {best[base]:.1f} mm) |")  # fmt: skip
+                                f"| {diff.mean():+.1f} [{diff.min():+.1f}, {diff.max():+.1f}] | {verdict} |")  # fmt: skip
     return "\n".join(lines) + "\n\n" + "\n".join(verdicts)
 
 
@@ -161,9 +184,21 @@ def main(argv=None) -> int:
     parser.add_argument("--starts", action="store_true", help="each finding over start guesses, seeds and both passive models")
     parser.add_argument("--hikes", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4],
                         help="--starts: the PD hip-hiking amplitudes (rad) whose moments start SLSQP, one solve each")  # fmt: skip
+    parser.add_argument("--tables-only", action="store_true",
+                        help="--starts: the tables from the last run's results/.../starts.json, without solving")  # fmt: skip
     args = parser.parse_args(argv)
     if args.starts:
-        text = starts_table(args.hikes, args.seeds)
+        raw = ROOT / "results" / "PelvisSwingAssist-v0" / "starts.json"
+        if args.tables_only:
+            if not raw.exists():
+                parser.error(f"--tables-only needs {raw.relative_to(ROOT)} from an earlier --starts run")
+            record = json.loads(raw.read_text())
+            args.hikes, args.seeds = record["hikes"], record["seeds"]
+        else:
+            record = solve_starts(args.hikes, args.seeds)
+            raw.parent.mkdir(parents=True, exist_ok=True)
+            raw.write_text(json.dumps(record, indent=1))
+        text = starts_table(record)
         note = (f"Each variant solved from each PD start guess alone (hip hiking {', '.join(f'{h:g}' for h in args.hikes)} rad) "
                 f"and replayed on seeds {args.seeds} (±0.02 rad start noise): {len(args.hikes) * len(args.seeds)} episodes per row; "
                 "best optimum: the start with the lowest objective, mean over the seeds; a finding is compared on paired episodes "

@@ -97,6 +97,7 @@ class SwingTask(Task):
 
     def __init__(self, config, model, dt, action_scale):
         super().__init__(config, model, dt, action_scale)
+        self._substep_rows = None  # (state, its row views) of the single env that calls substep
         gait = normative_gait()
         self.toe_off = float(gait.stance_fraction)
         self.swing_duration = float(config.swing_duration or (1.0 - self.toe_off) / gait.stride_frequency(config.treadmill_speed))
@@ -255,10 +256,16 @@ class SwingTask(Task):
         """The exact passive moments (polynomials and hard limits) at this physics step of the
         joints without a linearized spring this control step (zero stiffness), in the simulations
         ``rows`` (a mask over a batch; default all)."""
+        if rows is None and self._substep_rows is not None and self._substep_rows[0] is state:  # one env's, every physics step
+            _substep(*self._substep_rows[1], self._k, self._p)
+            return
         q = state["qpos"]
         mask = np.ones(q.shape[:-1], dtype=bool) if rows is None else np.asarray(rows, dtype=bool)
-        _substep(as_rows(q), as_rows(state["jnt_stiffness"]), as_rows(state["qfrc_applied"]), as_rows(state["dof_damping"]),
-                 mask.reshape(-1), self._k, self._p)  # fmt: skip
+        views = (as_rows(q), as_rows(state["jnt_stiffness"]), as_rows(state["qfrc_applied"]), as_rows(state["dof_damping"]))
+        args = (*views, mask.reshape(-1))
+        if rows is None and q.ndim == 1:  # the single env's views stay the same: kept (with the state they view) for its next calls
+            self._substep_rows = (state, args)
+        _substep(*args, self._k, self._p)
 
     def sole_clearance(self, sensordata) -> np.ndarray:
         """Heights (m) of the heel and toe spheres' lowest points above the belt surface, (2,), from
