@@ -259,7 +259,8 @@ def test_the_per_step_methods_of_compiled_tasks_read_their_constants_only_from_k
 
     per_step = {"actuate", "observe", "reward", "metrics", "outcome", "terminated", "needs_substeps", "substep", "exact_joints",
                 "terminal_error"}  # fmt: skip
-    structure = {"_k", "_p", "observation_layout", "reward_terms", "step_outputs", "_leg_joints"}
+    # the model's structure, and the single env's cached row views (of its own state, checked by identity)
+    structure = {"_k", "_p", "observation_layout", "reward_terms", "step_outputs", "_leg_joints", "_passive_joints", "_substep_rows"}
     for env_id in BATCHABLE:
         task_class = env_class(env_id).task_class
         tree = ast.parse(inspect.getsource(inspect.getmodule(task_class)))
