@@ -708,3 +708,28 @@ def test_the_ablations_do_not_set_the_bar_for_learned_policies():
     assert {"optimal_unbounded", "optimal_no_ground"} <= set(baseline_names(env_id))
     assert competing_baselines(env_id) == ["zero", "ik_playback", "pd", "smc", "optimal"]
     assert competing_baselines("gaitgym/BionicAnkle-v0") == baseline_names("gaitgym/BionicAnkle-v0")
+
+
+def test_the_findings_table_calls_a_finding_only_where_every_seed_agrees():
+    """tools/pelvis_findings.py --starts: the best optima (lowest objective) compared seed by seed;
+    a finding holds (or is reversed) only where every seed's difference has one sign and their mean
+    is at least 1 mm, else there is no consistent difference."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "tools" / "pelvis_findings.py"
+    spec = importlib.util.spec_from_file_location("pelvis_findings", path)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    base = {"optimal": [[30.0, 31.0], [90.0, 95.0]], "optimal_unbounded": [[20.0, 21.0], [80.0, 85.0]]}
+    cases = {"holds": [[40.0, 45.0], [60.0, 70.0]], "reversed": [[25.0, 26.0], [99.0, 99.0]], "no consistent": [[33.0, 29.0], [90.0, 95.0]]}
+    for verdict, no_ground in cases.items():
+        errors = {**base, "optimal_no_ground": no_ground}
+        runs = [{"swing": swing, "model": model, "variant": name, "hike": h, "objective": [1.0, 2.0][k],
+                 "heel_error_mm": errors[name][k], "scuff_s": [0.0, 0.0]}
+                for swing in (0.45, 0.60) for model, _ in tool.MODELS for name in errors for k, h in enumerate((0.0, 0.3))]  # fmt: skip
+        text = tool.starts_table({"hikes": [0.0, 0.3], "seeds": [0, 1], "runs": runs})
+        ground = [line for line in text.splitlines() if line.startswith("| 0.45 s | linearized | ground")][0]
+        assert ground.rstrip(" |").endswith(verdict if verdict != "no consistent" else "no consistent difference"), ground
+        swivel = [line for line in text.splitlines() if line.startswith("| 0.45 s | linearized | swivel")][0]
+        assert swivel.endswith("| -10.0 [-10.0, -10.0] | holds |") and "4 of 4" in swivel
