@@ -41,6 +41,7 @@ from scipy.optimize import minimize
 
 from gaitgym.envs.core.batch import BatchedSimulation
 from gaitgym.envs.pelvis.env import PelvisSwingAssistEnv
+from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW
 
 __all__ = ["SwingPlan", "optimize_swing", "rollout"]
 
@@ -143,8 +144,11 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     w = task.effort_weights
     dt = task.dt
 
-    # the control steps with a physics step inside the clearance window (fixed by the clock: the env's +inf elsewhere)
-    window = np.isfinite(rollout(sim, np.zeros((sim.num_envs, steps, 2)))[1][0])
+    # the control steps with a physics step inside the clearance window, from the clock (the env's
+    # window_clearance is +inf elsewhere): step k's physics steps are at progress (k - 1 + i / n) / steps
+    physics = sim.frame_skip
+    at = (np.arange(steps)[:, None] + np.arange(physics)[None, :] / physics) / steps
+    window = np.any((at >= CLEARANCE_WINDOW[0] - 1e-9) & (at <= CLEARANCE_WINDOW[1] + 1e-9), axis=1)
 
     def evaluate(z):
         """Objective and constraints for z and its n forward-difference perturbations."""
@@ -162,7 +166,8 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
             swivel = obs[:, 1:, s["q"]][..., 1]
             cons.append(task.bounds[1] ** 2 - swivel**2)
         if ground:
-            cons.append(clearance[:, window] / 0.01)
+            # (a step the env ended as unstable carries +inf over: no constraint, rather than an infinite one)
+            cons.append(np.minimum(clearance[:, window], 1.0) / 0.01)
         cons = np.concatenate(cons, -1) if cons else np.zeros((len(batch), 0))
         return objective, cons, (obs, clearance)
 
@@ -205,7 +210,7 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         tilt_effort=float(np.sum(w[0] * tau[:, 0] ** 2) * dt),
         final_position_error=float(np.linalg.norm(final[s["heel_error"]])),
         final_joint_error=float(np.sqrt(np.mean(np.square(final[s["q"]] - task.target)))),
-        min_clearance=float(clearance[window].min()),
+        min_clearance=float(clearance[window].min()),  # (+inf only where no physics step was in the window)
         peak_swivel=float(np.abs(obs[:, s["q"]][:, 1]).max()),
         objective=float(get(z)[0]),
         success=bool(result.success),

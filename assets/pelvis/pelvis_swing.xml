@@ -12,7 +12,8 @@
   Upper trunk (head, arms, torso and pelvis as one rigid body, frame at the stance (left) hip):
   3 slides of the stance hip, prescribed by stiff position servos (the robot's translation
   stage), then the stance hip rotations as a universal joint -- "pelvis_tilt" about x (frontal
-  plane: obliquity, abducts the stance hip; + = right side down) and "pelvis_swivel" about z
+  plane: obliquity; + = right side down, adducting the stance hip; its moment tau_4 lifts the
+  swing side by abducting it) and "pelvis_swivel" about z
   (+ = right side forward) -- driven by the robot's moments tau_4, tau_5.  The trunk is fixed
   about the lateral axis.  Swing (right) hip l_hip = 0.15 m to the right of the stance hip (the
   hip segment of Table 1 joins the two hip joints; see envs/pelvis/env.py): three hinges flexion

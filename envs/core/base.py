@@ -45,7 +45,7 @@ from gaitgym.envs.core.inertia import check_spec_inertias
 from gaitgym.envs.core.kernels import all_finite, compiling_for
 from gaitgym.envs.core.layout import ActionScale
 from gaitgym.envs.core.randomization import episode_config, sample
-from gaitgym.envs.core.task import Task
+from gaitgym.envs.core.task import Task, recordable
 
 __all__ = ["GaitEnv", "action_scale_of"]
 
@@ -131,7 +131,7 @@ class GaitEnv(MujocoEnv):
         self._state = {name: getattr(self.data, name) for name in self.task.state_fields}
         self._state.update({name: getattr(self.model, name) for name in self.task.model_fields})
         # fields recorded after every physics step (Task.recorded_fields): (source view, (frame_skip, size) buffer) pairs
-        self._records = [(getattr(self.data, name), np.zeros((self.frame_skip, getattr(self.data, name).size)))
+        self._records = [(recordable(self.data, name), np.zeros((self.frame_skip, getattr(self.data, name).size)))
                          for name in self.task.recorded_fields]  # fmt: skip
         self._state.update({f"physics_{name}": buffer for name, (_, buffer) in zip(self.task.recorded_fields, self._records)})
         self.observation_layout = self.task.observation_layout

@@ -29,15 +29,18 @@ vector env (``envs/core/batch.py``) -- so both run the same code and cannot drif
   that need it (the others' inputs stay as they are).
 
 ``state`` maps the MjData field names in ``state_fields`` to arrays (views of ``MjData`` or of a
-``mujoco.batch.Batch``'s bound fields).  Events between control samples (a toe brushing the belt
-for 3 ms of a 10 ms step) are seen through ``recorded_fields``: MjData fields recorded after every
-physics step of the control step, ``state["physics_<field>"]`` of shape ``(..., frame_skip,
-size)`` (record ``i`` as the field reads after the step's ``i``-th ``mj_step``: for sensors, the
-state the step started from; ``mujoco.batch.Batch.rollout`` records them in a batch); at a reset
-every record holds the reset state's values.  Derived fields (``site_xpos``, ``actuator_force``) are
+``mujoco.batch.Batch``'s bound fields).  Derived fields (``site_xpos``, ``actuator_force``) are
 one physics substep behind the state, as after ``mj_step``.  ``model_fields`` names MjModel
 fields a task changes during an episode (e.g. ``dof_damping``); ``state`` holds them too, as the
 single env's model arrays or the batch's per-simulation copies (``Batch.expand``).
+
+Events between control samples (a toe brushing the belt for 3 ms of a 10 ms step) are seen
+through ``recorded_fields``: MjData fields recorded after every physics step of the control
+step, ``state["physics_<field>"]`` of shape ``(..., frame_skip, size)``.  Record ``i`` is the
+field as it reads after the step's ``(i + 1)``-th ``mj_step`` -- for sensors, the state ``i``
+physics steps after the control step's start; ``mujoco.batch.Batch.rollout`` records them in a
+batch -- and at a reset every record holds the reset state's values.  Recordable fields are
+MjData's one-dimensional float fields (``sensordata``, ``qpos``, ``qvel``, ...; :func:`recordable`).
 """
 
 from __future__ import annotations
@@ -49,7 +52,7 @@ import numpy as np
 
 from gaitgym.envs.core.layout import ActionScale, Layout
 
-__all__ = ["Task", "as_slice", "column"]
+__all__ = ["Task", "as_slice", "column", "recordable"]
 
 
 def as_slice(index) -> slice | np.ndarray:
@@ -68,6 +71,16 @@ def column(x: np.ndarray, i: int):
     scalars (each operation is a ufunc call); the values are the same bit for bit.
     """
     return x.T[i] if x.ndim <= 2 else x[..., i]
+
+
+def recordable(data, name: str) -> np.ndarray:
+    """MjData field ``name`` if it can be recorded at every physics step (``Task.recorded_fields``:
+    a one-dimensional float array), else a ValueError naming it and what is allowed."""
+    value = getattr(data, name, None)
+    if not isinstance(value, np.ndarray) or value.ndim != 1 or value.dtype != np.float64:
+        raise ValueError(f"Task.recorded_fields: {name!r} is not a one-dimensional float field of MjData "
+                         "(allowed: sensordata, qpos, qvel, act, ctrl, qfrc_applied, actuator_force, ...)")  # fmt: skip
+    return value
 
 
 class Task:

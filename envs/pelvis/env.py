@@ -75,8 +75,8 @@ class SwingConfig(GaitConfig):
     reset_noise_scale: float = param(0.02, unit="rad, rad/s", low=0.0, high=0.2, doc="uniform start noise on the 7 angles and rates")
     passive_substeps: bool = param(
         False,
-        doc="passive leg moments evaluated in Python at every physics step (exact; ~2x slower) "
-        "instead of their elastic part linearized per control step inside MuJoCo",
+        doc="passive moments (leg and stance hip) evaluated exactly at every physics step (a kernel; slower) "
+        "instead of their elastic part linearized per control step inside MuJoCo where the joints move slowly",
     )
     reward_weights: SwingRewardWeights = param(SwingRewardWeights(), doc="weights of the reward terms")
 
@@ -149,7 +149,9 @@ class PelvisSwingAssistEnv(GaitEnv):
     ``effort_weights``; -0.5), ``pelvis_bound`` (squared excursion past +-``tilt_bound``,
     +-``swivel_bound``; -10), ``scuff`` (the step's mean belt normal force in leg weights while
     the foot touches it from 10 % of the swing until the step before heel strike; -0.5),
-    ``action_rate`` (-0.05).  Metrics in ``info``: heel position and joint errors, the moments,
+    ``action_rate`` (-0.05).  The stance hip's own passive moments act on tilt and swivel (its
+    adduction and rotation ranges, so past +30 deg of tilt and +-60 deg of swivel its hard limits
+    stop the pelvis).  Metrics in ``info``: heel position and joint errors, the moments,
     pelvis tilt and swivel, stance-hip servo force, heel slip against the belt.  The contact
     metrics see every 1 ms physics step of the 10 ms control step, not only its end (a toe can
     brush the belt for 3 ms between two samples): ``foot_clearance`` (m, the step's lowest gap

@@ -26,8 +26,9 @@ way, ``P(-q)``; or both, ``-P(-q)`` (:data:`PRINTED`, :func:`readings`; tested):
   ``P(-q)`` the reverse.  The ankle's moment is therefore the printed polynomial negated;
 * the hip flexion's, printed ``1.0863 + 1.5721 q + 6.3488 q^2 - 23.0405 q^3``: in none of the
   four conventions is it a passive spring -- as printed (rest angle 31.7 deg) it restores at the
-  bounds but has negative stiffness between -4.9 and 15.4 deg, around neutral standing, and the
-  other three do not restore at a bound.  The source's signs are thus not one convention, and one
+  bounds but has negative stiffness between -4.9 and 15.4 deg, around neutral standing; ``-P(-q)``
+  restores at the bounds too but has negative stiffness at neutral (-1.57 N m/rad), and the other
+  two do not restore at a bound.  The source's signs are thus not one convention, and one
   hip coefficient is misprinted; of the four single-coefficient sign changes only the linear
   term's makes a passive spring, which is what is used (rest angle 22.9 deg).
 

@@ -20,7 +20,8 @@ sphere at heel strike and the toe sphere at toe-off, so that the reference touch
 ends.  Foot clearance is the lower of the two spheres' lowest points above the surface (a real
 gap: contact keeps it >= 0 up to the contact's few mm of softness).  Scuffing is contact from 10 %
 of the swing (the toe has left the belt) until the step before heel strike: the ``scuff`` reward
-term is the belt's normal force then, in units of the leg's weight; the foot arriving on the
+term is the step's mean belt normal force then (over its physics steps), in units of the leg's
+weight; the foot arriving on the
 belt at heel strike is the goal, not a fault.  The start state's noise is drawn until the foot
 does not start inside the belt.  The gait model's curves do not depend on speed: the treadmill
 speed sets the belt, and through it the heel's landing slip, and -- when ``swing_duration`` is
