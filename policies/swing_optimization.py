@@ -20,9 +20,13 @@ without the ground constraint the belt still stops a foot that touches it):
   rollouts stepped together on ``mujoco.batch``.
 
 The belt's contact makes the problem non-smooth (a foot grazing the belt is dragged), and SLSQP
-finds local optima: it starts from the PD baseline's moment histories without and with hip
-hiking (``starts``) and keeps the best feasible solution (constraints met to 1e-3, then the
-lowest objective).  :func:`optimize_swing` caches solutions per (configuration, options).
+finds local optima: it starts from the PD baseline's moment histories at three hip-hiking
+amplitudes, 0, 0.2 and 0.4 rad (``starts``), and keeps the best feasible solution (constraints
+met to 1e-3, then the lowest objective).  Those three reach the lowest objective that any of five
+starts (0 ... 0.4 rad) reach in each of the twelve problems of ``tools/pelvis_findings.py
+--starts`` (three variants, two swing durations, both passive models), where the former two
+(0, 0.3 rad) missed it in seven: from a single start, SLSQP ends tens to hundreds of millimetres
+off in a third of them.  :func:`optimize_swing` caches solutions per (configuration, options).
 
 How local: ``start_perturbation`` multiplies the start guesses by ``1 + e``, ``e`` uniform in
 +-start_perturbation from ``perturbation_seed`` -- at 1e-12 a change of the size another CPU's
@@ -114,7 +118,7 @@ def _pd_guess(config, steps, hike: float):
 
 
 def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground: bool = True, terminal_weight: float = 2.0,
-                   maxiter: int = 150, fd_step: float = 1e-4, starts: tuple[float, ...] = (0.0, 0.3),
+                   maxiter: int = 150, fd_step: float = 1e-4, starts: tuple[float, ...] = (0.0, 0.2, 0.4),
                    start_perturbation: float = 0.0, perturbation_seed: int = 0) -> SwingPlan:  # fmt: skip
     """Solve the effort-minimizing swing for an env ``config`` (a SwingConfig); cached.
 
