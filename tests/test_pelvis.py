@@ -468,12 +468,14 @@ def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
 
 @pytest.mark.slow
 def test_optimal_swing_reproduces_the_source_findings():
-    """At the source's 0.60 s swing most of the effort goes into the tilt (abducting the stance
-    hip against gravity); at both durations the +-30 deg swivel bound binds (the unbounded optimum
-    swivels further); at 0.45 s the ground constraint holds the foot a centimetre above the belt,
-    and the optimum without it swings the foot lower.  (Whether that one grazes the belt and lands
-    far off -- the source's finding -- depends on which local optimum SLSQP reaches: it did on the
-    per-physics-step passive model, not on the linearized one; docs/envs/PelvisSwingAssist-v0.md, "What reproduces".)"""
+    """The findings that hold over start guesses and seeds (docs/envs/PelvisSwingAssist-v0.md, "What
+    reproduces"): at the source's 0.60 s swing most of the effort goes into the tilt (abducting the
+    stance hip against gravity); at both durations the +-30 deg swivel bound binds (the unbounded
+    optimum swivels further), and at 0.45 s it costs a centimetre of heel accuracy; at 0.60 s the
+    optimum without the ground constraint grazes the belt and lands far off (every one of five
+    start guesses lands 90 mm or more off), while the constrained one clears it.  (At 0.45 s the
+    ground constraint is inactive at the optimum, and that ablation has two optima that another
+    CPU's last bits choose between: not asserted.)"""
     from gaitgym.policies.swing_optimization import optimize_swing
 
     slow, fast = SwingConfig(swing_duration=0.6), SwingConfig()
@@ -482,8 +484,10 @@ def test_optimal_swing_reproduces_the_source_findings():
     for config in (slow, fast):
         bounded, free = optimize_swing(config), optimize_swing(config, swivel_bounded=False)
         assert bounded.peak_swivel <= np.radians(30.0) + 1e-3 and free.peak_swivel > np.radians(35.0)
-    grounded, ignoring = optimize_swing(fast), optimize_swing(fast, ground=False)
-    assert grounded.min_clearance > 0.01 and ignoring.min_clearance < grounded.min_clearance
+    assert optimize_swing(fast, swivel_bounded=False).final_position_error < optimize_swing(fast).final_position_error - 0.005
+    grounded, ignoring = optimize_swing(slow), optimize_swing(slow, ground=False)
+    assert grounded.min_clearance > -1e-4 and ignoring.min_clearance < 0.001
+    assert ignoring.final_position_error > grounded.final_position_error + 0.03
 
 
 def test_a_start_perturbation_is_seeded_checked_and_keyed():
@@ -501,7 +505,7 @@ def test_the_bounded_optimum_does_not_move_with_the_last_bits_of_its_start():
     """The sensitivity table (docs/envs/PelvisSwingAssist-v0.md): the bounded optimum reached from a start guess moved by a
     relative 1e-12 (another CPU's last bits) is the unperturbed one within 0.1 mm of heel error, 0.1 %
     of the objective and 0.5 % of effort -- a property of the problem, not of SLSQP's path (the
-    no-ground ablation moves by tens of millimetres and doubles its objective)."""
+    no-ground ablation jumps between two optima 50 mm apart)."""
     from gaitgym.policies.swing_optimization import optimize_swing
 
     plain = optimize_swing(SwingConfig(), starts=(0.0,))
