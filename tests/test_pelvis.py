@@ -502,14 +502,16 @@ def test_a_start_perturbation_is_seeded_checked_and_keyed():
 
 @pytest.mark.slow
 def test_the_bounded_optimum_does_not_move_with_the_last_bits_of_its_start():
-    """The sensitivity table (docs/envs/PelvisSwingAssist-v0.md): the bounded optimum reached from a start guess moved by a
-    relative 1e-12 (another CPU's last bits) is the unperturbed one within 0.1 mm of heel error, 0.1 %
-    of the objective and 0.5 % of effort -- a property of the problem, not of SLSQP's path (the
-    no-ground ablation jumps between two optima 50 mm apart)."""
+    """The sensitivity table (docs/envs/PelvisSwingAssist-v0.md): the bounded optimum reached from the
+    baselines' three start guesses moved by a relative 1e-12 (another CPU's last bits) is the
+    unperturbed one within 0.1 mm of heel error, 0.1 % of the objective and 0.5 % of effort -- a
+    property of the problem, not of SLSQP's path.  (From one start guess it is not: from hip hiking
+    0 alone the moved start ends 470 mm off; the no-ground ablation jumps between two optima 50 mm
+    apart even from three.)"""
     from gaitgym.policies.swing_optimization import optimize_swing
 
-    plain = optimize_swing(SwingConfig(), starts=(0.0,))
-    moved = optimize_swing(SwingConfig(), starts=(0.0,), start_perturbation=1e-12, perturbation_seed=1)
+    plain = optimize_swing(SwingConfig())
+    moved = optimize_swing(SwingConfig(), start_perturbation=1e-12, perturbation_seed=1)
     assert moved.options["start_perturbation"] == 1e-12 and plain.options["start_perturbation"] == 0.0
     assert abs(moved.final_position_error - plain.final_position_error) < 1e-4
     assert moved.objective == pytest.approx(plain.objective, rel=1e-3)
