@@ -470,10 +470,10 @@ def _events(rec, obs, k, p):
 
 
 @kernel(inner=True)
-def _reward_row(obs, action, previous_action, signals, rec, k, p, terms):
+def _reward_row(obs, action, previous_action, signals, impulse, k, p, terms):
     """Leg tracking exp(-mean((error / scale)^2)), the heel-strike error at the last step, effort (w tau^2),
-    squared excursion past the pelvis bounds, scuffing (the step's mean scuff force, from every physics
-    step, in leg weights), action rate."""
+    squared excursion past the pelvis bounds, scuffing (the step's mean scuff force, from its scuff
+    ``impulse`` over every physics step (:func:`_events`), in leg weights), action rate."""
     tracking = 0.0
     for i in range(2, 7):
         e = (obs[i] - obs[_REF_OBS + i]) / p[_TRACKING_SCALE]
@@ -488,7 +488,6 @@ def _reward_row(obs, action, previous_action, signals, rec, k, p, terms):
         effort += z * z
         rate += d * d
         bound += excess * excess
-    impulse = _events(rec, obs, k, p)[2]
     terms[0] = np.exp(-tracking / NL)
     terms[1] = 0.0 if final == 0.0 else final * _terminal_error(obs, p)
     terms[2], terms[3] = effort / 2, bound
@@ -510,8 +509,8 @@ def _foot_slip(s, k, p):
 
 
 @kernel(inner=True)
-def _metrics_row(obs, s, rec, force, k, p, m):
-    """The step's metrics; its events (belt force, scuffs, clearances, slip) over every physics step (:func:`_events`)."""
+def _metrics_row(obs, s, events, force, k, p, m):
+    """The step's metrics; its ``events`` (belt force, scuffs, clearances, slip) over every physics step (:func:`_events`)."""
     tilt = p[_CENTRE] + p[_HALF] * obs[_PREVIOUS_OBS]
     swivel = p[_CENTRE + 1] + p[_HALF + 1] * obs[_PREVIOUS_OBS + 1]
     heel = joint = servo = 0.0
@@ -522,7 +521,7 @@ def _metrics_row(obs, s, rec, force, k, p, m):
     for i in range(7):
         e = obs[i] - p[_TARGET + i]
         joint += e * e
-    peak, duration, impulse, window, lowest, belt, slip = _events(rec, obs, k, p)
+    peak, duration, impulse, window, lowest, belt, slip = events
     m[0], m[1], m[2] = obs[_PROGRESS_OBS], tilt, swivel
     m[3] = (p[_EFFORT_W] * tilt * tilt + p[_EFFORT_W + 1] * swivel * swivel) * p[_DT]  # N^2 m^2 s this step
     m[4], m[5], m[6], m[7] = obs[0], obs[1], np.sqrt(heel), np.sqrt(joint / 7)
@@ -571,14 +570,14 @@ def _terminal_errors(obs, p, error):
 def _reward(obs, action, previous_action, signals, rec, k, p, terms):
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], rec[r], k, pr, terms[r])
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], _events(rec[r], obs[r], k, pr)[2], k, pr, terms[r])
 
 
 @kernel
 def _metrics(obs, s, rec, force, k, p, m):
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
-        _metrics_row(obs[r], s[r], rec[r], force[r], k, pr, m[r])
+        _metrics_row(obs[r], s[r], _events(rec[r], obs[r], k, pr), force[r], k, pr, m[r])
 
 
 @kernel
@@ -586,5 +585,6 @@ def _step(q, v, s, rec, force, signals, action, previous_action, k, p, obs, term
     for r in range(obs.shape[0]):
         pr = p[r % p.shape[0]]
         _observe_row(q[r], v[r], s[r], signals[r], action[r], k, pr, obs[r])
-        _reward_row(obs[r], action[r], previous_action[r], signals[r], rec[r], k, pr, terms[r])
-        _metrics_row(obs[r], s[r], rec[r], force[r], k, pr, m[r])
+        events = _events(rec[r], obs[r], k, pr)  # once per step: the reward's scuff term and the metrics
+        _reward_row(obs[r], action[r], previous_action[r], signals[r], events[2], k, pr, terms[r])
+        _metrics_row(obs[r], s[r], events, force[r], k, pr, m[r])
