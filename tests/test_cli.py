@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from gaitgym.training.cli import main, parse_env_kwargs
@@ -216,7 +217,8 @@ def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path
     rows = list(csv.DictReader((folder / "robustness.csv").open()))
     assert {r["condition"] for r in rows} == {"nominal", "robot_mass = 40", "robot_mass = 120", "randomized"}
     means = {p: [float(r["mean"]) for r in rows if r["policy"] == p and r["condition"] != "nominal"] for p in ("pd", "smc")}
-    assert "## Suite mean" in text and f"| smc | {sum(means['smc']) / 3:.3g}" in text  # the 3 mismatched conditions
+    assert "## Suite summary" in text and f"| {sum(means['smc']) / 3:.3g} | {np.median(means['smc']):.3g} |" in text  # 3 mismatched
+    assert "rmse_worst_axis, median / worst episode:" in text and "Safety events (episodes in which each happened, k/n):" in text
     for name in ("robot_mass=40", "robot_mass=120", "randomized"):
         assert (folder / "robustness" / f"{name}.csv").is_file()
     assert (folder / "plots" / "vary_robot_mass.png").stat().st_size > 10_000

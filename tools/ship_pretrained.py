@@ -116,7 +116,7 @@ def plot_learning_curve(run: Path, curve, metric: str, unit: str, baseline: tupl
 
 def suite(env_id: str, policies, seeds, nominal) -> tuple[str, dict]:
     """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}});
-    ``nominal`` is the nominal comparison already scored (not run again)."""
+    ``nominal``: the nominal episodes already scored (not run again)."""
     from gaitgym.training.robustness import run_suite
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -160,13 +160,14 @@ def main(argv=None):
     # provisional card: the evaluation below reads the interface env arguments (action mode) from it
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
     baselines = baseline_names(cfg.env_id)
-    rows = summarize(evaluate(cfg.env_id, [*baselines, "pretrained"], args.seeds, args.episodes, record=False), units)
+    scored = evaluate(cfg.env_id, [*baselines, "pretrained"], args.seeds, args.episodes, record=False)
+    rows = summarize(scored, units)
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
     nominal = {r.policy: r.mean for r in rows if r.metric == metric}
     speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
     contenders = _contenders(rows, competing_baselines(cfg.env_id), metric)
     best = min(contenders, key=nominal.get)
-    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds, rows)
+    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds, scored)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
     best_robust = min((p for p in contenders if p in suite_mean), key=suite_mean.get)
 

@@ -161,6 +161,21 @@ def differences(readme: str, regenerated: str) -> list[str]:
     return sorted(out)
 
 
+def _tables(text: str) -> list[str]:
+    """The Markdown tables of a comparison page, each after its title line where it has one (the
+    first, the metrics, has none: the section's preamble says what it is)."""
+    import itertools
+
+    out, title = [], ""
+    for is_table, block in itertools.groupby(text.splitlines(), key=lambda line: line.startswith("|")):
+        lines = list(block)
+        if is_table:
+            out.append((f"{title}\n\n" if title and out else "") + "\n".join(lines))
+        else:
+            title = next((line for line in reversed(lines) if line.strip()), "")
+    return out
+
+
 def generated() -> dict[tuple[str, str], str] | None:
     """Every generated section's content by its markers, from ``results/`` and the model cards
     (None, with a message, where ``make demo`` has not written them); a benchmark table whose
@@ -173,8 +188,7 @@ def generated() -> dict[tuple[str, str], str] | None:
         if not (folder / "compare.md").is_file() or not (folder / "robustness.md").is_file():
             print(f"missing {folder}/compare.md or robustness.md: run `make demo` first", file=sys.stderr)
             return None
-        rows = [line for line in (folder / "compare.md").read_text().splitlines() if line.startswith("|")]
-        parts.append(f"**{env_id}**\n\n" + "\n".join(rows))
+        parts.append(f"**{env_id}**\n\n" + "\n\n".join(_tables((folder / "compare.md").read_text())))
         sections = (folder / "robustness.md").read_text().split("\n## ")[1:]  # drop the file's title and preamble
         titled = [f"*{head}*\n{body}" for head, _, body in (section.strip().partition("\n") for section in sections)]
         robust.append(f"**{env_id}**\n\n" + "\n\n".join(titled))

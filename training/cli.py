@@ -173,10 +173,13 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
 
         results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance, trust=trust,
                            trained_settings=trained_settings)  # fmt: skip
+    from gaitgym.training.safety import events_of, events_table
+
     env = gym.make(env_id, **env_kwargs)
     rows = summarize(results, metric_units(env))
     folder = out / _env_name(env_id)
-    text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, describe_settings(results))
+    events = events_table(results, events_of(env))
+    text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, describe_settings(results), events)
     write_csv(folder / f"{stem}.csv", rows)
     if plots:
         from gaitgym.training.plots import plot_trace

@@ -71,7 +71,7 @@ class Summary:
 def metric_units(env) -> dict[str, str]:
     """Unit of every reported metric of an env (its episode metrics plus return/steps/unstable)."""
     units = {m.name: m.unit for m in env.unwrapped.episode_metrics}
-    units.update({"return": "1", "steps": "1", "unstable": "1"})
+    units.update({"return": "1", "steps": "1", "unstable": "1", "terminated": "1"})
     return units
 
 
@@ -82,7 +82,7 @@ def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[di
     obs, info = env.reset(seed=seed)
     keys = {k for m in u.episode_metrics for k in m.inputs} | {k for k, _ in u.effort_signals}
     values = {k: [] for k in keys}
-    observations, rewards, unstable = [obs], [], False
+    observations, rewards, unstable, terminated = [obs], [], False, False
     done = False
     while not done:
         action, _ = policy.predict(obs, deterministic=True)
@@ -95,7 +95,8 @@ def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[di
         if record:
             observations.append(obs)
     metrics = {m.name: m(values if callable(m.reduce) else values[m.key]) for m in u.episode_metrics}
-    metrics.update({"return": float(np.sum(rewards)), "steps": float(len(rewards)), "unstable": float(unstable)})
+    metrics.update({"return": float(np.sum(rewards)), "steps": float(len(rewards)), "unstable": float(unstable),
+                    "terminated": float(terminated)})  # fmt: skip
     trace = None
     if record:
         trace = {"time": np.arange(len(observations)) * u.dt, "obs": np.array(observations)}
@@ -286,7 +287,7 @@ def _fmt(x: float) -> str:
 
 def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str:
     """Policies as rows, metrics as columns: ``mean [95 % t-interval]`` (:func:`format_cell`)."""
-    metrics = metrics or list(dict.fromkeys(r.metric for r in rows if r.metric not in ("steps", "unstable")))
+    metrics = metrics or list(dict.fromkeys(r.metric for r in rows if r.metric not in ("steps", "unstable", "terminated")))
     units = {r.metric: r.unit for r in rows}
     header = "| policy | " + " | ".join(f"{m} ({units[m]})" for m in metrics) + " |"
     lines = [header, "|" + "---|" * (len(metrics) + 1)]
@@ -301,15 +302,16 @@ def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str
 
 
 def write_markdown(
-    path: Path, env_id: str, rows: list[Summary], seeds, episodes: int, settings: str = "Env settings scored: defaults."
+    path: Path, env_id: str, rows: list[Summary], seeds, episodes: int, settings: str = "Env settings scored: defaults.", events: str = ""
 ) -> str:
-    """``rows`` as a Markdown page with its n, seeds and the env settings scored (``describe_settings``)."""
+    """``rows`` as a Markdown page with its n, seeds and the env settings scored (``describe_settings``),
+    then ``events`` (the safety events' table, :func:`gaitgym.training.safety.events_table`)."""
     n = len(seeds) * episodes
     text = (
         f"# {canonical_id(env_id)}: policy comparison\n\n"
         f"{n} episodes per policy (seeds {list(seeds)}, {episodes} per seed), deterministic actions; "
-        f"mean [95 % Student-t interval of the mean over the n = {n} episodes].\n" + f"{settings}\n" + "\n" + markdown_table(rows) + "\n"
-    )
+        f"mean [95 % Student-t interval of the mean over the n = {n} episodes].\n{settings}\n\n{markdown_table(rows)}\n"
+    ) + (f"\n{events}\n" if events else "")
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
     return text

@@ -8,8 +8,11 @@ controllers read -- stays the default while the episodes run elsewhere:
 
 Each env declares its ``primary_metric`` (lower is better) and its default ``robustness_suite``
 (the variations that matter for that device); :func:`run_suite` runs it and writes
-``robustness.md`` (the primary metric per policy at nominal, at each varied value and under the
-randomized draws), the full tables and a plot of the primary metric against the varied value.
+``robustness.md`` -- per policy at nominal, at each varied value (the nominal one is not a
+mismatch: it is dropped) and under the randomized draws: the primary metric's mean [t-interval],
+its median and worst episode and the env's safety events (a fall, a belt slip, a scuff), then each
+policy's mean, median and worst condition -- the full tables and a plot of the primary metric
+against the varied value.
 """
 
 from __future__ import annotations
@@ -19,9 +22,21 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.training.evaluate import Summary, _fmt, evaluate, format_cell, markdown_table, metric_units, summarize
+from gaitgym.training.evaluate import EpisodeResult, Summary, _fmt, evaluate, format_cell, markdown_table, metric_units, summarize
+from gaitgym.training.safety import count_events, events_of, events_table
 
-__all__ = ["parse_randomize_args", "parse_vary_args", "primary_table", "randomized", "run_suite", "suite_means", "vary"]
+__all__ = [
+    "events_by_condition",
+    "mismatched_values",
+    "parse_randomize_args",
+    "parse_vary_args",
+    "primary_table",
+    "randomized",
+    "run_suite",
+    "spread_table",
+    "suite_means",
+    "vary",
+]
 
 
 def _merge(env_kwargs: dict | None, randomize: dict) -> dict:
@@ -48,15 +63,49 @@ def _cell(r: Summary | None) -> str:
     return "" if r is None else format_cell(r)
 
 
+def _policies(columns) -> list[str]:
+    return list(dict.fromkeys(r.policy for _, rows in columns for r in rows))
+
+
 def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
     """Policies as rows, one column per condition: the primary metric's mean [95 % t-interval]."""
     unit = next((r.unit for _, rows in columns for r in rows if r.metric == metric), "")
     lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    policies = list(dict.fromkeys(r.policy for _, rows in columns for r in rows))
-    for policy in policies:
+    for policy in _policies(columns):
         cells = [_cell(next((r for r in rows if r.policy == policy and r.metric == metric), None)) for _, rows in columns]
         lines.append(f"| {policy} | " + " | ".join(cells) + " |")
     return f"{metric} ({unit}), mean [95 % CI]:\n\n" + "\n".join(lines)
+
+
+def _episodes(results: list[EpisodeResult], policy: str, metric: str) -> np.ndarray:
+    return np.array([r.metrics[metric] for r in results if r.policy == policy], dtype=float)
+
+
+def spread_table(columns: list[tuple[str, list[EpisodeResult]]], metric: str) -> str:
+    """Policies as rows, one column per condition: the median and the worst (largest) episode of
+    the primary metric -- a mean can hide a few failed episodes, these cannot."""
+    lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    for policy in list(dict.fromkeys(r.policy for _, res in columns for r in res)):
+        cells = []
+        for _, res in columns:
+            v = _episodes(res, policy, metric)
+            cells.append(f"{_fmt(float(np.nanmedian(v)))} / {_fmt(float(np.nanmax(v)))}" if v.size else "")
+        lines.append(f"| {policy} | " + " | ".join(cells) + " |")
+    return f"{metric}, median / worst episode:\n\n" + "\n".join(lines)
+
+
+def _event_cell(counts: dict[str, tuple[int, int]]) -> str:
+    happened = [f"{name} {k}/{n}" for name, (k, n) in counts.items() if k]
+    return ", ".join(happened) if happened else f"none of {next(iter(counts.values()))[1]}"
+
+
+def events_by_condition(columns: list[tuple[str, list[EpisodeResult]]], events) -> str:
+    """Policies as rows, one column per condition: the safety events that happened (k/n episodes)."""
+    lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
+    counts = [count_events(res, events) for _, res in columns]
+    for policy in list(dict.fromkeys(r.policy for _, res in columns for r in res)):
+        lines.append(f"| {policy} | " + " | ".join(_event_cell(c[policy]) if policy in c else "" for c in counts) + " |")
+    return "Safety events (episodes in which each happened, k/n):\n\n" + "\n".join(lines)
 
 
 def field_unit_and_nominal(config, field: str) -> tuple[str, float | None]:
@@ -105,20 +154,38 @@ def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: 
     return path
 
 
-def _write(folder: Path, stem: str, rows: list[Summary], header: str) -> None:
+def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str) -> list[Summary]:
+    rows = summarize(results, units)
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / f"{stem}.md").write_text(f"{header}\n\n{markdown_table(rows)}\n")
+    (folder / f"{stem}.md").write_text(f"{header}\n\n{markdown_table(rows)}\n\n{events_table(results, events)}\n")
     with (folder / f"{stem}.csv").open("w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["policy", "metric", "unit", "mean", "ci_low", "ci_high", "n"])
         for r in rows:
             w.writerow([r.policy, r.metric, r.unit, r.mean, r.ci_low, r.ci_high, r.n])
+    return rows
+
+
+def mismatched_values(values, nominal: float | None) -> tuple[list[float], list[float]]:
+    """(the values that differ from the nominal one, those equal to it): the nominal condition is
+    the reference column of every table, not one more mismatch condition."""
+    values = [float(v) for v in values]
+    if nominal is None:
+        return values, []
+    same = [v for v in values if np.isclose(v, nominal, rtol=1e-9, atol=0.0)]
+    return [v for v in values if v not in same], same
 
 
 def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = Path("results"), trust=False, progress=None,
-              vary_spec: dict | None = None, randomize_spec: dict | None = None, nominal: list[Summary] | None = None) -> str:  # fmt: skip
+              vary_spec: dict | None = None, randomize_spec: dict | None = None,
+              nominal: list[EpisodeResult] | None = None) -> str:  # fmt: skip
     """The env's robustness suite (or the given ``vary_spec`` {field: values} / ``randomize_spec``);
-    writes the tables and plots under ``out/<EnvName>/`` and returns ``robustness.md``'s text."""
+    writes the tables and plots under ``out/<EnvName>/`` and returns ``robustness.md``'s text.
+    ``nominal``: the episodes at nominal settings, where already scored.
+
+    A varied value equal to the nominal one is dropped (the nominal column shows it).  Each
+    condition reports the primary metric's mean [t-interval], its median and worst episode and the
+    env's safety events; the suite summary gives each policy's mean, median and worst condition."""
     import gymnasium as gym
 
     env = gym.make(env_id)
@@ -130,52 +197,79 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     suite = getattr(u, "robustness_suite", {}) or {}
     vary_spec = suite.get("vary", {}) if vary_spec is None else vary_spec
     randomize_spec = suite.get("randomize") if randomize_spec is None else randomize_spec
-    metric, units = u.primary_metric, metric_units(env)
+    metric, units, events = u.primary_metric, metric_units(env), events_of(env)
     nominal_config, nominal_of = u.config, getattr(u, "nominal_value", lambda field: None)
     env.close()
     folder = Path(out) / env_id.split("/")[-1]
     if nominal is None:
-        nominal = summarize(evaluate(env_id, policies, seeds, episodes, env_kwargs, record=False, progress=progress, trust=trust), units)
+        nominal = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=False, progress=progress, trust=trust)
+    nominal_rows = summarize(nominal, units)
+    n = len(seeds) * episodes
     sections = [f"# {env_id}: robustness", f"Policies scored where the simulated device is not the nominal model the controllers "
                 f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: mean [95 % Student-t interval of the mean over "
-                f"the n = {len(seeds) * episodes} episodes]."]  # fmt: skip
-    conditions: list[tuple[str, list[Summary]]] = []  # (label, summaries) of every mismatched condition
-    for field, values in vary_spec.items():
-        per_value = [
-            (v, summarize(res, units)) for v, res in vary(env_id, policies, field, values, seeds, episodes, env_kwargs, trust, progress)
-        ]
-        for value, rows in per_value:
-            _write(
-                folder / "robustness", f"{field}={value:g}", rows, f"# {env_id}: {field} = {value:g} (controllers read the nominal model)"
-            )
-        columns = [("nominal", nominal)] + [(f"{field} = {v:g}", rows) for v, rows in per_value]
-        conditions += columns[1:]
-        sections.append(f"## Varying `{field}`\n\n" + primary_table(columns, metric))
+                f"the n = {n} episodes], the median and worst episode, and the safety events."]  # fmt: skip
+    conditions: list[tuple[str, list[Summary], list[EpisodeResult]]] = []  # every mismatched condition
+    for field, given in vary_spec.items():
         unit, at = field_unit_and_nominal(nominal_config, field)
         at = at if at is not None else nominal_of(field)
-        plot_vary(field, per_value, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png", unit, at)
+        values, dropped = mismatched_values(given, at)
+        per_value = []
+        for value, res in vary(env_id, policies, field, values, seeds, episodes, env_kwargs, trust, progress):
+            header = f"# {env_id}: {field} = {value:g} (controllers read the nominal model)"
+            per_value.append((value, _write(folder / "robustness", f"{field}={value:g}", res, units, events, header), res))
+        labelled = [(f"{field} = {v:g}", rows, res) for v, rows, res in per_value]
+        conditions += labelled
+        note = f"\n\n(`{field}` = {', '.join(f'{v:g}' for v in dropped)} is the nominal value: its column is `nominal`.)" if dropped else ""
+        sections.append(f"## Varying `{field}`\n\n" + _condition_tables([("nominal", nominal_rows, nominal), *labelled], metric, events)
+                        + note)  # fmt: skip
+        if per_value:
+            curve = [(v, rows) for v, rows, _ in per_value]
+            plot_vary(field, curve, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png", unit, at)
     if randomize_spec:
-        rows = summarize(randomized(env_id, policies, randomize_spec, seeds, episodes, env_kwargs, trust, progress), units)
-        _write(folder / "robustness", "randomized", rows, f"# {env_id}: randomized episodes, randomize = {randomize_spec}")
+        res = randomized(env_id, policies, randomize_spec, seeds, episodes, env_kwargs, trust, progress)
+        header = f"# {env_id}: randomized episodes, randomize = {randomize_spec}"
+        rows = _write(folder / "robustness", "randomized", res, units, events, header)
         spec = ", ".join(f"`{k}` {v}" for k, v in randomize_spec.items())
-        sections.append(f"## Randomized episodes ({spec})\n\n" + primary_table([("nominal", nominal), ("randomized", rows)], metric))
-        conditions.append(("randomized", rows))
+        sections.append(f"## Randomized episodes ({spec})\n\n"
+                        + _condition_tables([("nominal", nominal_rows, nominal), ("randomized", rows, res)], metric, events))  # fmt: skip
+        conditions.append(("randomized", rows, res))
     folder.mkdir(parents=True, exist_ok=True)
-    means = suite_means(conditions, metric)
-    if means:
-        lines = ["| policy | suite mean | nominal |", "|---|---|---|"]
-        at_nominal = {r.policy: r.mean for r in nominal if r.metric == metric}
-        lines += [f"| {p} | {_fmt(m)} | {_fmt(at_nominal.get(p, float('nan')))} |" for p, m in means.items()]
-        sections.append(f"## Suite mean\n\n{metric} ({units.get(metric, '')}) averaged over the {len(conditions)} conditions above "
-                        "(each varied value and the randomized episodes; nominal excluded):\n\n" + "\n".join(lines))  # fmt: skip
+    if conditions:
+        sections.append(_summary(conditions, nominal_rows, metric, units.get(metric, ""), events))
     with (folder / "robustness.csv").open("w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["policy", "condition", "metric", "mean", "ci_low", "ci_high", "n"])
-        for label, rows in [("nominal", nominal), *conditions]:
+        for label, rows in [("nominal", nominal_rows), *((c, r) for c, r, _ in conditions)]:
             w.writerows([r.policy, label, r.metric, r.mean, r.ci_low, r.ci_high, r.n] for r in rows if r.metric == metric)
     text = "\n\n".join(sections) + "\n"
     (folder / "robustness.md").write_text(text)
     return text
+
+
+def _condition_tables(columns, metric: str, events) -> str:
+    """The mean [CI], median / worst and safety-event tables of ``columns`` [(label, summaries, episodes)]."""
+    return "\n\n".join([
+        primary_table([(label, rows) for label, rows, _ in columns], metric),
+        spread_table([(label, res) for label, _, res in columns], metric),
+        events_by_condition([(label, res) for label, _, res in columns], events),
+    ])  # fmt: skip
+
+
+def _summary(conditions, nominal_rows: list[Summary], metric: str, unit: str, events) -> str:
+    """Each policy over the mismatched conditions: the mean, median and worst of their means, and
+    its safety events summed over them."""
+    means = suite_means([(label, rows) for label, rows, _ in conditions], metric)
+    at_nominal = {r.policy: r.mean for r in nominal_rows if r.metric == metric}
+    totals = count_events([r for _, _, res in conditions for r in res], events)
+    lines = ["| policy | nominal | suite mean | median condition | worst condition | safety events |", "|---|---|---|---|---|---|"]
+    for policy, mean in means.items():
+        per = [(label, r.mean) for label, rows, _ in conditions for r in rows if r.policy == policy and r.metric == metric]
+        worst, median = max(per, key=lambda c: c[1]), float(np.median([v for _, v in per]))
+        lines.append(f"| {policy} | {_fmt(at_nominal.get(policy, float('nan')))} | {_fmt(mean)} | {_fmt(median)} "
+                     f"| {_fmt(worst[1])} ({worst[0]}) | {_event_cell(totals[policy])} |")  # fmt: skip
+    return (f"## Suite summary\n\n{metric} ({unit}) over the {len(conditions)} mismatched conditions above (each varied value and "
+            "the randomized episodes; nominal excluded): the mean, median and worst of the conditions' means, and the safety "
+            "events over all their episodes:\n\n" + "\n".join(lines))  # fmt: skip
 
 
 def suite_means(conditions: list[tuple[str, list[Summary]]], metric: str) -> dict[str, float]:

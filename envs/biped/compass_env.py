@@ -38,7 +38,7 @@ from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.kernels import compiling_for
 from gaitgym.envs.core.layout import ActionScale, Layout
-from gaitgym.envs.core.metrics import EpisodeMetric
+from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent
 from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.rewards import exp_tracking, normalized_effort
 
@@ -165,10 +165,15 @@ class CompassGaitEnv(gym.Env):
         EpisodeMetric("heel_strikes", "heel_strikes", "final", "1"),
         EpisodeMetric("cost_of_transport", "cost_of_transport", "final", "1"),
         EpisodeMetric("rms_torque", "hip_torque", "rms", "M g l"),
+        EpisodeMetric("stalled", "stalled", "max", "1"),
     )
     tracked_signals = ()
     effort_signals = (("hip_torque", "M g l"), ("speed", "l sqrt(g/l)"))
     primary_metric = "cost_of_transport"
+    safety_events = (
+        SafetyEvent("fall", "terminated", 0.5, "the walker fell (hip below the legs' reach, or the stance leg past horizontal)"),
+        SafetyEvent("stall", "stalled", 0.5, "a step lasted longer than max_step_period: the walker stood still"),
+    )
     # legs heavier or lighter than the model's, ground that is not flat
     robustness_suite = {"vary": {"leg_mass": [0.4, 0.6]}, "randomize": {"leg_mass": [0.4, 0.6], "gamma": [-0.01, 0.01]}}
 

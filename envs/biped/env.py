@@ -25,7 +25,7 @@ from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.layout import ActionScale
-from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
 
 __all__ = ["BipedConfig", "BipedEnv", "BipedRewardWeights", "vector_env"]
 
@@ -167,6 +167,7 @@ class BipedEnv(GaitEnv):
     )
     effort_signals = (("speed", "m/s"), ("power", "W"))
     primary_metric = "cost_of_transport"
+    safety_events = (SafetyEvent("fall", "terminated", 0.5, "the torso fell below fall_height or tilted past 45 deg"),)
     # heavier or lighter links (batteries, brackets), floor friction, joint encoder noise (0.3 deg)
     robustness_suite = {
         "vary": {"link_mass_scale": [0.9, 1.15]},

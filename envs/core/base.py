@@ -77,6 +77,8 @@ class GaitEnv(MujocoEnv):
     # better), and the variations that matter for the device (``training/robustness.py``)
     primary_metric: ClassVar[str] = "return"
     robustness_suite: ClassVar[dict] = {}
+    # the episodes counted beside the primary metric (envs/core/metrics.py, SafetyEvent)
+    safety_events: ClassVar[tuple] = ()
     # config fields that apply_model_config writes into the compiled model (the task need not be
     # rebuilt when only they change), and the MjModel arrays it writes (per simulation in a batch)
     model_config_fields: ClassVar[tuple[str, ...]] = ("actuator_strength",)

@@ -1,7 +1,8 @@
 """Episode-level physical metrics and plot descriptions that an env publishes for evaluation.
 
 An env lists ``episode_metrics`` (how to reduce a per-step ``info`` value over an episode, and
-the unit it is reported in) and ``tracked_signals`` / ``effort_signals`` for plots.  The
+the unit it is reported in), ``safety_events`` (the episodes a reviewer counts beside the primary
+metric: a fall, a belt slip, a scuff) and ``tracked_signals`` / ``effort_signals`` for plots.  The
 evaluation loop (``training/evaluate.py``) is generic over these, so every env is scored and
 plotted the same way.
 """
@@ -12,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["EpisodeMetric", "TrackedSignal"]
+__all__ = ["EpisodeMetric", "SafetyEvent", "TrackedSignal"]
 
 _REDUCTIONS = {
     "rms": lambda x: float(np.sqrt(np.mean(np.square(x)))),
@@ -59,6 +60,21 @@ class EpisodeMetric:
         if values.size == 0:
             return float("nan")
         return _REDUCTIONS[self.reduce](values) * self.scale
+
+
+@dataclass(frozen=True)
+class SafetyEvent:
+    """An episode in which ``metric`` (an episode metric, or ``terminated``: the episode ended by
+    a fall) exceeds ``threshold``, in the metric's unit; ``doc`` says what happened."""
+
+    name: str
+    metric: str
+    threshold: float
+    doc: str
+
+    def happened(self, metrics: dict[str, float]) -> bool:
+        value = metrics[self.metric]
+        return bool(np.isfinite(value) and value > self.threshold)
 
 
 @dataclass(frozen=True)

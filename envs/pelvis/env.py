@@ -37,7 +37,7 @@ from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
-from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
 from gaitgym.envs.pelvis.task import SwingTask
 
 __all__ = ["PelvisSwingAssistEnv", "SwingConfig", "SwingRewardWeights", "vector_env"]
@@ -207,6 +207,9 @@ class PelvisSwingAssistEnv(GaitEnv):
         EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s"),
     )
     primary_metric = "final_position_error"
+    safety_events = (
+        SafetyEvent("scuff", "scuff_impulse", 0.0, "the foot touched the belt inside the clearance window (at any physics step)"),
+    )
     # the source's treadmill speeds and swing durations, a lighter or heavier leg
     robustness_suite = {
         # (the belt speed barely matters in the air once the swing duration is fixed: the leg's mass does)

@@ -19,7 +19,7 @@ from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
-from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
 from gaitgym.envs.prosthesis.task import ProsthesisTask
 
 __all__ = ["ProsthesisConfig", "ProsthesisRewardWeights", "ProsthesisRigEnv", "vector_env"]
@@ -180,9 +180,14 @@ class ProsthesisRigEnv(GaitEnv):
         EpisodeMetric("saturated_share", "saturated", "mean", "%", 100.0),
     )
     primary_metric = "rmse_thigh"
+    safety_events = (
+        # a foot held by the belt moves with it to within ~0.03 m/s; a slipping one by ~0.8 m/s (about the belt speed)
+        SafetyEvent("belt_slip", "max_foot_slip", 0.1, "the foot slid over the belt faster than 0.1 m/s while touching it"),
+        SafetyEvent("rail_saturation", "saturated_share", 5.0, "an amplifier sat at its voltage rail for more than 5 % of the episode"),
+    )
     # the belt deck's compliance, damper settings +-20 %, another walking speed, amplifier gains +-10 %
     robustness_suite = {
-        "vary": {"belt_stiffness": [15000, 20000, 30000]},
+        "vary": {"belt_stiffness": [15000, 30000]},  # (the nominal 20000 is the nominal column)
         "randomize": {"belt_stiffness": [15000, 30000], "knee_flexion_damping": [342, 513], "knee_extension_damping": [2221, 3332],
                       "walking_speed": [1.0, 1.4], "actuator_strength": [0.9, 1.1]},
     }  # fmt: skip
