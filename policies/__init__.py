@@ -14,7 +14,14 @@ from gaitgym.policies.base import Controller, ZeroPolicy
 from gaitgym.policies.biped import BalancePD
 from gaitgym.policies.biped import IKPlayback as BipedIKPlayback
 from gaitgym.policies.compass import HipSwingPolicy
-from gaitgym.policies.pelvis import FootIKPlayback, OptimalSwing, OptimalSwingNoGround, OptimalSwingUnbounded, PelvisPD
+from gaitgym.policies.pelvis import (
+    FootIKPlayback,
+    OptimalSwing,
+    OptimalSwingInformed,
+    OptimalSwingNoGround,
+    OptimalSwingUnbounded,
+    PelvisPD,
+)
 from gaitgym.policies.pelvis import SlidingMode as PelvisSlidingMode
 from gaitgym.policies.prosthesis import IndependentPD, ServoPlayback
 from gaitgym.policies.prosthesis import SlidingMode as RigSlidingMode
@@ -59,6 +66,7 @@ BASELINES = {
         "pd": PelvisPD,
         "smc": PelvisSlidingMode,
         "optimal": OptimalSwing,
+        "optimal_informed": OptimalSwingInformed,
         "optimal_unbounded": OptimalSwingUnbounded,
         "optimal_no_ground": OptimalSwingNoGround,
     },

@@ -23,9 +23,19 @@ smallest 0.1-rad step with which PD clears the belt on seeds 0-2 at the default 
   ``policies/swing_optimization.py`` (solved once per configuration and cached), its open-loop moments
   replayed with light PD feedback on the optimized pelvis trajectory; ``optimal_unbounded`` and
   ``optimal_no_ground`` drop the swivel bound or the ground constraint (the source's comparisons).
+
+What the observation shows, a baseline may use, as a learned policy does: the swing duration of
+the episode is ``time_remaining / (1 - progress)`` (:meth:`observed_swing_duration`).  PD and SMC
+time their hip hiking and their reference accelerations by it; ``optimal_informed``
+(:class:`OptimalSwingInformed`) re-plans the optimum for it (one solve per duration, cached), where
+``optimal`` -- the source's method, and the shipped residual policy's base -- replays the plan
+for the nominal swing by progress.  The nominal model's other parameters (leg mass, belt speed)
+are not observed and stay nominal.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -33,7 +43,8 @@ import numpy as np
 from gaitgym.policies.base import Controller
 from gaitgym.policies.swing_optimization import optimize_swing
 
-__all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD", "SlidingMode"]
+__all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingInformed", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD",
+           "SlidingMode"]  # fmt: skip
 
 
 class _SwingController(Controller):
@@ -78,12 +89,21 @@ class _SwingController(Controller):
     def progress(self, o):
         return o["progress"][:, 0]
 
+    def observed_swing_duration(self, o) -> np.ndarray:
+        """The episode's swing duration (s) from the observed clock, ``time_remaining / (1 - progress)``,
+        on the control tick's grid (the duration is a whole number of ticks); the nominal one at heel
+        strike, where the clock no longer tells it."""
+        p, remaining = o["progress"][:, 0], o["time_remaining"][:, 0]
+        left = 1.0 - p
+        duration = np.where(left > 1e-6, remaining / np.maximum(left, 1e-6), self.task.swing_duration)
+        return np.maximum(np.rint(duration / self.task.dt), 1.0) * self.task.dt
+
     def pelvis_reference(self, o, hike: float):
         """Tilt and swivel references (rad) with hip hiking, their rates and accelerations, (n, 2) each."""
-        p = self.progress(o)
-        w = np.pi / self.task.swing_duration  # d(pi p)/dt
+        p, duration = self.progress(o), self.observed_swing_duration(o)
+        w = np.pi / duration  # d(pi p)/dt
         angle, rate = o["reference"][:, :2].copy(), o["reference_rate"][:, :2].copy()
-        acc = self.task.reference(p, 2)[:, :2]
+        acc = self.task.reference(p, 2)[:, :2] * ((self.task.swing_duration / duration) ** 2)[:, None]  # the nominal task's, re-timed
         angle[:, 0] -= hike * np.sin(np.pi * p)
         rate[:, 0] -= hike * w * np.cos(np.pi * p)
         acc[:, 0] += hike * w * w * np.sin(np.pi * p)
@@ -168,16 +188,37 @@ class OptimalSwing(_SwingController):
         """``wn`` (rad/s): feedback on the optimized pelvis trajectory; ``options`` go to
         :func:`gaitgym.policies.swing_optimization.optimize_swing` (e.g. ``swivel_bounded=False``)."""
         super().__init__(env, wn=wn)
-        self.plan = optimize_swing(env.unwrapped.config, **options)
+        self.config, self.options = env.unwrapped.config, options
+        self.plan = optimize_swing(self.config, **options)  # the nominal swing's
+
+    replan = False  # the plan for the nominal swing, whatever the observed duration (the source's method)
+
+    def plan_for(self, duration: float):
+        """The optimum for a swing of ``duration`` (s) on the nominal model (solved once, cached):
+        with ``replan`` False, the nominal swing's for every duration."""
+        if not self.replan or np.isclose(duration, self.task.swing_duration, rtol=0.0, atol=1e-9):
+            return self.plan
+        return optimize_swing(replace(self.config, swing_duration=round(float(duration), 9)), **self.options)
 
     def command(self, o):
-        k = np.clip(np.rint(self.progress(o) * self.plan.steps).astype(int), 0, self.plan.steps - 1)
-        angles, rates = self.plan.angles[k, :2], self.plan.rates[k, :2]
+        progress, durations = self.progress(o), self.observed_swing_duration(o)
+        moments, angles, rates = (np.empty((len(progress), 2)) for _ in range(3))
+        for d in np.unique(durations):
+            rows, plan = durations == d, self.plan_for(d)
+            k = np.clip(np.rint(progress[rows] * plan.steps).astype(int), 0, plan.steps - 1)
+            moments[rows], angles[rows], rates[rows] = plan.moments[k], plan.angles[k, :2], plan.rates[k, :2]
         e = angles - o["q"][:, :2]
         de = rates - o["q_rate"][:, :2]
         inertia, _ = self.dynamics(o)
         feedback = np.einsum("nij,nj->ni", inertia, self.wn**2 * e + 2 * self.zeta * self.wn * de)
-        return self.plan.moments[k] + feedback
+        return moments + feedback
+
+
+class OptimalSwingInformed(OptimalSwing):
+    """:class:`OptimalSwing` re-planned for the swing duration the observation shows."""
+
+    name = "optimal_informed"
+    replan = True
 
 
 class OptimalSwingUnbounded(OptimalSwing):

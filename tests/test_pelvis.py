@@ -466,6 +466,50 @@ def test_optimal_swing_reaches_heel_strike_within_the_bounds(env):
     assert info["position_error"] < 0.04
 
 
+def test_the_baselines_read_the_swing_duration_from_the_observed_clock():
+    """A 0.6 s swing drawn in an env whose nominal swing is 0.45 s: the observed clock tells 0.6 s at
+    every control sample before heel strike, and PD's re-timed hip-hiking reference has the rates and
+    accelerations of its angles along that swing (central differences, O(dt^2): 1e-3 relative)."""
+    from gaitgym.policies.pelvis import PelvisPD
+
+    drawn = gym.make(ID, reset_noise_scale=0.0, randomize={"swing_duration": {"choice": [0.6]}})
+    policy = PelvisPD(drawn)
+    assert policy.task.swing_duration == pytest.approx(0.45)
+    obs, _ = drawn.reset(seed=0)
+    rows = [obs]
+    for _ in range(drawn.unwrapped._episode_steps):
+        obs, _, terminated, truncated, _ = drawn.step(policy.predict(obs)[0])
+        rows.append(obs)
+    o = policy.observe(np.array(rows))
+    durations = policy.observed_swing_duration(o)
+    np.testing.assert_allclose(durations[:-1], 0.6, rtol=1e-12)
+    assert durations[-1] == pytest.approx(0.45) and truncated  # at heel strike the clock says nothing: nominal
+    angle, rate, acc = policy.pelvis_reference(o, 0.3)
+    dt = drawn.unwrapped.dt
+    np.testing.assert_allclose((angle[2:-1] - angle[:-3]) / (2 * dt), rate[1:-2], rtol=1e-3, atol=1e-3 * np.abs(rate).max())
+    np.testing.assert_allclose((rate[2:-1] - rate[:-3]) / (2 * dt), acc[1:-2], rtol=1e-2, atol=1e-2 * np.abs(acc).max())
+
+
+@pytest.mark.slow
+def test_the_optimum_replans_for_the_observed_swing_duration():
+    """On a drawn 0.6 s swing ``optimal_informed`` is the optimum solved for an env whose nominal swing
+    is 0.6 s (the same episode to 0.1 mm); ``optimal``, the nominal 0.45 s plan replayed by progress,
+    misses by over 3x; at the nominal swing the two are one policy."""
+    from gaitgym.policies.pelvis import OptimalSwing, OptimalSwingInformed
+    from gaitgym.training.evaluate import run_episode
+
+    drawn = gym.make(ID, randomize={"swing_duration": {"choice": [0.6]}})
+    own = gym.make(ID, swing_duration=0.6)
+    for seed in (0, 1):
+        informed = run_episode(drawn, OptimalSwingInformed(drawn), seed)[0]["final_position_error"]
+        planned_for = run_episode(own, OptimalSwing(own), seed)[0]["final_position_error"]
+        blind = run_episode(drawn, OptimalSwing(drawn), seed)[0]["final_position_error"]
+        assert informed == pytest.approx(planned_for, abs=0.1)  # mm
+        assert blind > 3 * informed
+    nominal = gym.make(ID)
+    assert run_episode(nominal, OptimalSwingInformed(nominal), 0)[0] == run_episode(nominal, OptimalSwing(nominal), 0)[0]
+
+
 @pytest.mark.slow
 def test_optimal_swing_reproduces_the_source_findings():
     """The findings that hold over start guesses and seeds (docs/envs/PelvisSwingAssist-v0.md, "What
@@ -712,7 +756,7 @@ def test_the_ablations_do_not_set_the_bar_for_learned_policies():
 
     env_id = "gaitgym/PelvisSwingAssist-v0"
     assert {"optimal_unbounded", "optimal_no_ground"} <= set(baseline_names(env_id))
-    assert competing_baselines(env_id) == ["zero", "ik_playback", "pd", "smc", "optimal"]
+    assert competing_baselines(env_id) == ["zero", "ik_playback", "pd", "smc", "optimal", "optimal_informed"]
     assert competing_baselines("gaitgym/BionicAnkle-v0") == baseline_names("gaitgym/BionicAnkle-v0")
 
 
