@@ -1,6 +1,8 @@
 """Policies: classical baselines per env and adapters for learned (SB3) models.
 
-``make_policy(spec, env)`` resolves a baseline name, a run directory or a model ``.zip``.
+``make_policy(spec, env)`` resolves a baseline name, a tuned baseline (``<baseline>_tuned``, from
+the records shipped in ``policies/tuned/<EnvName>/``, or a record ``.yaml`` that ``gaitgym tune``
+wrote), a run directory or a model ``.zip``.
 """
 
 from __future__ import annotations
@@ -42,6 +44,8 @@ __all__ = [
     "make_policy",
     "model_path",
     "pretrained_path",
+    "tuned_baseline",
+    "tuned_records",
 ]
 
 BASELINES = {
@@ -79,6 +83,19 @@ BASELINES = {
 }
 
 PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
+TUNED_DIR = Path(__file__).resolve().parent / "tuned"
+TUNED_SUFFIX = "_tuned"
+
+
+def tuned_records(env_id: str) -> dict[str, Path]:
+    """{``<baseline>_tuned``: its shipped record} of an env (``policies/tuned/<EnvName>/<baseline>.yaml``)."""
+    folder = TUNED_DIR / canonical_id(env_id).split("/")[-1]
+    known = BASELINES.get(canonical_id(env_id), {})
+    return {f"{p.stem}{TUNED_SUFFIX}": p for p in sorted(folder.glob("*.yaml")) if p.stem in known} if folder.is_dir() else {}
+
+
+def _is_record(spec) -> bool:
+    return str(spec).endswith((".yaml", ".yml"))
 
 
 def canonical_id(env_id: str) -> str:
@@ -127,14 +144,20 @@ def known_env_id(value: str) -> str:
 
 
 def baseline_names(env_id: str) -> list[str]:
-    return list(BASELINES.get(canonical_id(env_id), {}))
+    """The env's baselines, each followed by its tuned version where one is shipped."""
+    tuned = tuned_records(env_id)
+    out = []
+    for name in BASELINES.get(canonical_id(env_id), {}):
+        out += [name] + ([name + TUNED_SUFFIX] if name + TUNED_SUFFIX in tuned else [])
+    return out
 
 
 def competing_baselines(env_id: str) -> list[str]:
-    """The baselines that solve the env's task as posed: not the ablations (a class with
-    ``ablation = True`` drops one of its constraints, e.g. the pelvis swivel bound), which are
-    shown beside them but do not set the bar a learned policy is measured against."""
-    return [n for n, cls in BASELINES.get(canonical_id(env_id), {}).items() if not getattr(cls, "ablation", False)]
+    """The baselines that solve the env's task as posed, tuned ones included: not the ablations (a
+    class with ``ablation = True`` drops one of its constraints, e.g. the pelvis swivel bound),
+    which are shown beside them but do not set the bar a learned policy is measured against."""
+    classes = BASELINES.get(canonical_id(env_id), {})
+    return [n for n in baseline_names(env_id) if not getattr(classes[n.removesuffix(TUNED_SUFFIX)], "ablation", False)]
 
 
 def pretrained_path(env_id: str) -> Path | None:
@@ -147,8 +170,12 @@ def model_path(spec: str, env_id: str) -> Path | None:
     """The SB3 ``.zip`` a spec names (``pretrained``, a run directory or a ``.zip``); ``None`` for a
     baseline name."""
     env_id = canonical_id(env_id)
-    baselines = BASELINES.get(env_id, {})
+    baselines = {**BASELINES.get(env_id, {}), **tuned_records(env_id)}
     if spec in baselines:
+        return None
+    if _is_record(spec):  # a tuned baseline's record
+        if not Path(spec).is_file():
+            raise FileNotFoundError(f"no tuned record {spec} (looked from {Path.cwd()})")
         return None
     if spec == "pretrained":
         path = pretrained_path(env_id)
@@ -169,7 +196,7 @@ def model_path(spec: str, env_id: str) -> Path | None:
         return path
     import difflib
 
-    allowed = [*baselines, "pretrained", "<run dir>", "<model.zip>"]
+    allowed = [*baselines, "pretrained", "<run dir>", "<model.zip>", "<tuned record.yaml>"]
     near = difflib.get_close_matches(spec, [*baselines, "pretrained"], n=1, cutoff=0.6)
     hint = f"did you mean {near[0]!r}? " if near else ""
     raise ValueError(f"unknown policy {spec!r} for {env_id} (neither a baseline nor a file or folder); {hint}allowed: {allowed}")
@@ -228,6 +255,9 @@ def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):
     baselines = BASELINES.get(env_id, {})
     if spec in baselines:
         return baselines[spec](env)
+    tuned = tuned_records(env_id)
+    if spec in tuned or _is_record(spec):
+        return tuned_baseline(tuned.get(spec, spec), env, env_id)
     from gaitgym.envs.core.config import as_dict
     from gaitgym.extras import require
 
@@ -242,6 +272,17 @@ def make_policy(spec: str, env, env_id: str | None = None, trust: bool = False):
         needed = {k: want for k, (_, want) in wrong.items()}
         raise ValueError(f"policy {spec} cannot run in an env with {detail}: make the env with {needed}")
     return SB3Policy.load(path, env, env_id, name="pretrained" if spec == "pretrained" else None, trust=trust)
+
+
+def tuned_baseline(record_path, env, env_id: str):
+    """The baseline of a tuned record with its tuned parameters, named ``<baseline>_tuned``."""
+    from gaitgym.policies.base import constructor_kwargs
+    from gaitgym.training.tune import load_record
+
+    record = load_record(record_path, env_id)
+    policy = BASELINES[canonical_id(env_id)][record["baseline"]](env, **constructor_kwargs(record["params"]))
+    policy.name = record["baseline"] + TUNED_SUFFIX
+    return policy
 
 
 def plain_value(value):

@@ -18,12 +18,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitgym.policies.base import Controller
+from gaitgym.policies.base import Controller, Tunable
 
 __all__ = ["ComputedTorque", "IKPlayback", "SlidingMode", "TaskSpacePD"]
 
 
 class _AnkleController(Controller):
+    tunable = {"wn": Tunable(20.0, 500.0, log=True), "zeta": Tunable(0.3, 2.0)}
+
     def __init__(self, env, wn: float = 100.0, zeta: float = 0.8):
         super().__init__(env)
         u = env.unwrapped
@@ -81,6 +83,7 @@ class SlidingMode(_AnkleController):
     """Model-based sliding-mode control with a boundary layer on the full Lagrangian model."""
 
     name = "smc"
+    tunable = {"lam": Tunable(10.0, 500.0, log=True), "eta": Tunable(1.0, 300.0, log=True), "boundary": Tunable(0.02, 2.0, log=True)}
 
     def __init__(self, env, lam: float = 50.0, eta: float = 20.0, boundary: float = 0.2):
         """``lam`` (1/s) slope of the surface, ``eta`` (rad/s^2) switching gain, ``boundary`` (rad/s) layer width."""

@@ -9,9 +9,42 @@ sees exactly the observation a learned policy sees.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import ClassVar
+
 import numpy as np
 
-__all__ = ["Controller", "ZeroPolicy"]
+__all__ = ["Controller", "Tunable", "ZeroPolicy", "constructor_kwargs"]
+
+
+@dataclass(frozen=True)
+class Tunable:
+    """A baseline parameter's search range for ``gaitgym tune`` (``log``: sampled on a log scale)."""
+
+    low: float
+    high: float
+    log: bool = False
+
+    def __post_init__(self):
+        if not (self.low < self.high) or (self.log and self.low <= 0):
+            raise ValueError(f"a tunable range needs low < high (and low > 0 on a log scale), got {self}")
+
+
+def constructor_kwargs(params: dict) -> dict:
+    """Tuned values as constructor arguments: ``name.0``, ``name.1`` ... (one per axis) become the
+    tuple ``name``; plain names stay as they are."""
+    out, axes = {}, {}
+    for key, value in params.items():
+        name, dot, index = key.partition(".")
+        if dot:
+            axes.setdefault(name, {})[int(index)] = float(value)
+        else:
+            out[key] = value
+    for name, values in axes.items():
+        if sorted(values) != list(range(len(values))):
+            raise ValueError(f"tuned values {sorted(f'{name}.{i}' for i in values)} must number the axes 0, 1, ... without a gap")
+        out[name] = tuple(values[i] for i in range(len(values)))
+    return out
 
 
 class Controller:
@@ -22,6 +55,8 @@ class Controller:
     """
 
     name = "controller"
+    # what ``gaitgym tune`` may search: constructor arguments (``name.i``: axis i of a per-axis one)
+    tunable: ClassVar[dict[str, Tunable]] = {}
 
     def __init__(self, env):
         env = env.unwrapped

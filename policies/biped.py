@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitgym.policies.base import Controller
+from gaitgym.policies.base import Controller, Tunable
 
 __all__ = ["BalancePD", "IKPlayback"]
 
@@ -36,6 +36,7 @@ class IKPlayback(Controller):
 
 class BalancePD(IKPlayback):
     name = "pd"
+    tunable = {"kp": Tunable(0.0, 1.0), "kd": Tunable(0.0, 0.2)}
 
     def __init__(self, env, kp: float = 0.3, kd: float = 0.03):
         """``kp`` (rad/rad) and ``kd`` (rad s/rad): ankle correction per torso tilt and tilt rate."""

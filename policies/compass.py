@@ -12,13 +12,14 @@ from __future__ import annotations
 import numpy as np
 
 from gaitgym.envs.biped.limit_cycle import FLAT_HIPSWING
-from gaitgym.policies.base import Controller
+from gaitgym.policies.base import Controller, Tunable
 
 __all__ = ["HipSwingPolicy"]
 
 
 class HipSwingPolicy(Controller):
     name = "hipswing"
+    tunable = {"P": Tunable(0.02, 2.0, log=True), "D": Tunable(0.01, 1.0, log=True), "q3ref": Tunable(0.2, 0.8)}
 
     def __init__(self, env, P: float = FLAT_HIPSWING.P, D: float = FLAT_HIPSWING.D, q3ref: float = FLAT_HIPSWING.q3ref):
         super().__init__(env)

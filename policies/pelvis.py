@@ -40,7 +40,7 @@ from dataclasses import replace
 import mujoco
 import numpy as np
 
-from gaitgym.policies.base import Controller
+from gaitgym.policies.base import Controller, Tunable
 from gaitgym.policies.swing_optimization import optimize_swing
 
 __all__ = ["FootIKPlayback", "OptimalSwing", "OptimalSwingInformed", "OptimalSwingNoGround", "OptimalSwingUnbounded", "PelvisPD",
@@ -114,6 +114,7 @@ class PelvisPD(_SwingController):
     """PD of tilt and swivel about the normative pelvis references with hip hiking, model bias feedforward."""
 
     name = "pd"
+    tunable = {"hike": Tunable(0.0, 0.5), "wn": Tunable(5.0, 40.0, log=True), "zeta": Tunable(0.5, 2.0)}
 
     def __init__(self, env, hike: float = 0.3, **gains):
         """``hike`` (rad): the swing side's extra lift through the tilt reference (module docstring)."""
@@ -129,6 +130,8 @@ class SlidingMode(_SwingController):
     """Sliding-mode tracking of the pelvis references with a boundary layer."""
 
     name = "smc"
+    tunable = {"lam": Tunable(5.0, 50.0, log=True), "eta": Tunable(3.0, 300.0, log=True), "boundary": Tunable(0.03, 3.0, log=True),
+               "hike": Tunable(0.0, 0.5)}  # fmt: skip
 
     def __init__(self, env, lam: float = 15.0, eta: float = 30.0, boundary: float = 0.3, hike: float = 0.3):
         """``lam`` (1/s), ``eta`` (rad/s^2) switching gain, ``boundary`` (rad/s) layer width,
@@ -150,6 +153,7 @@ class FootIKPlayback(_SwingController):
     """Pelvis angles placing the heel on its reference path (observed leg), through the PD servo."""
 
     name = "ik_playback"
+    tunable = {"damping": Tunable(0.005, 0.5, log=True), "wn": Tunable(5.0, 40.0, log=True)}
 
     def __init__(self, env, iterations: int = 3, damping: float = 0.05, wn: float = 15.0):
         super().__init__(env, wn=wn)
@@ -183,11 +187,12 @@ class OptimalSwing(_SwingController):
     """The source's effort-minimizing trajectory optimization, replayed with light PD feedback."""
 
     name = "optimal"
+    tunable = {"wn": Tunable(1.0, 30.0, log=True), "zeta": Tunable(0.5, 2.0)}  # the replay's feedback (the plan is the optimum)
 
-    def __init__(self, env, wn: float = 6.0, **options):
+    def __init__(self, env, wn: float = 6.0, zeta: float = 1.0, **options):
         """``wn`` (rad/s): feedback on the optimized pelvis trajectory; ``options`` go to
         :func:`gaitgym.policies.swing_optimization.optimize_swing` (e.g. ``swivel_bounded=False``)."""
-        super().__init__(env, wn=wn)
+        super().__init__(env, wn=wn, zeta=zeta)
         self.config, self.options = env.unwrapped.config, options
         self.plan = optimize_swing(self.config, **options)  # the nominal swing's
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitgym.policies.base import Controller
+from gaitgym.policies.base import Controller, Tunable
 
 __all__ = ["IndependentPD", "ServoPlayback", "SlidingMode"]
 
@@ -48,6 +48,9 @@ class SlidingMode(_RigController):
     """The paper's independent-joint SMC, with an optional boundary layer."""
 
     name = "smc"
+    tunable = {"lam.0": Tunable(3.0, 100.0, log=True), "lam.1": Tunable(3.0, 100.0, log=True), "eta.0": Tunable(1.0, 200.0, log=True),
+               "eta.1": Tunable(5.0, 600.0, log=True), "boundary.0": Tunable(0.005, 0.5, log=True),
+               "boundary.1": Tunable(0.05, 5.0, log=True)}  # fmt: skip
 
     def __init__(self, env, lam=(20.0, 20.0), eta=(15.0, 60.0), boundary=(0.05, 0.5)):
         """``lam`` (1/s), ``eta`` (m/s^2, rad/s^2) and ``boundary`` (m/s, rad/s; None: sign) per axis."""
@@ -67,6 +70,7 @@ class IndependentPD(_RigController):
     """PD per axis: ``u = (J/k)(wn^2 e + 2 zeta wn e')``."""
 
     name = "pd"
+    tunable = {"wn.0": Tunable(5.0, 150.0, log=True), "wn.1": Tunable(5.0, 150.0, log=True), "zeta": Tunable(0.5, 2.0)}
 
     def __init__(self, env, wn=(30.0, 30.0), zeta=1.0):
         super().__init__(env)
@@ -81,6 +85,7 @@ class ServoPlayback(_RigController):
     """Reference replayed through stiff position servos (with viscous feedforward)."""
 
     name = "ik_playback"
+    tunable = {"wn.0": Tunable(10.0, 300.0, log=True), "wn.1": Tunable(10.0, 300.0, log=True), "zeta": Tunable(0.5, 2.0)}
 
     def __init__(self, env, wn=(60.0, 60.0), zeta=1.0):
         super().__init__(env)

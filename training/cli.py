@@ -512,6 +512,29 @@ def _cmd_sweep(args) -> int:
     return 0
 
 
+def _cmd_tune(args) -> int:
+    """Tune a baseline's gains on tuning seeds under the safety and matched-speed rules (training/tune.py)."""
+    import shlex
+
+    from gaitgym.training.tune import tune
+
+    with _progress(args.trials, f"{_env_name(args.env)} {args.policy}", "trial") as bar:
+
+        def advance(row):
+            bar.set_postfix_str(f"trial {row['number']}", refresh=False)
+            bar.update()
+
+        record = tune(args.env, args.policy, args.trials, args.seeds, args.episodes, args.min_speed, args.match_speed, args.seed,
+                      Path(args.out), args.trust, "gaitgym " + shlex.join(args.argv), advance)  # fmt: skip
+    o, b = record["objective"], record["budget"]
+    print(f"{record['baseline']} on {record['env_id']}: {o['metric']} {o['defaults']:.4g} (defaults) -> {o['best']:.4g} {o['unit']} "
+          f"(tuning seeds {o['tuning_seeds']}); {b['trials']} trials, {b['episodes']} episodes, {b['env_steps']} env steps, "
+          f"{b['wall_clock_s']:.0f} s")  # fmt: skip
+    print("params: " + ", ".join(f"{k}={v:.4g}" for k, v in record["params"].items()))
+    print(f"record: {record['path']} (a policy spec: gaitgym compare --policies {record['path']})")
+    return 0
+
+
 def _cmd_hyperparams(args) -> int:
     """Where the installed hyperparameter YAMLs are (or one of them, printed)."""
     from gaitgym.training.run_config import HYPERPARAMS_DIR, hyperparams_path
@@ -665,6 +688,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=seed_int, default=0, help="training seed")
     _add_train_settings(p)
     p.set_defaults(func=_cmd_sweep)
+    p = sub.add_parser("tune", help="tune a baseline's gains (Optuna) on tuning seeds, under the safety and matched-speed rules")
+    p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
+    p.add_argument("--policy", required=True, help="the baseline to tune (one with tunable parameters)")
+    p.add_argument("--trials", type=positive_int, default=60, help="trials (the defaults are the first)")
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=[1000, 1001, 1002, 1003, 1004],
+                   help="tuning seeds (keep them apart from the evaluation seeds 0-19)")  # fmt: skip
+    p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed and trial")
+    p.add_argument("--min-speed", type=positive_float, help="walkers: the slowest mean speed a trial may walk at")
+    p.add_argument("--match-speed", metavar="POLICY", help="walkers: the speed floor is this policy's mean speed on the tuning seeds")
+    p.add_argument("--seed", type=seed_int, default=0, help="the sampler's seed")
+    p.add_argument("--out", default="results", help="output folder (the record: <out>/<EnvName>/tuned/<policy>.yaml)")
+    _add_trust(p)
+    p.set_defaults(func=_cmd_tune)
     p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
     p.add_argument("--model", choices=["passive_slope", "flat_hip", "both"], default="both")
     p.add_argument("--gamma", type=finite_float, default=0.009, help="slope of the passive walker (rad)")

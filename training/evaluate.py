@@ -113,6 +113,8 @@ def policy_label(spec) -> str:
         part = next(p for p in Path(str(spec)).parts if _is_glob(p))
         return part.replace("*", "").replace("?", "").strip("_-") or str(spec)
     path = Path(str(spec))
+    if path.suffix in (".yaml", ".yml"):  # a tuned baseline's record
+        return f"{path.stem}_tuned"
     if path.suffix == ".zip":
         if path.stem == "final_model":
             return f"{path.parent.name}/final"

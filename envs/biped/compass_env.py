@@ -170,6 +170,7 @@ class CompassGaitEnv(gym.Env):
     tracked_signals = ()
     effort_signals = (("hip_torque", "M g l"), ("speed", "l sqrt(g/l)"))
     primary_metric = "cost_of_transport"
+    speed_metric = "mean_speed"  # a cost of transport is compared at matched speeds (training/tune.py)
     safety_events = (
         SafetyEvent("fall", "terminated", 0.5, "the walker fell (hip below the legs' reach, or the stance leg past horizontal)"),
         SafetyEvent("stall", "stalled", 0.5, "a step lasted longer than max_step_period: the walker stood still"),

@@ -167,6 +167,7 @@ class BipedEnv(GaitEnv):
     )
     effort_signals = (("speed", "m/s"), ("power", "W"))
     primary_metric = "cost_of_transport"
+    speed_metric = "mean_speed"  # a cost of transport is compared at matched speeds (training/tune.py)
     safety_events = (SafetyEvent("fall", "terminated", 0.5, "the torso fell below fall_height or tilted past 45 deg"),)
     # heavier or lighter links (batteries, brackets), floor friction, joint encoder noise (0.3 deg)
     robustness_suite = {
