@@ -209,6 +209,8 @@ class PelvisSwingAssistEnv(GaitEnv):
     primary_metric = "final_position_error"
     safety_events = (
         SafetyEvent("scuff", "scuff_impulse", 0.0, "the foot touched the belt inside the clearance window (at any physics step)"),
+        # the optimum rides the bound and its replay overshoots it by up to ~0.7 deg
+        SafetyEvent("swivel_past_bound", "peak_swivel", 31.0, "the pelvis swivelled more than 1 deg past the source's +-30 deg bound"),
     )
     # the source's treadmill speeds and swing durations, a lighter or heavier leg
     robustness_suite = {
