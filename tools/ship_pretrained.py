@@ -29,6 +29,7 @@ import yaml
 
 from gaitgym.policies import PRETRAINED_DIR, baseline_names, competing_baselines
 from gaitgym.policies.normalization import zip_statistics
+from gaitgym.training.contenders import SPEED_WINDOW, contenders
 from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
 from gaitgym.training.run_config import RunConfig
 
@@ -164,12 +165,16 @@ def main(argv=None):
     rows = summarize(scored, units)
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
     nominal = {r.policy: r.mean for r in rows if r.metric == metric}
-    speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
-    contenders = _contenders(rows, competing_baselines(cfg.env_id), metric)
-    best = min(contenders, key=nominal.get)
+    speed_metric = getattr(env.unwrapped, "speed_metric", None)
+    speed = {r.policy: r.mean for r in rows if r.metric == speed_metric}
+    rivals = contenders(nominal, competing_baselines(cfg.env_id), speed or None)
+    if not rivals:
+        raise SystemExit(f"no competing baseline of {cfg.env_id} walks within {SPEED_WINDOW}x of the learned policy's speed: "
+                         "tune one at its speed (gaitgym tune --match-speed) before shipping")  # fmt: skip
+    best = min(rivals, key=nominal.get)
     suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds, scored)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
-    best_robust = min((p for p in contenders if p in suite_mean), key=suite_mean.get)
+    best_robust = min((p for p in rivals if p in suite_mean), key=suite_mean.get)
 
     curve = checkpoint_curve(args.run, cfg.env_id, metric, args.seeds)
     reached = next((s for s, m in curve if m <= nominal[best]), None)
@@ -213,7 +218,7 @@ def main(argv=None):
             "first_reached_best_baseline_at_timesteps": reached,
             "first_reached_best_baseline_after_s": None if reached is None else seconds_at(args.run, reached),
             "per_training_seed": spread,
-            # the walkers: a cost of transport compares gaits only at similar speeds (>= 0.9x)
+            # the walkers: a cost of transport compares gaits only at matched speeds (training/contenders.py)
             "speed_ratio_to_best_baseline": speed["pretrained"] / speed[best] if speed else None,
         },
         "robustness": {
@@ -246,20 +251,6 @@ def _model_path(run: Path, choice) -> Path:
             raise SystemExit(f"{run} has no checkpoint at {choice} steps; it has {steps}")
         return path
     return run / f"{choice}_model.zip"
-
-
-def _contenders(rows, baselines, metric: str) -> list[str]:
-    """The baselines a learned policy is measured against, at nominal settings and on the suite:
-    the competing ones (not ablations) with a finite primary metric; for the walkers, those at
-    >= 0.9x the fastest one's nominal speed (a cost of transport is only comparable at a similar
-    speed: the unpowered walker's is 0)."""
-    value = {r.policy: r.mean for r in rows if r.metric == metric}
-    speed = {r.policy: r.mean for r in rows if r.metric == "mean_speed"}
-    candidates = [p for p in baselines if p in value and np.isfinite(value[p])]
-    if speed:
-        fastest = max(speed[p] for p in candidates)
-        candidates = [p for p in candidates if speed[p] >= 0.9 * fastest] or candidates
-    return candidates
 
 
 def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
@@ -304,8 +295,7 @@ def _speed_line(p: dict) -> str:
     ratio = p.get("speed_ratio_to_best_baseline")
     if ratio is None:
         return ""
-    verdict = "comparable" if ratio >= 0.9 else "not comparable: the learned gait is slower than 0.9x"
-    return f"  It walks at {ratio:.2f}x the best baseline's speed ({verdict})."
+    return f"  It walks at {ratio:.2f}x the best baseline's speed (every baseline compared walks within {SPEED_WINDOW}x of its speed)."
 
 
 def _history_line(history: dict) -> str:

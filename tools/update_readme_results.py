@@ -65,6 +65,7 @@ def learned_vs_classical() -> str:
     import yaml
 
     from gaitgym.policies import PRETRAINED_DIR
+    from gaitgym.training.contenders import matched_speed
 
     head = ("| env | shipped policy | primary metric | best baseline | learned | ratio | per training seed "
             "| suite: best baseline | learned | ratio |")  # fmt: skip
@@ -78,8 +79,9 @@ def learned_vs_classical() -> str:
         policy = card["algo"].upper() + (f" + residual on {card['residual_base']}" if card.get("residual_base") else "")
         best_suite = r["suite_mean"][r["best_baseline"]]
         seeds = ", ".join(f"{seed}: {value:.3g}" for seed, value in (p.get("per_training_seed") or {}).items())
-        slow = (p.get("speed_ratio_to_best_baseline") or 1.0) < 0.9
-        ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {p['speed_ratio_to_best_baseline']:.2f}x its speed)" if slow else "")
+        speed = p.get("speed_ratio_to_best_baseline")
+        apart = speed is not None and not matched_speed(speed, 1.0)  # (a card shipped before the rule of training/contenders.py)
+        ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {speed:.2f}x its speed: not matched)" if apart else "")
         lines.append(
             f"| {card['env_id']} | {policy}, {card['timesteps'] / 1e3:.0f} k steps | {p['name']} ({p['unit']}) | "
             f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | {seeds} | "

@@ -535,6 +535,16 @@ def _cmd_tune(args) -> int:
     return 0
 
 
+def _cmd_aggregate(args) -> int:
+    """Score several training runs of one recipe and aggregate them (training/aggregate.py)."""
+    from gaitgym.training.aggregate import aggregate, markdown
+
+    summary = aggregate(args.env, args.runs, args.seeds, args.episodes, args.model, args.reference, Path(args.out), args.trust)
+    _show(markdown(summary))
+    print(f"written under {Path(args.out) / _env_name(args.env)}/ (aggregate.md, plots/performance_profile.png)")
+    return 0
+
+
 def _cmd_hyperparams(args) -> int:
     """Where the installed hyperparameter YAMLs are (or one of them, printed)."""
     from gaitgym.training.run_config import HYPERPARAMS_DIR, hyperparams_path
@@ -701,6 +711,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="results", help="output folder (the record: <out>/<EnvName>/tuned/<policy>.yaml)")
     _add_trust(p)
     p.set_defaults(func=_cmd_tune)
+    p = sub.add_parser("aggregate", help="several training runs of one recipe: every run, IQM with bootstrap intervals, a profile")
+    p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
+    p.add_argument("--runs", required=True, nargs="+", type=Path, help="run directories (one recipe, several training seeds)")
+    p.add_argument("--model", choices=["final", "best"], default="final", help="which model of each run")
+    p.add_argument("--reference", help="the baseline scores are normalized by (default: the best competing one on the same seeds)")
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=list(range(20)), help="evaluation seeds")
+    p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
+    p.add_argument("--out", default="results", help="output folder")
+    _add_trust(p)
+    p.set_defaults(func=_cmd_aggregate)
     p = sub.add_parser("limit-cycle", help="compass-gait limit cycles: fixed points and stability (table)")
     p.add_argument("--model", choices=["passive_slope", "flat_hip", "both"], default="both")
     p.add_argument("--gamma", type=finite_float, default=0.009, help="slope of the passive walker (rad)")

@@ -1,0 +1,199 @@
+"""Aggregates over training runs: one recipe trained with several seeds, scored as a reviewer would.
+
+A single training seed says little about a recipe: two seeds of one shipped policy differed by
+10-50x the width of the intervals printed for either.  :func:`aggregate` scores every run (its
+``final`` or ``best`` model) on the same evaluation seeds and reports, after Agarwal et al. 2021
+(``rliable``, not re-implemented here):
+
+* every run's own result (mean [t-interval over its episodes] of the primary metric, its safety
+  events) -- nothing is hidden behind an aggregate;
+* the interquartile mean (IQM: the 25 % trimmed mean over runs) of the primary metric and of the
+  *baseline-normalized score* ``reference / metric`` (lower-is-better metrics: > 1 is better than
+  the reference baseline), each with a 95 % stratified-bootstrap interval over runs, beside the
+  mean and the median;
+* a performance profile: the share of runs whose normalized score exceeds tau (plotted, with
+  bootstrap bands), where tau = 1 is the reference baseline's level.
+
+The reference is the best competing baseline on the same evaluation seeds (tuned ones included,
+at matched speed on the walkers: ``training/contenders.py``), unless one is named.  With n runs
+the bootstrap resamples n values: at n = 5 it is the percentile bootstrap over few values that
+undercovers (``training/evaluate.py``), which is why every run is listed beside it.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["aggregate", "iqm_interval", "performance_profile"]
+
+REPS = 2_000  # bootstrap replications: a 2.5 % quantile to +-0.35 % in probability (sqrt(0.025 * 0.975 / 2000))
+
+
+def _rliable():
+    try:
+        from rliable import library, metrics
+    except ImportError as exc:
+        raise ValueError("aggregating training runs needs rliable: pip install 'gaitgym[train]'") from exc
+    return library, metrics
+
+
+@contextmanager
+def _quiet():
+    """rliable hands its seeded RandomState to arch, which warns that it will want a Generator."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "random_state is deprecated", FutureWarning)
+        yield
+
+
+def iqm_interval(per_run: np.ndarray, seed: int = 0) -> tuple[float, float, float]:
+    """(IQM, low, high): the interquartile mean of ``per_run`` (one score per run) and its 95 %
+    stratified-bootstrap interval over runs (rliable; one task)."""
+    library, metrics = _rliable()
+    scores = {"runs": np.asarray(per_run, dtype=float).reshape(-1, 1)}
+    with _quiet():
+        point, interval = library.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=REPS,
+                                                         random_state=np.random.RandomState(seed))  # fmt: skip
+    return float(point["runs"][0]), float(interval["runs"][0, 0]), float(interval["runs"][1, 0])
+
+
+def performance_profile(normalized: np.ndarray, taus: np.ndarray, seed: int = 0):
+    """(share of runs with normalized score > tau, its 95 % bootstrap band) over ``taus`` (rliable)."""
+    library, _ = _rliable()
+    taus = np.asarray(taus, dtype=float)
+    # rliable's create_performance_profile, with the bootstrap seeded here (it draws from NumPy's global generator)
+    share = lambda x: np.mean(x.reshape(-1)[:, None] > taus[None, :], axis=0)  # noqa: E731
+    with _quiet():
+        profile, band = library.get_interval_estimates({"runs": np.asarray(normalized, float).reshape(-1, 1)}, share, reps=2000,
+                                                       random_state=np.random.RandomState(seed))  # fmt: skip
+    return profile["runs"], band["runs"]
+
+
+def _run_seed(run: Path):
+    from gaitgym.training.run_config import RunConfig
+
+    try:
+        return RunConfig.load(run / "config.yaml").seed
+    except (OSError, ValueError):
+        return None
+
+
+def aggregate(env_id: str, runs, seeds, episodes: int = 1, model: str = "final", reference: str | None = None,
+              out: Path = Path("results"), trust: bool = False, progress=None) -> dict:  # fmt: skip
+    """Score each run directory of ``runs`` and aggregate them (module docstring); writes
+    ``<out>/<EnvName>/aggregate.md`` and ``plots/performance_profile.png`` and returns the numbers."""
+    import gymnasium as gym
+
+    from gaitgym.policies import canonical_id, competing_baselines
+    from gaitgym.training.contenders import best_baseline
+    from gaitgym.training.evaluate import evaluate, format_cell, metric_units, summarize
+    from gaitgym.training.safety import count_events, events_of
+
+    if model not in ("final", "best"):
+        raise ValueError(f"model must be 'final' or 'best' (which model of each run), got {model!r}")
+    runs = [Path(r) for r in runs]
+    if len(runs) < 2:
+        raise ValueError(f"an aggregate over training runs needs at least two runs, got {len(runs)}")
+    models = []
+    for run in runs:
+        path = run / f"{model}_model.zip"
+        if not path.is_file():
+            raise FileNotFoundError(f"run {run} has no {path.name}")
+        models.append(path)
+    env_id = canonical_id(env_id)
+    env = gym.make(env_id)
+    u = env.unwrapped
+    metric, units, events, speed_metric = u.primary_metric, metric_units(env), events_of(env), getattr(u, "speed_metric", None)
+    per_run = []
+    for run, path in zip(runs, models):
+        results = evaluate(env_id, [str(path)], seeds, episodes, record=False, trust=trust, progress=progress)
+        row = next(r for r in summarize(results, units) if r.metric == metric)
+        speed = float(np.mean([r.metrics[speed_metric] for r in results])) if speed_metric else None
+        per_run.append({"run": run.name, "seed": _run_seed(run), "mean": row.mean, "cell": format_cell(row), "n": row.n, "speed": speed,
+                        "events": {k: list(v) for k, v in count_events(results, events)[results[0].policy].items()}})  # fmt: skip
+    values = np.array([r["mean"] for r in per_run])
+    if reference is None:  # the best competing baseline, at the runs' median speed on the walkers
+        baselines = competing_baselines(env_id)
+        scored = summarize(evaluate(env_id, baselines, seeds, episodes, record=False, progress=progress), units)
+        means = {r.policy: r.mean for r in scored if r.metric == metric}
+        speeds = {r.policy: r.mean for r in scored if r.metric == speed_metric} if speed_metric else None
+        if speeds is not None:
+            speeds["runs"] = float(np.median([r["speed"] for r in per_run]))
+        reference = best_baseline(means, baselines, speeds, learned="runs")
+        if reference is None:
+            raise ValueError(f"no competing baseline of {env_id} walks at the runs' speed: name one (--reference) or tune one")
+        reference_value = means[reference]
+    else:
+        results = evaluate(env_id, [reference], seeds, episodes, record=False, trust=trust, progress=progress)
+        reference_value = float(np.mean([r.metrics[metric] for r in results]))
+    if not (math.isfinite(reference_value) and reference_value > 0):
+        raise ValueError(f"the reference {reference}'s {metric} is {reference_value}: a normalized score needs a positive one")
+    normalized = reference_value / values
+    summary = {
+        "env_id": env_id,
+        "metric": metric,
+        "unit": units.get(metric, ""),
+        "model": model,
+        "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes},
+        "reference": {"policy": reference, "value": reference_value},
+        "runs": per_run,
+        "iqm": dict(zip(("value", "low", "high"), iqm_interval(values))),
+        "iqm_normalized": dict(zip(("value", "low", "high"), iqm_interval(normalized))),
+        "mean": float(values.mean()),
+        "median": float(np.median(values)),
+        "better_than_reference": int(np.sum(values < reference_value)),
+    }
+    folder = Path(out) / env_id.split("/")[-1]
+    _plot_profile(normalized, reference, folder / "plots" / "performance_profile.png", env_id)
+    (folder / "aggregate.md").write_text(markdown(summary))
+    env.close()
+    return summary
+
+
+def markdown(s: dict) -> str:
+    """The aggregate as a Markdown page: every run, then the IQM, mean and median."""
+    n, unit, e = len(s["runs"]), s["unit"], s["evaluation"]
+    speed = any(r["speed"] is not None for r in s["runs"])
+    head = "| training seed | run | " + f"{s['metric']} ({unit}), mean [95 % t-interval] | normalized score | " + (
+        "mean_speed | " if speed else "") + "safety events |"  # fmt: skip
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in s["runs"]:
+        happened = ", ".join(f"{k} {a}/{b}" for k, (a, b) in r["events"].items() if a) or "none"
+        lines.append(f"| {r['seed']} | {r['run']} | {r['cell']} | {s['reference']['value'] / r['mean']:.3g} | "
+                     + (f"{r['speed']:.3g} | " if speed else "") + f"{happened} |")  # fmt: skip
+    i, z = s["iqm"], s["iqm_normalized"]
+    return (
+        f"# {s['env_id']}: {n} training runs\n\n"
+        f"Each run's {s['model']} model scored on seeds {e['seeds']} ({e['episodes_per_seed']} episode(s) each, deterministic "
+        f"actions); normalized score = {s['reference']['policy']}'s {s['metric']} ({s['reference']['value']:.4g} {unit}, the "
+        f"reference) / the run's (> 1: better than the reference).\n\n" + "\n".join(lines) + "\n\n"
+        f"Over the n = {n} runs: IQM {i['value']:.4g} {unit} [{i['low']:.4g}, {i['high']:.4g}], normalized {z['value']:.3g} "
+        f"[{z['low']:.3g}, {z['high']:.3g}] (95 % stratified bootstrap over runs, rliable; with {n} runs it resamples {n} values: "
+        f"read it beside the runs above); mean {s['mean']:.4g}, median {s['median']:.4g}; {s['better_than_reference']} of {n} runs "
+        f"beat the reference.  Performance profile: `plots/performance_profile.png`.\n"
+    )
+
+
+def _plot_profile(normalized: np.ndarray, reference: str, path: Path, env_id: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    taus = np.linspace(0.0, max(2.0, 1.1 * float(np.max(normalized))), 101)
+    profile, band = performance_profile(normalized, taus)
+    fig, ax = plt.subplots(figsize=(6, 3.8))
+    ax.plot(taus, profile, label=f"{len(normalized)} training runs")
+    ax.fill_between(taus, band[0], band[1], alpha=0.2)
+    ax.axvline(1.0, color="0.4", linestyle="--", linewidth=1, label=f"reference: {reference}")
+    ax.set(xlabel="normalized score tau (reference / run's primary metric)", ylabel="share of runs with score > tau", ylim=(-0.02, 1.02))
+    ax.set_title(f"{env_id}: performance profile", fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
