@@ -87,3 +87,38 @@ def test_a_policy_trained_with_a_default_interface_refuses_another(tmp_path):
     (tmp_path / "config.yaml").write_text(yaml.safe_dump({"env_id": "gaitgym/Biped-v0", "algo": "ppo", "env_kwargs": {}}))
     with pytest.raises(ValueError, match="action_mode='residual' \\(trained with 'position'\\)"):
         evaluate("gaitgym/Biped-v0", [str(tmp_path)], env_kwargs={"action_mode": "residual"}, record=False)
+
+
+def _tool(name: str):
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "tools" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_card_is_rescored_against_todays_baselines_without_its_run(tmp_path, monkeypatch):
+    """``--rescore`` on a copy of the rig's card: the evaluation is today's (its n, every baseline,
+    tuned ones included), the step count the saved model's own, and what only the training run knew
+    is kept with the seeds it was measured on."""
+    import shutil
+
+    import gaitgym.policies as policies
+
+    tool = _tool("ship_pretrained")
+    shutil.copytree(PRETRAINED_DIR / "ProsthesisRig-v0", tmp_path / "ProsthesisRig-v0")
+    monkeypatch.setattr(policies, "PRETRAINED_DIR", tmp_path)
+    monkeypatch.setattr(tool, "PRETRAINED_DIR", tmp_path)
+    before = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
+    assert tool.main(["--rescore", "ProsthesisRig-v0", "--seeds", "0", "1"]) == 0
+    card = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
+    assert card["timesteps"] == tool.saved_timesteps(tmp_path / "ProsthesisRig-v0" / "model.zip") != before["timesteps"]
+    assert card["evaluation"]["seeds"] == [0, 1] and card["evaluation"]["metrics"]["rmse_thigh"]["n"] == 2
+    assert card["primary_metric"]["per_training_seed"] == before["primary_metric"]["per_training_seed"]
+    assert card["primary_metric"]["per_training_seed_seeds"] == before["evaluation"]["seeds"]
+    assert set(card["robustness"]["suite_mean"]) == set(policies.baseline_names("gaitgym/ProsthesisRig-v0")) | {"pretrained"}
+    readme = (tmp_path / "ProsthesisRig-v0" / "README.md").read_text()
+    assert "Re-scored against today's baselines: `python tools/ship_pretrained.py --rescore ProsthesisRig-v0 --seeds 0 1`" in readme
+    assert (PRETRAINED_DIR / "ProsthesisRig-v0" / "card.yaml").read_text() != (tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text()

@@ -1,18 +1,26 @@
 """Ship a trained run as the env's pretrained policy, with a model card.
 
-    python tools/ship_pretrained.py RUN_DIR [--model best|final|STEPS] [--seeds 0 1 2] [--other-runs RUN ...]
+    python tools/ship_pretrained.py RUN_DIR [--model best|final|STEPS] [--seeds 0 ... 19] [--other-runs RUN ...]
+    python tools/ship_pretrained.py --rescore ENV_NAME [--seeds 0 ... 19]
 
 Copies the run's model (its zip carries its normalization statistics and training record as plain
-data) to ``policies/pretrained/<EnvName>/model.zip`` and measures it against the env's baselines:
+data) to ``policies/pretrained/<EnvName>/model.zip`` and measures it against the env's baselines,
+tuned ones included (``policies/tuned/``; on the walkers those at matched speed,
+``training/contenders.py``):
 
-* at nominal settings on fixed seeds (``gaitgym compare``);
+* at nominal settings on fixed seeds (``gaitgym compare``; 20 by default);
 * on the env's robustness suite (``gaitgym compare --suite``), with each policy's suite mean;
 * along training: every checkpoint's primary metric at nominal settings, the learning curve
   (``learning_curve.png``) and the steps and wall clock until it first reached the best baseline;
 * over training seeds: ``--other-runs`` (the same recipe, other seeds) scored like the shipped one.
 
 ``card.yaml`` is machine-readable (the test suite re-evaluates the shipped model against it);
-``README.md`` says the same for people.
+``README.md`` says the same for people.  The card's step count is the saved model's own.
+
+``--rescore`` measures a shipped card again against today's baselines (a tuned baseline, a rule
+for contenders that changed) without its training run, which is not shipped: what only the run
+knew -- its checkpoints' curve, the other training seeds, the wall clock -- stays as it was
+measured, with the seeds it was measured on.
 """
 
 from __future__ import annotations
@@ -129,26 +137,87 @@ def suite(env_id: str, policies, seeds, nominal) -> tuple[str, dict]:
     return text, table
 
 
+def measure(env_id: str, seeds, episodes: int) -> dict:
+    """The shipped policy against the env's baselines (tuned ones included) at nominal settings and
+    on the robustness suite: the card's evaluation, primary-metric and robustness parts."""
+    import gymnasium as gym
+
+    env = gym.make(env_id)
+    metric, units = env.unwrapped.primary_metric, metric_units(env)
+    speed_metric = getattr(env.unwrapped, "speed_metric", None)
+    env.close()
+    baselines = baseline_names(env_id)
+    scored = evaluate(env_id, [*baselines, "pretrained"], seeds, episodes, record=False)
+    rows = summarize(scored, units)
+    mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit, "n": r.n} for r in rows
+            if r.policy == "pretrained"}  # fmt: skip
+    nominal = {r.policy: r.mean for r in rows if r.metric == metric}
+    speed = {r.policy: r.mean for r in rows if r.metric == speed_metric}
+    rivals = contenders(nominal, competing_baselines(env_id), speed or None)
+    if not rivals:
+        raise SystemExit(f"no competing baseline of {env_id} walks within {SPEED_WINDOW}x of the learned policy's speed: "
+                         "tune one at its speed (gaitgym tune --match-speed) before shipping")  # fmt: skip
+    best = min(rivals, key=nominal.get)
+    suite_text, robustness = suite(env_id, [*baselines, "pretrained"], seeds, scored)
+    suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
+    best_robust = min((p for p in rivals if p in suite_mean), key=suite_mean.get)
+    return {
+        "table": markdown_table(rows),
+        "suite_text": suite_text,
+        "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes, "deterministic": True, "metrics": mine},
+        "primary_metric": {
+            "name": metric,
+            "unit": units[metric],
+            "best_baseline": best,
+            "best_baseline_value": nominal[best],
+            "pretrained": nominal["pretrained"],
+            "ratio_to_best_baseline": nominal["pretrained"] / nominal[best] if nominal[best] > 0 else None,
+            # the walkers: a cost of transport compares gaits only at matched speeds (training/contenders.py)
+            "speed_ratio_to_best_baseline": speed["pretrained"] / speed[best] if speed else None,
+        },
+        "robustness": {
+            "per_condition": robustness,
+            "suite_mean": suite_mean,
+            "best_baseline": best_robust,
+            "ratio_to_best_baseline": suite_mean["pretrained"] / suite_mean[best_robust] if suite_mean[best_robust] > 0 else None,
+        },
+    }
+
+
+def saved_timesteps(model: Path) -> int:
+    """The environment steps a saved SB3 model had trained for (its zip's ``data``, read as JSON)."""
+    import json
+    import zipfile
+
+    with zipfile.ZipFile(model) as z:
+        return int(json.loads(z.read("data"))["num_timesteps"])
+
+
+def reached_at(curve, value: float) -> int | None:
+    """The first checkpoint's step count whose primary metric is at or below ``value``."""
+    return next((int(s) for s, m in curve if m <= value), None)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", type=Path)
+    parser.add_argument("run", type=Path, nargs="?", help="the training run to ship")
+    parser.add_argument("--rescore", metavar="ENV_NAME", help="re-score a shipped card (e.g. CompassGait-v0) against today's baselines")
     parser.add_argument(
         "--model", default="best", type=_model_choice, help="best, final, or a checkpoint's step count (chosen on other seeds than --seeds)"
     )
-    parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    parser.add_argument("--seeds", nargs="+", type=int, default=list(range(20)))
     parser.add_argument("--episodes", type=int, default=1)
     parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
-    parser.add_argument("--note", default="", help="what a user should know about this policy (shown in the card)")
+    parser.add_argument("--note", default=None, help="what a user should know about this policy (shown in the card)")
     args = parser.parse_args(argv)
-
-    import gymnasium as gym
+    if (args.run is None) == (args.rescore is None):
+        parser.error("give a run to ship or --rescore ENV_NAME, not both")
+    if args.rescore:
+        return rescore(args)
 
     cfg = RunConfig.load(args.run / "config.yaml")
     versions = yaml.safe_load((args.run / "versions.yaml").read_text())
-    status = yaml.safe_load((args.run / "status.yaml").read_text())
     name = cfg.env_id.split("/")[-1]
-    env = gym.make(cfg.env_id)
-    metric, units = env.unwrapped.primary_metric, metric_units(env)
     out = PRETRAINED_DIR / name
     out.mkdir(parents=True, exist_ok=True)
     model = _model_path(args.run, args.model)
@@ -160,36 +229,30 @@ def main(argv=None):
 
     # provisional card: the evaluation below reads the interface env arguments (action mode) from it
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
-    baselines = baseline_names(cfg.env_id)
-    scored = evaluate(cfg.env_id, [*baselines, "pretrained"], args.seeds, args.episodes, record=False)
-    rows = summarize(scored, units)
-    mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit} for r in rows if r.policy == "pretrained"}
-    nominal = {r.policy: r.mean for r in rows if r.metric == metric}
-    speed_metric = getattr(env.unwrapped, "speed_metric", None)
-    speed = {r.policy: r.mean for r in rows if r.metric == speed_metric}
-    rivals = contenders(nominal, competing_baselines(cfg.env_id), speed or None)
-    if not rivals:
-        raise SystemExit(f"no competing baseline of {cfg.env_id} walks within {SPEED_WINDOW}x of the learned policy's speed: "
-                         "tune one at its speed (gaitgym tune --match-speed) before shipping")  # fmt: skip
-    best = min(rivals, key=nominal.get)
-    suite_text, robustness = suite(cfg.env_id, [*baselines, "pretrained"], args.seeds, scored)
-    suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
-    best_robust = min((p for p in rivals if p in suite_mean), key=suite_mean.get)
-
-    curve = checkpoint_curve(args.run, cfg.env_id, metric, args.seeds)
-    reached = next((s for s, m in curve if m <= nominal[best]), None)
-    plot_learning_curve(args.run, curve, metric, units[metric], (best, nominal[best]), out / "learning_curve.png")
+    m = measure(cfg.env_id, args.seeds, args.episodes)
+    p = m["primary_metric"]
+    curve = checkpoint_curve(args.run, cfg.env_id, p["name"], args.seeds)
+    reached = reached_at(curve, p["best_baseline_value"])
+    plot_learning_curve(args.run, curve, p["name"], p["unit"], (p["best_baseline"], p["best_baseline_value"]), out / "learning_curve.png")
     spread = {}
     for run in [args.run, *args.other_runs]:
         seed = RunConfig.load(run / "config.yaml").seed
         results = evaluate(cfg.env_id, [str(_model_path(run, args.model))], args.seeds, args.episodes, record=False)
-        spread[seed] = float(np.mean([r.metrics[metric] for r in results]))
+        spread[seed] = float(np.mean([r.metrics[p["name"]] for r in results]))
+    p.update({
+        "checkpoints": [[s, v] for s, v in curve],
+        "checkpoint_seeds": list(args.seeds),
+        "first_reached_best_baseline_at_timesteps": reached,
+        "first_reached_best_baseline_after_s": None if reached is None else seconds_at(args.run, reached),
+        "per_training_seed": spread,
+    })  # fmt: skip
 
     command = (f"gaitgym train --env {cfg.env_id} --algo {cfg.algo} --seed {cfg.seed} --timesteps {cfg.n_timesteps} "
                f"--eval-freq {cfg.eval_freq} --n-envs {cfg.n_envs} --vec-env {cfg.vec_env}")  # fmt: skip
     if cfg.residual:
         command += f" --residual {cfg.residual} --residual-scale {cfg.residual_scale:g}"
     randomize = (cfg.env_kwargs or {}).get("randomize") or {}
+    steps = saved_timesteps(model)
     card = {
         "env_id": cfg.env_id,
         "algo": cfg.algo,
@@ -198,41 +261,61 @@ def main(argv=None):
         "trained_with_randomize": randomize,
         "command": command,
         "model": f"{model.relative_to(args.run)} of {args.run.name}",
-        "timesteps": int(status["timesteps"]) if isinstance(args.model, str) else args.model,
-        "wall_clock_s": round(wall_clock(args.run) if isinstance(args.model, str) else seconds_at(args.run, args.model), 1),
+        "timesteps": steps,  # the saved model's own count (a best model is saved before the run ends)
+        "wall_clock_s": round(seconds_at(args.run, steps) or wall_clock(args.run), 1),
         "eval_during_training": eval_history(args.run),
         "machine": {k: versions.get(k) for k in ("platform", "machine", "cpus", "python", "torch", "stable-baselines3", "mujoco")},
         "git_commit": versions.get("git_commit"),
         "git_dirty": versions.get("git_dirty"),
         "hyperparameters": cfg.to_dict(),
-        "note": args.note,
-        "evaluation": {"seeds": args.seeds, "episodes_per_seed": args.episodes, "deterministic": True, "metrics": mine},
-        "primary_metric": {
-            "name": metric,
-            "unit": units[metric],
-            "best_baseline": best,
-            "best_baseline_value": nominal[best],
-            "pretrained": nominal["pretrained"],
-            "ratio_to_best_baseline": nominal["pretrained"] / nominal[best] if nominal[best] > 0 else None,
-            "checkpoints": [[s, m] for s, m in curve],
-            "first_reached_best_baseline_at_timesteps": reached,
-            "first_reached_best_baseline_after_s": None if reached is None else seconds_at(args.run, reached),
-            "per_training_seed": spread,
-            # the walkers: a cost of transport compares gaits only at matched speeds (training/contenders.py)
-            "speed_ratio_to_best_baseline": speed["pretrained"] / speed[best] if speed else None,
-        },
-        "robustness": {
-            "per_condition": robustness,
-            "suite_mean": suite_mean,
-            "best_baseline": best_robust,
-            "ratio_to_best_baseline": suite_mean["pretrained"] / suite_mean[best_robust] if suite_mean[best_robust] > 0 else None,
-        },
+        "note": args.note or "",
+        "evaluation": m["evaluation"],
+        "primary_metric": p,
+        "robustness": m["robustness"],
     }
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
-    (out / "README.md").write_text(_readme(card, cfg, versions, markdown_table(rows), suite_text, args))
-    print(markdown_table(rows))
-    print(suite_text)
+    (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
+    print(m["table"])
+    print(m["suite_text"])
     print(f"shipped to {out}")
+
+
+def rescore(args) -> int:
+    """A shipped card re-scored on ``args.seeds`` against today's baselines (tuned ones included):
+    its evaluation, primary-metric and robustness parts and its README are rewritten; what only the
+    training run knew (its checkpoints' curve, other training seeds, wall clock) is kept as it was
+    measured, and said so."""
+    from gaitgym.policies import checked_env_id
+
+    out = PRETRAINED_DIR / args.rescore
+    card = yaml.safe_load((out / "card.yaml").read_text())
+    checked_env_id(card.get("env_id"), out / "card.yaml")
+    cfg = RunConfig(**card["hyperparameters"])
+    m = measure(cfg.env_id, args.seeds, args.episodes)
+    p, old = m["primary_metric"], card["primary_metric"]
+    curve = old.get("checkpoints") or []
+    reached = reached_at(curve, p["best_baseline_value"])
+    same = reached == old.get("first_reached_best_baseline_at_timesteps")
+    p.update({
+        "checkpoints": curve,
+        "checkpoint_seeds": old.get("checkpoint_seeds", card["evaluation"]["seeds"]),
+        "first_reached_best_baseline_at_timesteps": reached,
+        # the run's clock is not shipped: a new crossing has no wall clock
+        "first_reached_best_baseline_after_s": old.get("first_reached_best_baseline_after_s") if same else None,
+        "per_training_seed": old.get("per_training_seed", {}),
+        "per_training_seed_seeds": old.get("per_training_seed_seeds", card["evaluation"]["seeds"]),
+    })  # fmt: skip
+    command = f"python tools/ship_pretrained.py --rescore {args.rescore} --seeds {' '.join(map(str, args.seeds))}"
+    card.update({"timesteps": saved_timesteps(out / "model.zip"), "evaluation": m["evaluation"], "primary_metric": p,
+                 "robustness": m["robustness"], "rescored": {"seeds": list(args.seeds), "episodes_per_seed": args.episodes,
+                                                             "command": command}})  # fmt: skip
+    if args.note is not None:
+        card["note"] = args.note
+    (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
+    (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
+    print(m["table"])
+    print(f"re-scored {out}")
+    return 0
 
 
 def _model_choice(text: str):
@@ -253,7 +336,7 @@ def _model_path(run: Path, choice) -> Path:
     return run / f"{choice}_model.zip"
 
 
-def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
+def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
     p, r = card["primary_metric"], card["robustness"]
     hours = card["wall_clock_s"] / 3600
     base = f", residual on `{cfg.residual}` (correction spans {cfg.residual_scale:g} of the action range)" if cfg.residual else ""
@@ -265,6 +348,10 @@ def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
         else f"no checkpoint reached the best baseline ({p['best_baseline']})"
     )
     seeds = ", ".join(f"seed {s}: {v:.4g}" for s, v in p["per_training_seed"].items())
+    ev = card["evaluation"]
+    note = card.get("note") or ""
+    at = p.get("per_training_seed_seeds")
+    seeds_on = f" (scored on seeds {at} when it was shipped)" if at and at != ev["seeds"] else ""
     suite_body = suite_text.split("\n", 1)[1].replace("\n## ", "\n### ")
     return (
         f"# Pretrained {cfg.algo.upper()} policy for {cfg.env_id}\n\n"
@@ -275,18 +362,21 @@ def _readme(card, cfg, versions, table: str, suite_text: str, args) -> str:
         + _history_line(card["eval_during_training"])
         + f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
         f"MuJoCo {versions.get('mujoco')}\n"
-        f"- Evaluation: seeds {args.seeds}, {args.episodes} episode(s) each, deterministic actions; mean [95 % t-interval of the mean]\n\n"
+        f"- Evaluation: seeds {ev['seeds']}, {ev['episodes_per_seed']} episode(s) each, deterministic actions; mean [95 % t-interval "
+        f"of the mean over the n = {len(ev['seeds']) * ev['episodes_per_seed']} episodes]\n"
+        + (f"- Re-scored against today's baselines: `{card['rescored']['command']}`\n" if card.get("rescored") else "")
+        + "\n"
         f"## Primary metric\n\n`{p['name']}` ({p['unit']}): {p['pretrained']:.4g} against the best baseline's "
         f"{p['best_baseline_value']:.4g} "
         f"({p['best_baseline']}), ratio {p['ratio_to_best_baseline']:.3g}.  Along training (every checkpoint at nominal settings, "
-        f"`learning_curve.png`): {reached}.  Per training seed: {seeds}.{_speed_line(p)}\n\n"
+        f"`learning_curve.png`): {reached}.  Per training seed: {seeds}{seeds_on}.{_speed_line(p)}\n\n"
         f"On the robustness suite its mean is {r['suite_mean']['pretrained']:.4g} against the best baseline's "
         f"{r['suite_mean'][r['best_baseline']]:.4g} ({r['best_baseline']}), ratio {r['ratio_to_best_baseline']:.3g}.\n\n"
         f"![learning curve](learning_curve.png)\n\n"
         f"## At nominal settings\n\n{table}\n\n"
         f"## Robustness suite\n{suite_body}\n"
-        + (f"{args.note}\n\n" if args.note else "")
-        + f"Reproduce the tables with `gaitgym compare --env {cfg.env_id} --seeds {' '.join(map(str, args.seeds))}` "
+        + (f"{note}\n\n" if note else "")
+        + f"Reproduce the tables with `gaitgym compare --env {cfg.env_id} --seeds {' '.join(map(str, ev['seeds']))}` "
         "(add `--suite` for the robustness suite).\n"
     )
 
