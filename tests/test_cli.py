@@ -32,7 +32,10 @@ def test_compare_writes_markdown_csv_and_plots(tmp_path, capsys):
     assert int(smc["return"]["n"]) == 2
     err = capsys.readouterr().err
     assert "compare.md" not in err
-    assert "BionicAnkle-v0: 100%" in err and "12/12" in err  # progress over the 6 policies x 2 seeds
+    from gaitgym.policies import baseline_names
+
+    total = 2 * (len(baseline_names(ID)) + 1)  # the baselines (tuned ones included) and the shipped policy, x 2 seeds
+    assert "BionicAnkle-v0: 100%" in err and f"{total}/{total}" in err
 
 
 def test_eval_one_baseline(tmp_path, capsys):
