@@ -142,8 +142,10 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     on the robustness suite: the card's evaluation, primary-metric and robustness parts."""
     import gymnasium as gym
 
+    from gaitgym.training.safety import events_of, events_table
+
     env = gym.make(env_id)
-    metric, units = env.unwrapped.primary_metric, metric_units(env)
+    metric, units, events = env.unwrapped.primary_metric, metric_units(env), events_of(env)
     speed_metric = getattr(env.unwrapped, "speed_metric", None)
     env.close()
     baselines = baseline_names(env_id)
@@ -162,7 +164,7 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
     best_robust = min((p for p in rivals if p in suite_mean), key=suite_mean.get)
     return {
-        "table": markdown_table(rows),
+        "table": markdown_table(rows) + "\n\n" + events_table(scored, events),
         "suite_text": suite_text,
         "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes, "deterministic": True, "metrics": mine},
         "primary_metric": {
