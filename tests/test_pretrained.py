@@ -122,3 +122,31 @@ def test_a_card_is_rescored_against_todays_baselines_without_its_run(tmp_path, m
     readme = (tmp_path / "ProsthesisRig-v0" / "README.md").read_text()
     assert "Re-scored against today's baselines: `python tools/ship_pretrained.py --rescore ProsthesisRig-v0 --seeds 0 1`" in readme
     assert (PRETRAINED_DIR / "ProsthesisRig-v0" / "card.yaml").read_text() != (tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("card_path", CARDS, ids=lambda p: Path(p).parent.name)
+def test_pretrained_policy_reproduces_its_cards_robustness_suite(card_path):
+    """Every suite condition of the card, re-scored for the shipped policy on the card's seeds:
+    deterministic episodes, so within 1 % (the docs' tolerance: last bits that contact grows)."""
+    import gymnasium as gym
+
+    from gaitgym.training.robustness import field_unit_and_nominal, mismatched_values, randomized, vary
+
+    card = yaml.safe_load(card_path.read_text())
+    env_id, seeds, episodes = card["env_id"], card["evaluation"]["seeds"], card["evaluation"]["episodes_per_seed"]
+    stated = card["robustness"]["per_condition"]["pretrained"]
+    u = gym.make(env_id).unwrapped
+    metric = u.primary_metric
+    scored = {}
+    for field, values in u.robustness_suite.get("vary", {}).items():
+        _, at = field_unit_and_nominal(u.config, field)
+        values, _ = mismatched_values(values, at if at is not None else getattr(u, "nominal_value", lambda f: None)(field))
+        for value, results in vary(env_id, ["pretrained"], field, values, seeds, episodes):
+            scored[f"{field} = {value:g}"] = sum(r.metrics[metric] for r in results) / len(results)
+    if u.robustness_suite.get("randomize"):
+        results = randomized(env_id, ["pretrained"], u.robustness_suite["randomize"], seeds, episodes)
+        scored["randomized"] = sum(r.metrics[metric] for r in results) / len(results)
+    assert set(scored) == set(stated) - {"nominal"}, "the card's conditions are not the env's suite: re-score the card"
+    for condition, value in scored.items():
+        assert value == pytest.approx(stated[condition], rel=0.01), condition
