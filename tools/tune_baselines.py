@@ -40,11 +40,26 @@ def recipes(env_ids=None) -> list[tuple[str, str, list[str]]]:
     return out
 
 
+def redraw(env_ids=None) -> int:
+    """The walkers' speed / cost-of-transport plots, drawn again from the shipped records."""
+    from gaitgym.policies import TUNED_DIR
+    from gaitgym.training.tune import load_record, plot_front
+
+    for env_id, baseline, _ in recipes(env_ids):
+        path = TUNED_DIR / env_id.split("/")[-1] / f"{baseline}.yaml"
+        if path.is_file() and load_record(path, env_id)["rules"].get("speed_metric"):
+            print(plot_front(load_record(path, env_id), path.with_suffix(".png")))
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--env", nargs="+", help="env ids (default: all)")
     parser.add_argument("--trials", type=int, default=60)
+    parser.add_argument("--plots-only", action="store_true", help="redraw the walkers' plots from the shipped records")
     args = parser.parse_args(argv)
+    if args.plots_only:
+        return redraw(args.env)
 
     import yaml
 

@@ -255,6 +255,8 @@ def plot_front(record: dict, path: Path) -> Path:
         ax.scatter([matched["speed"]], [matched[metric]], marker="D", color="C2", label=matched["policy"], zorder=3)
     if record["rules"].get("min_speed") is not None:
         ax.axvline(record["rules"]["min_speed"], color="0.5", linestyle="--", linewidth=1, label="speed floor")
+    if rows and all(r[metric] > 0 for r in rows):
+        ax.set_yscale("log")  # (a falling trial can cost 100x the front)
     ax.set_xlabel(f"{record['rules']['speed_metric']}")
     ax.set_ylabel(f"{metric} ({record['objective']['unit']})")
     ax.set_title(f"{record['env_id']}: {record['baseline']} tuned ({record['budget']['trials']} trials)", fontsize=10)
