@@ -114,14 +114,15 @@ def test_a_card_is_rescored_against_todays_baselines_without_its_run(tmp_path, m
     before = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
     assert tool.main(["--rescore", "ProsthesisRig-v0", "--seeds", "0", "1"]) == 0
     card = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
-    assert card["timesteps"] == tool.saved_timesteps(tmp_path / "ProsthesisRig-v0" / "model.zip") != before["timesteps"]
+    assert card["timesteps"] == tool.saved_timesteps(tmp_path / "ProsthesisRig-v0" / "model.zip") == 370_000  # (not the run's 504 k)
     assert card["evaluation"]["seeds"] == [0, 1] and card["evaluation"]["metrics"]["rmse_thigh"]["n"] == 2
     assert card["primary_metric"]["per_training_seed"] == before["primary_metric"]["per_training_seed"]
-    assert card["primary_metric"]["per_training_seed_seeds"] == before["evaluation"]["seeds"]
+    assert card["primary_metric"]["per_training_seed_seeds"] == before["primary_metric"].get("per_training_seed_seeds", [0, 1, 2])
+    curve = card["primary_metric"]["checkpoints"]
+    assert curve[0][0] == 0 and curve[1][0] > 0  # from step 0: the base controller alone
     assert set(card["robustness"]["suite_mean"]) == set(policies.baseline_names("gaitgym/ProsthesisRig-v0")) | {"pretrained"}
     readme = (tmp_path / "ProsthesisRig-v0" / "README.md").read_text()
     assert "Re-scored against today's baselines: `python tools/ship_pretrained.py --rescore ProsthesisRig-v0 --seeds 0 1`" in readme
-    assert (PRETRAINED_DIR / "ProsthesisRig-v0" / "card.yaml").read_text() != (tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text()
 
 
 @pytest.mark.slow

@@ -92,10 +92,20 @@ def _eval_returns(run: Path) -> tuple[list[int], list[float]]:
     return steps, returns
 
 
-def checkpoint_curve(run: Path, env_id: str, metric: str, seeds) -> list[tuple[int, float]]:
-    """(steps, mean ``metric`` at nominal settings over ``seeds``) of every checkpoint of ``run``."""
+def start_point(env_id: str, base: str | None, metric: str, seeds) -> list[tuple[int, float]]:
+    """The learning curve's step 0: a residual policy starts as its base controller alone (a zero
+    correction), scored like the checkpoints; ``[]`` for a policy trained from scratch."""
+    if not base:
+        return []
+    results = evaluate(env_id, [base], seeds, 1, record=False)
+    return [(0, float(np.mean([r.metrics[metric] for r in results])))]
+
+
+def checkpoint_curve(run: Path, env_id: str, metric: str, seeds, base: str | None = None) -> list[tuple[int, float]]:
+    """(steps, mean ``metric`` at nominal settings over ``seeds``) of every checkpoint of ``run``,
+    from step 0 (:func:`start_point`)."""
     zips = sorted((run / "checkpoints").glob("model_*_steps.zip"), key=lambda p: int(re.findall(r"\d+", p.name)[0]))
-    curve = []
+    curve = start_point(env_id, base, metric, seeds)
     for path in zips:
         results = evaluate(env_id, [str(path)], seeds, 1, record=False)
         curve.append((int(re.findall(r"\d+", path.name)[0]), float(np.mean([r.metrics[metric] for r in results]))))
@@ -233,8 +243,8 @@ def main(argv=None):
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
     m = measure(cfg.env_id, args.seeds, args.episodes)
     p = m["primary_metric"]
-    curve = checkpoint_curve(args.run, cfg.env_id, p["name"], args.seeds)
-    reached = reached_at(curve, p["best_baseline_value"])
+    curve = checkpoint_curve(args.run, cfg.env_id, p["name"], args.seeds, cfg.residual)
+    reached = reached_at([c for c in curve if c[0] > 0], p["best_baseline_value"])  # (step 0 is the base alone)
     plot_learning_curve(args.run, curve, p["name"], p["unit"], (p["best_baseline"], p["best_baseline_value"]), out / "learning_curve.png")
     spread = {}
     for run in [args.run, *args.other_runs]:
@@ -295,12 +305,15 @@ def rescore(args) -> int:
     cfg = RunConfig(**card["hyperparameters"])
     m = measure(cfg.env_id, args.seeds, args.episodes)
     p, old = m["primary_metric"], card["primary_metric"]
-    curve = old.get("checkpoints") or []
-    reached = reached_at(curve, p["best_baseline_value"])
+    curve = [list(c) for c in old.get("checkpoints") or []]
+    curve_seeds = old.get("checkpoint_seeds", card["evaluation"]["seeds"])
+    if curve and curve[0][0] != 0:  # a card shipped before the curve started at step 0: the base alone, on the curve's seeds
+        curve = [list(c) for c in start_point(cfg.env_id, cfg.residual, p["name"], curve_seeds)] + curve
+    reached = reached_at([c for c in curve if c[0] > 0], p["best_baseline_value"])
     same = reached == old.get("first_reached_best_baseline_at_timesteps")
     p.update({
         "checkpoints": curve,
-        "checkpoint_seeds": old.get("checkpoint_seeds", card["evaluation"]["seeds"]),
+        "checkpoint_seeds": curve_seeds,
         "first_reached_best_baseline_at_timesteps": reached,
         # the run's clock is not shipped: a new crossing has no wall clock
         "first_reached_best_baseline_after_s": old.get("first_reached_best_baseline_after_s") if same else None,
