@@ -41,6 +41,9 @@ from gaitgym.training.contenders import SPEED_WINDOW, contenders
 from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
 from gaitgym.training.run_config import RunConfig
 
+ROOT = Path(__file__).resolve().parents[1]
+TRAINING_RUNS = ROOT / "training_runs"  # slim copies of the runs a card aggregates (not in the wheel)
+
 
 def wall_clock(run: Path) -> float:
     """Seconds of training summed over the run's (re)start segments."""
@@ -221,6 +224,9 @@ def main(argv=None):
     parser.add_argument("--episodes", type=int, default=1)
     parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
     parser.add_argument("--note", default=None, help="what a user should know about this policy (shown in the card)")
+    parser.add_argument("--training-runs", nargs="+", type=Path, default=[], metavar="RUN",
+                        help="runs of the same recipe with >= 2 training seeds: their final models are aggregated (IQM, profile) "
+                        "into the card, and a slim copy of each goes to training_runs/<EnvName>/ for anyone to re-score")  # fmt: skip
     args = parser.parse_args(argv)
     if (args.run is None) == (args.rescore is None):
         parser.error("give a run to ship or --rescore ENV_NAME, not both")
@@ -326,11 +332,47 @@ def rescore(args) -> int:
                                                              "command": command}})  # fmt: skip
     if args.note is not None:
         card["note"] = args.note
+    if args.training_runs:
+        card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out)
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
     print(f"re-scored {out}")
     return 0
+
+
+SLIM = ("config.yaml", "versions.yaml", "status.yaml", "final_model.zip")  # what re-scoring a run needs
+
+
+def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path) -> dict:
+    """The recipe over its training seeds (``gaitgym aggregate`` of the runs' final models): copies
+    each run's :data:`SLIM` files to ``training_runs/<EnvName>/<run>/``, writes
+    ``training_seeds.md`` and ``performance_profile.png`` beside the card and returns its summary."""
+    from gaitgym.training.aggregate import aggregate
+
+    for run in runs:
+        other = RunConfig.load(run / "config.yaml")
+        same = {k: v for k, v in other.to_dict().items() if k != "seed"} == {k: v for k, v in cfg.to_dict().items() if k != "seed"}
+        if not same:
+            raise SystemExit(f"{run} was not trained with the card's recipe (its config.yaml differs beyond the seed)")
+    kept = []
+    for run in runs:
+        target = TRAINING_RUNS / cfg.env_id.split("/")[-1] / run.name
+        if run.resolve() != target.resolve():
+            target.mkdir(parents=True, exist_ok=True)
+            for name in SLIM:
+                shutil.copy(run / name, target / name)
+        kept.append(target)
+    with tempfile.TemporaryDirectory() as tmp:
+        s = aggregate(cfg.env_id, kept, seeds, episodes, "final", out=Path(tmp))
+        folder = Path(tmp) / cfg.env_id.split("/")[-1]
+        shutil.copy(folder / "aggregate.md", out / "training_seeds.md")
+        shutil.copy(folder / "plots" / "performance_profile.png", out / "performance_profile.png")
+    runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
+    return {"runs": [{k: r[k] for k in ("seed", "run", "mean", "speed")} for r in s["runs"]], "reference": s["reference"],
+            "iqm": s["iqm"], "iqm_normalized": s["iqm_normalized"], "mean": s["mean"], "median": s["median"],
+            "better_than_reference": s["better_than_reference"],
+            "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"}  # fmt: skip
 
 
 def _model_choice(text: str):
@@ -387,13 +429,26 @@ def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
         f"`learning_curve.png`): {reached}.  Per training seed: {seeds}{seeds_on}.{_speed_line(p)}\n\n"
         f"On the robustness suite its mean is {r['suite_mean']['pretrained']:.4g} against the best baseline's "
         f"{r['suite_mean'][r['best_baseline']]:.4g} ({r['best_baseline']}), ratio {r['ratio_to_best_baseline']:.3g}.\n\n"
-        f"![learning curve](learning_curve.png)\n\n"
+        + _seeds_line(card.get("over_training_seeds"), p)
+        + "![learning curve](learning_curve.png)\n\n"
         f"## At nominal settings\n\n{table}\n\n"
         f"## Robustness suite\n{suite_body}\n"
         + (f"{note}\n\n" if note else "")
         + f"Reproduce the tables with `gaitgym compare --env {cfg.env_id} --seeds {' '.join(map(str, ev['seeds']))}` "
         "(add `--suite` for the robustness suite).\n"
     )
+
+
+def _seeds_line(agg: dict | None, p: dict) -> str:
+    """The recipe over its training seeds (``over_training_seeds``), where the card aggregates them."""
+    if not agg:
+        return ""
+    i, z, n, ref = agg["iqm"], agg["iqm_normalized"], len(agg["runs"]), agg["reference"]
+    return (f"Over {n} training seeds of the same recipe (their final models, `training_seeds.md`, `performance_profile.png`; "
+            f"`{agg['command']}`): IQM {i['value']:.4g} {p['unit']} [{i['low']:.4g}, {i['high']:.4g}], normalized by "
+            f"{ref['policy']} ({ref['value']:.4g}) {z['value']:.3g} [{z['low']:.3g}, {z['high']:.3g}] (95 % stratified bootstrap over "
+            f"the {n} runs); {agg['better_than_reference']} of {n} runs beat it.  Per seed: "
+            + ", ".join(f"{r['seed']}: {r['mean']:.4g}" for r in agg["runs"]) + ".\n\n")  # fmt: skip
 
 
 def _speed_line(p: dict) -> str:

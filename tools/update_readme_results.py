@@ -79,6 +79,11 @@ def learned_vs_classical() -> str:
         policy = card["algo"].upper() + (f" + residual on {card['residual_base']}" if card.get("residual_base") else "")
         best_suite = r["suite_mean"][r["best_baseline"]]
         seeds = ", ".join(f"{seed}: {value:.3g}" for seed, value in (p.get("per_training_seed") or {}).items())
+        agg = card.get("over_training_seeds")
+        if agg:  # the recipe over its training seeds, on the card's evaluation seeds (tools/ship_pretrained.py --training-runs)
+            i = agg["iqm"]
+            per_seed = ", ".join(f"{r['seed']}: {r['mean']:.3g}" for r in agg["runs"])
+            seeds = f"IQM {i['value']:.3g} [{i['low']:.3g}, {i['high']:.3g}] over {per_seed}"
         speed = p.get("speed_ratio_to_best_baseline")
         apart = speed is not None and not matched_speed(speed, 1.0)  # (a card shipped before the rule of training/contenders.py)
         ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {speed:.2f}x its speed: not matched)" if apart else "")
