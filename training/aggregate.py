@@ -179,10 +179,9 @@ def markdown(s: dict) -> str:
 
 
 def _plot_profile(normalized: np.ndarray, reference: str, path: Path, env_id: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from gaitgym.training.plots import save_figure
 
     taus = np.linspace(0.0, max(2.0, 1.1 * float(np.max(normalized))), 101)
     profile, band = performance_profile(normalized, taus)
@@ -192,8 +191,4 @@ def _plot_profile(normalized: np.ndarray, reference: str, path: Path, env_id: st
     ax.axvline(1.0, color="0.4", linestyle="--", linewidth=1, label=f"reference: {reference}")
     ax.set(xlabel="normalized score tau (reference / run's primary metric)", ylabel="share of runs with score > tau", ylim=(-0.02, 1.02))
     ax.set_title(f"{env_id}: performance profile", fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, legend_size=8)

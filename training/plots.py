@@ -10,7 +10,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-__all__ = ["plot_trace"]
+__all__ = ["plot_trace", "save_figure"]
+
+
+def save_figure(fig, path: Path, legend_size: float | None = 7) -> Path:
+    """Lay out ``fig`` (with its first axes' legend at ``legend_size``, None: none), write it as a
+    PNG at ``path`` (its folder made) and close it."""
+    if legend_size is not None:
+        fig.axes[0].legend(fontsize=legend_size)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def plot_trace(env, trace: dict, title: str, path: Path) -> Path:
@@ -33,8 +46,4 @@ def plot_trace(env, trace: dict, title: str, path: Path) -> Path:
         ax.set_ylabel(f"{key} ({unit})")
     axes[-1, 0].set_xlabel("time (s)")
     fig.suptitle(title)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, legend_size=None)

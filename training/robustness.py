@@ -126,10 +126,9 @@ def field_unit_and_nominal(config, field: str) -> tuple[str, float | None]:
 def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: str, title: str, path: Path,
               unit: str = "", nominal: float | None = None) -> Path:  # fmt: skip
     """The primary metric of each policy against the varied ``field`` (in ``unit``), the nominal value marked."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from gaitgym.training.plots import save_figure
 
     fig, ax = plt.subplots(figsize=(6, 3.8))
     values = [v for v, _ in per_value]
@@ -146,12 +145,7 @@ def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: 
     if all(r.mean > 0 for _, rs in per_value for r in rs if r.metric == metric):
         ax.set_yscale("log")  # policies differ by orders of magnitude
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str) -> list[Summary]:

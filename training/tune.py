@@ -225,10 +225,9 @@ def _unit(env, metric: str) -> str:
 def plot_front(record: dict, path: Path) -> Path:
     """Every trial's (speed, primary metric), the feasible ones' front, the defaults, the best and
     the policy the speed was matched to."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from gaitgym.training.plots import save_figure
 
     metric = record["objective"]["metric"]
     rows = [r for r in record["trials"] if math.isfinite(r.get("speed", math.nan)) and math.isfinite(r[metric])]
@@ -260,12 +259,7 @@ def plot_front(record: dict, path: Path) -> Path:
     ax.set_xlabel(f"{record['rules']['speed_metric']}")
     ax.set_ylabel(f"{metric} ({record['objective']['unit']})")
     ax.set_title(f"{record['env_id']}: {record['baseline']} tuned ({record['budget']['trials']} trials)", fontsize=10)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def load_record(path, env_id: str | None = None) -> dict:
