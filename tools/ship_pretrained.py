@@ -398,9 +398,10 @@ def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
     hours = card["wall_clock_s"] / 3600
     base = f", residual on `{cfg.residual}` (correction spans {cfg.residual_scale:g} of the action range)" if cfg.residual else ""
     randomized = ", ".join(f"`{k}` {v}" for k, v in card["trained_with_randomize"].items()) or "none"
+    after = p["first_reached_best_baseline_after_s"]
     reached = (
         f"it first reached the best baseline ({p['best_baseline']}) at {p['first_reached_best_baseline_at_timesteps']} steps "
-        f"({p['first_reached_best_baseline_after_s']:.0f} s)"
+        + (f"({after:.0f} s)" if after is not None else "(its wall clock is the training run's, which is not shipped)")
         if p["first_reached_best_baseline_at_timesteps"] is not None
         else f"no checkpoint reached the best baseline ({p['best_baseline']})"
     )
