@@ -756,7 +756,9 @@ def test_the_ablations_do_not_set_the_bar_for_learned_policies():
 
     env_id = "gaitgym/PelvisSwingAssist-v0"
     assert {"optimal_unbounded", "optimal_no_ground"} <= set(baseline_names(env_id))
-    assert competing_baselines(env_id) == ["zero", "ik_playback", "pd", "smc", "optimal", "optimal_informed"]
+    competing = competing_baselines(env_id)
+    assert [n for n in competing if not n.endswith("_tuned")] == ["zero", "ik_playback", "pd", "smc", "optimal", "optimal_informed"]
+    assert not {n for n in competing if "unbounded" in n or "no_ground" in n}  # (nor a tuned ablation)
     assert competing_baselines("gaitgym/BionicAnkle-v0") == baseline_names("gaitgym/BionicAnkle-v0")
 
 
