@@ -71,10 +71,9 @@ class _Plain(yaml.SafeDumper):
 
 
 def _atomic_write(path: Path, record: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".yaml.tmp")
-    tmp.write_text(yaml.dump(record, Dumper=_Plain, sort_keys=False))
-    tmp.replace(path)
+    from gaitgym.training.storage import atomic_write  # (fsync and rename: never torn, even by kill -9)
+
+    atomic_write(path, yaml.dump(record, Dumper=_Plain, sort_keys=False).encode())
 
 
 def tune(env_id: str, baseline: str, trials: int = 60, seeds=TUNING_SEEDS, episodes: int = 1, min_speed: float | None = None,
