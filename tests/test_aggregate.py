@@ -17,7 +17,10 @@ def test_the_iqm_is_the_quartile_trimmed_mean_and_its_interval_holds_it():
     value, low, high = iqm_interval(runs)
     assert value == pytest.approx(scipy.stats.trim_mean(runs, 0.25)) == pytest.approx(np.mean([0.033, 0.035, 0.038]))
     assert runs.min() <= low <= value <= high <= runs.max()
-    assert iqm_interval(runs) == (value, low, high)  # seeded
+    before = np.random.get_state()[1].copy()  # noqa: NPY002 (the generator rliable draws from)
+    assert iqm_interval(runs) == (value, low, high)  # seeded: rliable draws from NumPy's global generator
+    assert iqm_interval(runs, seed=1) != (value, low, high)
+    np.testing.assert_array_equal(np.random.get_state()[1], before)  # noqa: NPY002 (given back untouched)
 
 
 def test_the_profile_is_the_share_of_runs_above_each_threshold():

@@ -2,7 +2,7 @@
 
 A single training seed says little about a recipe: two seeds of one shipped policy differed by
 10-50x the width of the intervals printed for either.  :func:`aggregate` scores every run (its
-``final`` or ``best`` model) on the same evaluation seeds and reports, after Agarwal et al. 2021
+``final`` or ``best`` model, or its checkpoint at a step count) on the same evaluation seeds and reports, after Agarwal et al. 2021
 (``rliable``, not re-implemented here):
 
 * every run's own result (mean [t-interval over its episodes] of the primary metric, its safety
@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["aggregate", "iqm_interval", "performance_profile"]
+__all__ = ["aggregate", "iqm_interval", "model_choice", "model_file", "performance_profile"]
 
 REPS = 2_000  # bootstrap replications: a 2.5 % quantile to +-0.35 % in probability (sqrt(0.025 * 0.975 / 2000))
 
@@ -43,11 +43,19 @@ def _rliable():
 
 
 @contextmanager
-def _quiet():
-    """rliable hands its seeded RandomState to arch, which warns that it will want a Generator."""
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", "random_state is deprecated", FutureWarning)
-        yield
+def _seeded(seed: int):
+    """rliable's bootstrap seeded: its stratified resampling draws its indices from NumPy's global
+    generator (``np.random.choice``; the ``random_state`` it hands to arch seeds nothing it uses), so
+    that generator is seeded here and given back as it was. Also silences arch's warning that it
+    will want a Generator for the ``random_state`` it is handed."""
+    saved = np.random.get_state()  # noqa: NPY002 (the legacy global generator is the one rliable draws from)
+    np.random.seed(seed)  # noqa: NPY002
+    try:
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", "random_state is deprecated", FutureWarning)
+            yield np.random.RandomState(seed)
+    finally:
+        np.random.set_state(saved)  # noqa: NPY002
 
 
 def iqm_interval(per_run: np.ndarray, seed: int = 0) -> tuple[float, float, float]:
@@ -55,9 +63,9 @@ def iqm_interval(per_run: np.ndarray, seed: int = 0) -> tuple[float, float, floa
     stratified-bootstrap interval over runs (rliable; one task)."""
     library, metrics = _rliable()
     scores = {"runs": np.asarray(per_run, dtype=float).reshape(-1, 1)}
-    with _quiet():
+    with _seeded(seed) as state:
         point, interval = library.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=REPS,
-                                                         random_state=np.random.RandomState(seed))  # fmt: skip
+                                                         random_state=state)  # fmt: skip
     return float(point["runs"][0]), float(interval["runs"][0, 0]), float(interval["runs"][1, 0])
 
 
@@ -65,12 +73,38 @@ def performance_profile(normalized: np.ndarray, taus: np.ndarray, seed: int = 0)
     """(share of runs with normalized score > tau, its 95 % bootstrap band) over ``taus`` (rliable)."""
     library, _ = _rliable()
     taus = np.asarray(taus, dtype=float)
-    # rliable's create_performance_profile, with the bootstrap seeded here (it draws from NumPy's global generator)
+    # rliable's create_performance_profile, with its bootstrap seeded (``_seeded``)
     share = lambda x: np.mean(x.reshape(-1)[:, None] > taus[None, :], axis=0)  # noqa: E731
-    with _quiet():
-        profile, band = library.get_interval_estimates({"runs": np.asarray(normalized, float).reshape(-1, 1)}, share, reps=2000,
-                                                       random_state=np.random.RandomState(seed))  # fmt: skip
+    with _seeded(seed) as state:
+        profile, band = library.get_interval_estimates({"runs": np.asarray(normalized, float).reshape(-1, 1)}, share, reps=REPS,
+                                                       random_state=state)  # fmt: skip
     return profile["runs"], band["runs"]
+
+
+def model_choice(text) -> str | int:
+    """Which model of a run: ``"best"`` (EvalCallback's), ``"final"``, or a checkpoint's step count."""
+    if text in ("best", "final"):
+        return text
+    if isinstance(text, int) or (isinstance(text, str) and text.isdigit()):
+        return int(text)
+    raise ValueError(f"a run's model is best, final or a checkpoint's step count, got {text!r}")
+
+
+def model_file(run: Path, choice) -> Path:
+    """The file of ``run``'s model ``choice`` (:func:`model_choice`); a missing one is an error
+    naming what the run has."""
+    choice = model_choice(choice)
+    run = Path(run)
+    if isinstance(choice, int):
+        path = run / "checkpoints" / f"model_{choice}_steps.zip"
+        if not path.is_file():
+            steps = sorted(int(p.stem.split("_")[1]) for p in (run / "checkpoints").glob("model_*_steps.zip"))
+            raise FileNotFoundError(f"run {run} has no checkpoint at {choice} steps; it has {steps}")
+        return path
+    path = run / f"{choice}_model.zip"
+    if not path.is_file():
+        raise FileNotFoundError(f"run {run} has no {path.name}")
+    return path
 
 
 def _run_seed(run: Path):
@@ -82,7 +116,7 @@ def _run_seed(run: Path):
         return None
 
 
-def aggregate(env_id: str, runs, seeds, episodes: int = 1, model: str = "final", reference: str | None = None,
+def aggregate(env_id: str, runs, seeds, episodes: int = 1, model: str | int = "final", reference: str | None = None,
               out: Path = Path("results"), trust: bool = False, progress=None) -> dict:  # fmt: skip
     """Score each run directory of ``runs`` and aggregate them (module docstring); writes
     ``<out>/<EnvName>/aggregate.md`` and ``plots/performance_profile.png`` and returns the numbers."""
@@ -93,17 +127,11 @@ def aggregate(env_id: str, runs, seeds, episodes: int = 1, model: str = "final",
     from gaitgym.training.evaluate import evaluate, format_cell, metric_units, summarize
     from gaitgym.training.safety import count_events, events_of
 
-    if model not in ("final", "best"):
-        raise ValueError(f"model must be 'final' or 'best' (which model of each run), got {model!r}")
+    model = model_choice(model)
     runs = [Path(r) for r in runs]
     if len(runs) < 2:
         raise ValueError(f"an aggregate over training runs needs at least two runs, got {len(runs)}")
-    models = []
-    for run in runs:
-        path = run / f"{model}_model.zip"
-        if not path.is_file():
-            raise FileNotFoundError(f"run {run} has no {path.name}")
-        models.append(path)
+    models = [model_file(run, model) for run in runs]
     env_id = canonical_id(env_id)
     env = gym.make(env_id)
     u = env.unwrapped
@@ -168,7 +196,7 @@ def markdown(s: dict) -> str:
     i, z = s["iqm"], s["iqm_normalized"]
     return (
         f"# {s['env_id']}: {n} training runs\n\n"
-        f"Each run's {s['model']} model scored on seeds {e['seeds']} ({e['episodes_per_seed']} episode(s) each, deterministic "
+        f"Each run's {_model_words(s['model'])} scored on seeds {e['seeds']} ({e['episodes_per_seed']} episode(s) each, deterministic "
         f"actions); normalized score = {s['reference']['policy']}'s {s['metric']} ({s['reference']['value']:.4g} {unit}, the "
         f"reference) / the run's (> 1: better than the reference).\n\n" + "\n".join(lines) + "\n\n"
         f"Over the n = {n} runs: IQM {i['value']:.4g} {unit} [{i['low']:.4g}, {i['high']:.4g}], normalized {z['value']:.3g} "
@@ -176,6 +204,10 @@ def markdown(s: dict) -> str:
         f"read it beside the runs above); mean {s['mean']:.4g}, median {s['median']:.4g}; {s['better_than_reference']} of {n} runs "
         f"beat the reference.  Performance profile: `plots/performance_profile.png`.\n"
     )
+
+
+def _model_words(model) -> str:
+    return f"checkpoint at {model} steps" if isinstance(model, int) else f"{model} model"
 
 
 def _plot_profile(normalized: np.ndarray, reference: str, path: Path, env_id: str) -> None:

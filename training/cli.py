@@ -358,13 +358,20 @@ def _cmd_train(args) -> int:
     seeds = args.seeds or [args.seed]
     if len(seeds) > 1:
         return _train_seeds(args, seeds)
+    _torch_threads(args.torch_threads)
+    cfg = train_config(args, seeds[0])
+    return _report(train(cfg, root=args.runs, quiet=args.quiet, progress=not args.quiet))
+
+
+def train_config(args, seed: int):
+    """The :class:`~gaitgym.training.run_config.RunConfig` a parsed ``gaitgym train`` command
+    trains with ``seed`` (what a model card's command stands for)."""
     from gaitgym.training.run_config import resolve
 
-    _torch_threads(args.torch_threads)
-    cfg = resolve(
+    return resolve(
         args.env,
         args.algo,
-        seed=seeds[0],
+        seed=seed,
         timesteps=args.timesteps,
         n_envs=args.n_envs,
         vec_env=args.vec_env,
@@ -375,7 +382,6 @@ def _cmd_train(args) -> int:
         residual_scale=args.residual_scale,
         **_settings(args),
     )
-    return _report(train(cfg, root=args.runs, quiet=args.quiet, progress=not args.quiet))
 
 
 def _settings(args) -> dict:
@@ -533,6 +539,15 @@ def _cmd_tune(args) -> int:
     print("params: " + ", ".join(f"{k}={v:.4g}" for k, v in record["params"].items()))
     print(f"record: {record['path']} (a policy spec: gaitgym compare --policies {record['path']})")
     return 0
+
+
+def _run_model(text: str):
+    from gaitgym.training.aggregate import model_choice
+
+    try:
+        return model_choice(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _cmd_aggregate(args) -> int:
@@ -714,7 +729,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("aggregate", help="several training runs of one recipe: every run, IQM with bootstrap intervals, a profile")
     p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
     p.add_argument("--runs", required=True, nargs="+", type=Path, help="run directories (one recipe, several training seeds)")
-    p.add_argument("--model", choices=["final", "best"], default="final", help="which model of each run")
+    p.add_argument("--model", type=_run_model, default="final", help="which model of each run: final, best, or a checkpoint's step count")
     p.add_argument("--reference", help="the baseline scores are normalized by (default: the best competing one on the same seeds)")
     p.add_argument("--seeds", nargs="+", type=seed_int, default=list(range(20)), help="evaluation seeds")
     p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
