@@ -18,7 +18,7 @@ from typing import Any
 
 import yaml
 
-__all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "load_hyperparams", "resolve"]
+__all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "load_hyperparams", "recipe", "resolve"]
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc")
@@ -103,6 +103,25 @@ class RunConfig:
 
         checked_env_id(data.get("env_id"), f"run config {path}")  # resuming makes it: no module import from a file
         return cls(**data)
+
+
+def recipe(cfg: RunConfig) -> dict[str, Any]:
+    """What makes two runs "the same recipe, another seed": the config without its seed, with the
+    recorded env config completed by today's defaults.  An env option added after a run was
+    trained is absent from its record; it trained as that option's default does now (a new option
+    defaults to the old behaviour), so the run still counts as the recipe it was."""
+    data = cfg.to_dict()
+    data.pop("seed")
+    if data["env_config"] is not None:
+        today = resolved_env_config(cfg.env_id, cfg.env_kwargs or {}) or {}
+        data["env_config"] = _with_defaults(data["env_config"], today)
+    return data
+
+
+def _with_defaults(recorded, today):
+    if not (isinstance(recorded, dict) and isinstance(today, dict)):
+        return recorded
+    return {**{k: v for k, v in today.items() if k not in recorded}, **{k: _with_defaults(v, today.get(k)) for k, v in recorded.items()}}
 
 
 def hyperparams_path(algo: str) -> Path:
