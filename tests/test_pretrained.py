@@ -151,3 +151,70 @@ def test_pretrained_policy_reproduces_its_cards_robustness_suite(card_path):
     assert set(scored) == set(stated) - {"nominal"}, "the card's conditions are not the env's suite: re-score the card"
     for condition, value in scored.items():
         assert value == pytest.approx(stated[condition], rel=0.01), condition
+
+
+@pytest.mark.parametrize("card_path", CARDS, ids=lambda p: Path(p).parent.name)
+def test_a_cards_command_still_trains_the_recipe_it_records(card_path):
+    """The card's ``command``, parsed by ``gaitgym train``'s own parser and resolved today, is the
+    recipe in its ``hyperparameters`` (an env option added since, at its default, aside): what
+    ``--retrain`` runs is what the card was trained with; and its model choice names a real file."""
+    tool = _tool("ship_pretrained")
+    card = yaml.safe_load(card_path.read_text())
+    cfg = tool.card_recipe(card)
+    assert cfg.seed == card["hyperparameters"]["seed"] and cfg.n_timesteps == card["hyperparameters"]["n_timesteps"]
+    assert cfg.residual == card["residual_base"]
+    assert tool.card_model(card) in ("best", "final") or 0 < tool.card_model(card) <= cfg.n_timesteps
+
+
+def test_a_changed_recipe_is_refused_where_only_a_new_env_option_is_not(tmp_path):
+    """``recipe``: a recorded env config that lacks an option added since (at its default) is the
+    same recipe; a changed value, or a changed command, is not."""
+    from gaitgym.training.run_config import RunConfig, recipe
+
+    tool = _tool("ship_pretrained")
+    card = yaml.safe_load((PRETRAINED_DIR / "CompassGait-v0" / "card.yaml").read_text())
+    cfg = RunConfig(**card["hyperparameters"])
+    older = RunConfig(**{**card["hyperparameters"], "seed": 7})
+    dropped = sorted(older.env_config)[0]
+    older.env_config = {k: v for k, v in older.env_config.items() if k != dropped}  # a record from before that option
+    assert recipe(older) == recipe(cfg)
+    changed = RunConfig(**card["hyperparameters"])
+    changed.env_config = {**changed.env_config, dropped: "something else"}
+    assert recipe(changed) != recipe(cfg)
+    with pytest.raises(SystemExit, match="no longer trains the card's recipe: \\['n_timesteps'\\]"):
+        tool.card_recipe({**card, "command": card["command"].replace("--timesteps 300000", "--timesteps 200000")})
+    with pytest.raises(SystemExit, match="not a `gaitgym train` command"):
+        tool.card_recipe({**card, "command": "rm -rf /"})
+    with pytest.raises(SystemExit, match="names no best, final or checkpoint"):
+        tool.card_model({"model": "model.pkl of somewhere"})
+
+
+@pytest.mark.slow
+def test_retrain_trains_the_cards_own_command_for_each_seed_and_ships_the_cards_seed(tmp_path, monkeypatch):
+    """``--retrain`` on a copy of the compass card cut to 2048 steps (command and record alike):
+    one run per training seed with the card's recipe, then the card's seed's run shipped with the
+    card's model choice and evaluation seeds, every run aggregated (the shipping itself is the
+    ``--rescore`` test's; here it is recorded, not run)."""
+    import argparse
+    import shutil
+
+    from gaitgym.training.run_config import RunConfig, recipe
+
+    tool = _tool("ship_pretrained")
+    shutil.copytree(PRETRAINED_DIR / "CompassGait-v0", tmp_path / "CompassGait-v0")
+    card_file = tmp_path / "CompassGait-v0" / "card.yaml"
+    card = yaml.safe_load(card_file.read_text())
+    card["command"] = card["command"].replace("--timesteps 300000", "--timesteps 2048")
+    card["hyperparameters"]["n_timesteps"] = 2048
+    card_file.write_text(yaml.safe_dump(card, sort_keys=False))
+    monkeypatch.setattr(tool, "PRETRAINED_DIR", tmp_path)
+    shipped = []
+    monkeypatch.setattr(tool, "main", lambda argv: shipped.append(argv) or 0)
+    assert tool.retrain(argparse.Namespace(retrain="CompassGait-v0", training_seeds=[0, 1], runs=tmp_path / "runs")) == 0
+    runs = sorted((tmp_path / "runs").iterdir())
+    assert [RunConfig.load(r / "config.yaml").seed for r in runs] == [0, 1]
+    assert all(recipe(RunConfig.load(r / "config.yaml")) == recipe(tool.card_recipe(card)) for r in runs)
+    (argv,) = shipped
+    assert argv[0] == str(runs[0]) and argv[argv.index("--model") + 1] == "final"
+    assert argv[argv.index("--seeds") + 1 : argv.index("--episodes")] == [str(s) for s in card["evaluation"]["seeds"]]
+    assert argv[argv.index("--training-runs") + 1 :] == [str(r) for r in runs]

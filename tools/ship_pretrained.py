@@ -1,7 +1,8 @@
 """Ship a trained run as the env's pretrained policy, with a model card.
 
-    python tools/ship_pretrained.py RUN_DIR [--model best|final|STEPS] [--seeds 0 ... 19] [--other-runs RUN ...]
-    python tools/ship_pretrained.py --rescore ENV_NAME [--seeds 0 ... 19]
+    python tools/ship_pretrained.py RUN_DIR [--model best|final|STEPS] [--seeds 0 ... 19] [--training-runs RUN ...]
+    python tools/ship_pretrained.py --rescore ENV_NAME [--seeds 0 ... 19] [--training-runs RUN ...]
+    python tools/ship_pretrained.py --retrain ENV_NAME [--training-seeds 0 1 2 3 4] [--runs runs/]
 
 Copies the run's model (its zip carries its normalization statistics and training record as plain
 data) to ``policies/pretrained/<EnvName>/model.zip`` and measures it against the env's baselines,
@@ -12,7 +13,9 @@ tuned ones included (``policies/tuned/``; on the walkers those at matched speed,
 * on the env's robustness suite (``gaitgym compare --suite``), with each policy's suite mean;
 * along training: every checkpoint's primary metric at nominal settings, the learning curve
   (``learning_curve.png``) and the steps and wall clock until it first reached the best baseline;
-* over training seeds: ``--other-runs`` (the same recipe, other seeds) scored like the shipped one.
+* over training seeds: ``--training-runs`` (the same recipe, >= 2 seeds, the shipped run among them)
+  aggregated by ``gaitgym aggregate`` (IQM, profile, every run), each run's model the one the card
+  ships (best, final or the same checkpoint); a slim copy of each run goes to ``training_runs/``.
 
 ``card.yaml`` is machine-readable (the test suite re-evaluates the shipped model against it);
 ``README.md`` says the same for people.  The card's step count is the saved model's own.
@@ -21,6 +24,10 @@ tuned ones included (``policies/tuned/``; on the walkers those at matched speed,
 for contenders that changed) without its training run, which is not shipped: what only the run
 knew -- its checkpoints' curve, the other training seeds, the wall clock -- stays as it was
 measured, with the seeds it was measured on.
+
+``--retrain`` trains a shipped card again from its own ``command`` (one run per training seed, the
+card's seed first), after checking that the command still resolves to the recipe the card records,
+and ships the card's seed's run (the same model choice) with all runs aggregated.
 """
 
 from __future__ import annotations
@@ -37,9 +44,10 @@ import yaml
 
 from gaitgym.policies import PRETRAINED_DIR, baseline_names, competing_baselines
 from gaitgym.policies.normalization import zip_statistics
+from gaitgym.training.aggregate import model_choice, model_file
 from gaitgym.training.contenders import SPEED_WINDOW, contenders
 from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
-from gaitgym.training.run_config import RunConfig
+from gaitgym.training.run_config import RunConfig, recipe
 
 ROOT = Path(__file__).resolve().parents[1]
 TRAINING_RUNS = ROOT / "training_runs"  # slim copies of the runs a card aggregates (not in the wheel)
@@ -217,6 +225,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", type=Path, nargs="?", help="the training run to ship")
     parser.add_argument("--rescore", metavar="ENV_NAME", help="re-score a shipped card (e.g. CompassGait-v0) against today's baselines")
+    parser.add_argument("--retrain", metavar="ENV_NAME", help="train a shipped card again from its own command, then ship it")
+    parser.add_argument("--training-seeds", nargs="+", type=int, default=None,
+                        help="--retrain: the training seeds (default: the card's seed and 4 more, 5 in all)")  # fmt: skip
+    parser.add_argument("--runs", type=Path, default=Path("runs"), help="--retrain: root folder of the new run directories")
     parser.add_argument(
         "--model", default="best", type=_model_choice, help="best, final, or a checkpoint's step count (chosen on other seeds than --seeds)"
     )
@@ -225,13 +237,16 @@ def main(argv=None):
     parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
     parser.add_argument("--note", default=None, help="what a user should know about this policy (shown in the card)")
     parser.add_argument("--training-runs", nargs="+", type=Path, default=[], metavar="RUN",
-                        help="runs of the same recipe with >= 2 training seeds: their final models are aggregated (IQM, profile) "
-                        "into the card, and a slim copy of each goes to training_runs/<EnvName>/ for anyone to re-score")  # fmt: skip
+                        help="runs of the same recipe with >= 2 training seeds (the shipped one among them): the model the card "
+                        "ships of each is aggregated (IQM, profile) into the card, and a slim copy of each goes to "
+                        "training_runs/<EnvName>/ for anyone to re-score")  # fmt: skip
     args = parser.parse_args(argv)
-    if (args.run is None) == (args.rescore is None):
-        parser.error("give a run to ship or --rescore ENV_NAME, not both")
+    if sum(x is not None for x in (args.run, args.rescore, args.retrain)) != 1:
+        parser.error("give one of: a run to ship, --rescore ENV_NAME, --retrain ENV_NAME")
     if args.rescore:
         return rescore(args)
+    if args.retrain:
+        return retrain(args)
 
     cfg = RunConfig.load(args.run / "config.yaml")
     versions = yaml.safe_load((args.run / "versions.yaml").read_text())
@@ -253,7 +268,7 @@ def main(argv=None):
     reached = reached_at([c for c in curve if c[0] > 0], p["best_baseline_value"])  # (step 0 is the base alone)
     plot_learning_curve(args.run, curve, p["name"], p["unit"], (p["best_baseline"], p["best_baseline_value"]), out / "learning_curve.png")
     spread = {}
-    for run in [args.run, *args.other_runs]:
+    for run in dict.fromkeys([args.run, *args.other_runs, *args.training_runs]):
         seed = RunConfig.load(run / "config.yaml").seed
         results = evaluate(cfg.env_id, [str(_model_path(run, args.model))], args.seeds, args.episodes, record=False)
         spread[seed] = float(np.mean([r.metrics[p["name"]] for r in results]))
@@ -291,11 +306,46 @@ def main(argv=None):
         "primary_metric": p,
         "robustness": m["robustness"],
     }
+    if args.training_runs:
+        card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out, args.model)
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
     print(m["suite_text"])
     print(f"shipped to {out}")
+    return 0
+
+
+def retrain(args) -> int:
+    """The card's own command run again for ``args.training_seeds`` (:func:`card_recipe` checks it
+    still trains the recorded recipe), then the card's seed's run shipped with the card's model
+    choice, note and evaluation seeds, every run aggregated (``--training-runs``)."""
+    from gaitgym.policies import checked_env_id
+    from gaitgym.training.cli import _strip_option
+    from gaitgym.training.cli import main as gaitgym
+
+    out = PRETRAINED_DIR / args.retrain
+    card = yaml.safe_load((out / "card.yaml").read_text())
+    checked_env_id(card.get("env_id"), out / "card.yaml")
+    cfg = card_recipe(card)
+    seeds = args.training_seeds or list(range(cfg.seed, cfg.seed + 5))
+    if cfg.seed not in seeds:
+        raise SystemExit(f"--training-seeds must include the card's own seed {cfg.seed} (the run that is shipped), got {seeds}")
+    import shlex
+
+    base = _strip_option(shlex.split(card["command"])[1:], "--seed")
+    before = set(args.runs.glob("*")) if args.runs.is_dir() else set()
+    seed_args = ["--seeds", *map(str, seeds)] if len(seeds) > 1 else ["--seed", str(seeds[0])]
+    if gaitgym([*base, *seed_args, "--runs", str(args.runs), "--quiet"]) != 0:
+        raise SystemExit("the card's command did not complete for every training seed; nothing was shipped")
+    runs = {RunConfig.load(r / "config.yaml").seed: r for r in sorted(set(args.runs.glob("*")) - before) if (r / "config.yaml").is_file()}
+    if sorted(runs) != sorted(seeds):
+        raise SystemExit(f"expected one new run per training seed {seeds} under {args.runs}, found seeds {sorted(runs)}")
+    ship = [str(runs[cfg.seed]), "--model", str(card_model(card)), "--seeds", *map(str, card["evaluation"]["seeds"]),
+            "--episodes", str(card["evaluation"]["episodes_per_seed"]), "--note", card.get("note") or ""]  # fmt: skip
+    if len(seeds) > 1:
+        ship += ["--training-runs", *(str(runs[s]) for s in seeds)]
+    return main(ship)
 
 
 def rescore(args) -> int:
@@ -333,7 +383,9 @@ def rescore(args) -> int:
     if args.note is not None:
         card["note"] = args.note
     if args.training_runs:
-        card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out)
+        card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out, card_model(card))
+        command += " --training-runs " + " ".join(str(Path(c).relative_to(ROOT)) for c in _kept(cfg, args.training_runs))
+        card["rescored"]["command"] = command
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
@@ -341,56 +393,90 @@ def rescore(args) -> int:
     return 0
 
 
-SLIM = ("config.yaml", "versions.yaml", "status.yaml", "final_model.zip")  # what re-scoring a run needs
+def _kept(cfg, runs) -> list[Path]:
+    """Where :func:`over_training_seeds` keeps each run (its slim copy under ``training_runs/``)."""
+    return [TRAINING_RUNS / cfg.env_id.split("/")[-1] / Path(r).name for r in runs]
 
 
-def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path) -> dict:
-    """The recipe over its training seeds (``gaitgym aggregate`` of the runs' final models): copies
-    each run's :data:`SLIM` files to ``training_runs/<EnvName>/<run>/``, writes
-    ``training_seeds.md`` and ``performance_profile.png`` beside the card and returns its summary."""
+SLIM = ("config.yaml", "versions.yaml", "status.yaml")  # what re-scoring a run needs, beside the model scored
+
+
+def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final") -> dict:
+    """The recipe over its training seeds (``gaitgym aggregate`` of each run's ``model``, the one the
+    card ships): copies each run's :data:`SLIM` files and that model to
+    ``training_runs/<EnvName>/<run>/``, writes ``training_seeds.md`` and ``performance_profile.png``
+    beside the card and returns its summary."""
     from gaitgym.training.aggregate import aggregate
 
+    runs = [Path(r) for r in runs]
+    if len({r.resolve() for r in runs}) < 2:
+        raise SystemExit(f"an aggregate over training seeds needs >= 2 runs, got {[str(r) for r in runs]}")
     for run in runs:
         other = RunConfig.load(run / "config.yaml")
-        same = {k: v for k, v in other.to_dict().items() if k != "seed"} == {k: v for k, v in cfg.to_dict().items() if k != "seed"}
-        if not same:
-            raise SystemExit(f"{run} was not trained with the card's recipe (its config.yaml differs beyond the seed)")
-    kept = []
-    for run in runs:
-        target = TRAINING_RUNS / cfg.env_id.split("/")[-1] / run.name
+        if recipe(other) != recipe(cfg):
+            differ = sorted(k for k, v in recipe(other).items() if recipe(cfg).get(k) != v)
+            raise SystemExit(f"{run} was not trained with the card's recipe: {differ} differ beyond the seed")
+    kept = _kept(cfg, runs)
+    for run, target in zip(runs, kept):
         if run.resolve() != target.resolve():
-            target.mkdir(parents=True, exist_ok=True)
-            for name in SLIM:
-                shutil.copy(run / name, target / name)
-        kept.append(target)
+            for path in [*(run / name for name in SLIM), _model_path(run, model)]:
+                (target / path.relative_to(run)).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy(path, target / path.relative_to(run))
     with tempfile.TemporaryDirectory() as tmp:
-        s = aggregate(cfg.env_id, kept, seeds, episodes, "final", out=Path(tmp))
+        s = aggregate(cfg.env_id, kept, seeds, episodes, model, out=Path(tmp))
         folder = Path(tmp) / cfg.env_id.split("/")[-1]
         shutil.copy(folder / "aggregate.md", out / "training_seeds.md")
         shutil.copy(folder / "plots" / "performance_profile.png", out / "performance_profile.png")
     runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
-    return {"runs": [{k: r[k] for k in ("seed", "run", "mean", "speed")} for r in s["runs"]], "reference": s["reference"],
+    return {"model": model, "runs": [{k: r[k] for k in ("seed", "run", "mean", "speed")} for r in s["runs"]], "reference": s["reference"],
             "iqm": s["iqm"], "iqm_normalized": s["iqm_normalized"], "mean": s["mean"], "median": s["median"],
             "better_than_reference": s["better_than_reference"],
-            "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"}  # fmt: skip
+            "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"
+                       + ("" if episodes == 1 else f" --episodes {episodes}")
+                       + ("" if model == "final" else f" --model {model}")}  # fmt: skip
 
 
 def _model_choice(text: str):
-    if text in ("best", "final"):
-        return text
-    if text.isdigit():
-        return int(text)
-    raise argparse.ArgumentTypeError(f"--model must be best, final or a checkpoint's step count, got {text!r}")
+    try:
+        return model_choice(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"--model: {exc}") from None
 
 
 def _model_path(run: Path, choice) -> Path:
-    if isinstance(choice, int):
-        path = run / "checkpoints" / f"model_{choice}_steps.zip"
-        if not path.is_file():
-            steps = sorted(int(p.stem.split("_")[1]) for p in (run / "checkpoints").glob("model_*_steps.zip"))
-            raise SystemExit(f"{run} has no checkpoint at {choice} steps; it has {steps}")
-        return path
-    return run / f"{choice}_model.zip"
+    try:
+        return model_file(run, choice)
+    except FileNotFoundError as exc:
+        raise SystemExit(str(exc)) from None
+
+
+def card_model(card: dict) -> str | int:
+    """The model choice a card shipped (``"best_model.zip of RUN"``: best; a checkpoint: its steps)."""
+    name = str(card.get("model", "")).split(" of ", 1)[0]
+    found = re.fullmatch(r"(best|final)_model\.zip|checkpoints/model_(\d+)_steps\.zip", name)
+    if not found:
+        raise SystemExit(f"the card's model {card.get('model')!r} names no best, final or checkpoint model")
+    return found[1] or int(found[2])
+
+
+def card_recipe(card: dict) -> RunConfig:
+    """The config the card's ``command`` trains today, refused where it is no longer the recipe the
+    card records (``hyperparameters``; :func:`~gaitgym.training.run_config.recipe`)."""
+    import shlex
+
+    from gaitgym.training.cli import build_parser, train_config
+
+    words = shlex.split(card["command"])
+    if words[:2] != ["gaitgym", "train"]:
+        raise SystemExit(f"the card's command is not a `gaitgym train` command: {card['command']!r}")
+    args = build_parser().parse_args(words[1:])
+    cfg = train_config(args, args.seed)
+    recorded = RunConfig(**card["hyperparameters"])
+    now, then = recipe(cfg), recipe(recorded)
+    if now != then or cfg.seed != recorded.seed:
+        differ = sorted(k for k in {*now, *then} if now.get(k) != then.get(k)) + (["seed"] if cfg.seed != recorded.seed else [])
+        raise SystemExit(f"the card's command no longer trains the card's recipe: {differ} differ from its hyperparameters")
+    return cfg
 
 
 def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
@@ -445,7 +531,9 @@ def _seeds_line(agg: dict | None, p: dict) -> str:
     if not agg:
         return ""
     i, z, n, ref = agg["iqm"], agg["iqm_normalized"], len(agg["runs"]), agg["reference"]
-    return (f"Over {n} training seeds of the same recipe (their final models, `training_seeds.md`, `performance_profile.png`; "
+    model = agg.get("model", "final")
+    which = f"each run's checkpoint at {model} steps" if isinstance(model, int) else f"their {model} models"
+    return (f"Over {n} training seeds of the same recipe ({which}, `training_seeds.md`, `performance_profile.png`; "
             f"`{agg['command']}`): IQM {i['value']:.4g} {p['unit']} [{i['low']:.4g}, {i['high']:.4g}], normalized by "
             f"{ref['policy']} ({ref['value']:.4g}) {z['value']:.3g} [{z['low']:.3g}, {z['high']:.3g}] (95 % stratified bootstrap over "
             f"the {n} runs); {agg['better_than_reference']} of {n} runs beat it.  Per seed: "
