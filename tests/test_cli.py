@@ -248,16 +248,24 @@ def test_two_policies_under_one_label_are_refused_not_pooled():
 
 def test_compile_caches_the_kernels_and_a_first_run_says_so_once(tmp_path):
     """``gaitgym compile`` (what ``make install`` runs) on an empty kernel cache: one line names the
-    env whose kernels compile; the next process finds them cached and says nothing."""
+    env whose kernels compile; the next process finds them cached and says nothing -- also where
+    it steps batches of other sizes than compile did, one env among them (training's evaluation
+    env: a one-row batch has other array layouts, which a first training run once compiled)."""
     import os
 
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
-    command = [sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/ProsthesisRig-v0", "--single"]
+    command = [sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/ProsthesisRig-v0"]
     first = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
     assert first.stderr.count("compiling gaitgym kernels for gaitgym/ProsthesisRig-v0 (first run only") == 1, first.stderr
     assert "gaitgym/ProsthesisRig-v0: kernels cached" in first.stdout
     again = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
     assert "compiling" not in again.stderr, again.stderr
+    use = ("import gymnasium as gym, gaitgym\n"
+           "e = gym.make('gaitgym/ProsthesisRig-v0'); e.reset(seed=1); e.step(e.action_space.sample())\n"
+           "for n in (1, 3):\n"
+           "    v = gym.make_vec('gaitgym/ProsthesisRig-v0', num_envs=n); v.reset(seed=1); v.step(v.action_space.sample())")  # fmt: skip
+    later = subprocess.run([sys.executable, "-c", use], env=env, capture_output=True, text=True, check=True)
+    assert "compiling" not in later.stderr, later.stderr
     bad = subprocess.run([sys.executable, "-m", "gaitgym", "compile", "--env", "gaitgym/Ankle-v0"], env=env, capture_output=True, text=True)
     assert bad.returncode == 2 and "unknown env id 'gaitgym/Ankle-v0'; " in bad.stderr and "gaitgym's ids:" in bad.stderr
 

@@ -321,7 +321,7 @@ def _cmd_demo(args) -> int:
 
 def _cmd_compile(args) -> int:
     """Compile and cache the kernels a first run of each env would (its single env and, unless
-    ``--single``, its batched env): what ``make install`` runs, so that no later process waits."""
+    ``--single``, its batched env of one and of two envs): what ``make install`` runs, so that no later process waits."""
     import time
 
     import gymnasium as gym
@@ -337,8 +337,8 @@ def _cmd_compile(args) -> int:
         env.reset(seed=0)
         env.step(env.action_space.sample())
         env.close()
-        if not args.single:
-            vec = gym.make_vec(env_id, num_envs=2)
+        for n in () if args.single else (1, 2):  # a one-env batch (training's evaluation env) has other array layouts
+            vec = gym.make_vec(env_id, num_envs=n)
             vec.reset(seed=0)
             vec.step(vec.action_space.sample())
             vec.close()
