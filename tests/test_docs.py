@@ -109,3 +109,16 @@ def test_the_readme_check_reports_rows_past_their_tolerance_and_passes_the_rest(
     bad = tool.differences(readme, readme.replace(row, moved, 1))
     assert len(bad) == 1 and "| pd:" in bad[0] and "-> 999" in bad[0]
     assert any("only in the file" in line for line in tool.differences(readme, readme.replace(row + "\n", "", 1)))
+
+
+def test_the_learned_vs_classical_tables_are_the_cards_own():
+    """The README's and the results page's learned-vs-classical table is what the shipped model
+    cards say today (``tools/update_readme_results.py --cards`` regenerates it): a card re-scored
+    without the table regenerated fails here, naming the row."""
+    tool = _readme_tool()
+    section = {tool.LEARNED: tool.learned_vs_classical()}
+    holding = [path for path in tool.documents() if tool.LEARNED[0] in path.read_text()]
+    assert holding, "no document holds the learned-vs-classical table"
+    for path in holding:
+        text = path.read_text()
+        assert tool.differences(text, tool.apply(text, section)) == [], path.name

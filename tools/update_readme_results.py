@@ -7,6 +7,7 @@ present) into the benchmarks page: each between its markers, in whichever file h
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
+python tools/update_readme_results.py --cards                 # only the learned-vs-classical table (from the cards)
 
 ``--check`` regenerates the sections without writing and compares them with the files row by row
 (a row: its table's title and header, and its first cell; for the limit cycles its first three).
@@ -233,8 +234,10 @@ def documents() -> list[Path]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Copy make demo's tables into the README and the docs, or check that they reproduce.")
     parser.add_argument("--check", action="store_true", help="write nothing; list the rows that differ by more than their tolerance")
+    parser.add_argument("--cards", action="store_true",
+                        help="only the learned-vs-classical table (from the model cards, not from make demo's results/)")  # fmt: skip
     args = parser.parse_args(argv)
-    sections = generated()
+    sections = {LEARNED: learned_vs_classical()} if args.cards else generated()
     if sections is None:
         return 1
     bad = []
