@@ -218,3 +218,31 @@ def test_retrain_trains_the_cards_own_command_for_each_seed_and_ships_the_cards_
     assert argv[0] == str(runs[0]) and argv[argv.index("--model") + 1] == "final"
     assert argv[argv.index("--seeds") + 1 : argv.index("--episodes")] == [str(s) for s in card["evaluation"]["seeds"]]
     assert argv[argv.index("--training-runs") + 1 :] == [str(r) for r in runs]
+
+
+AGGREGATED = [c for c in CARDS if "over_training_seeds" in yaml.safe_load(c.read_text())]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("card_path", AGGREGATED, ids=lambda p: Path(p).parent.name)
+def test_a_cards_training_seeds_reproduce_from_their_shipped_runs(card_path):
+    """Each run of a card's aggregate over training seeds -- its slim copy in ``training_runs/``,
+    the model the card names (best, final or the checkpoint) -- re-scored on the card's evaluation
+    seeds gives the mean the card lists, and their IQM and its interval are the card's.  1 %: the
+    policies are deterministic and the episodes seeded; another CPU moves last bits that the
+    contact dynamics grow, far below that."""
+    import numpy as np
+
+    from gaitgym.training.aggregate import iqm_interval, model_file
+
+    card = yaml.safe_load(card_path.read_text())
+    agg, ev, metric = card["over_training_seeds"], card["evaluation"], card["primary_metric"]["name"]
+    folder = Path(__file__).resolve().parents[1] / "training_runs" / card_path.parent.name
+    means = []
+    for run in agg["runs"]:
+        model = model_file(folder / run["run"], agg.get("model", "final"))
+        results = evaluate(card["env_id"], [str(model)], ev["seeds"], ev["episodes_per_seed"], record=False)
+        means.append(float(np.mean([r.metrics[metric] for r in results])))
+        assert means[-1] == pytest.approx(run["mean"], rel=0.01), run["run"]
+    value, low, high = iqm_interval(np.array(means))
+    assert [value, low, high] == pytest.approx([agg["iqm"][k] for k in ("value", "low", "high")], rel=0.01)
