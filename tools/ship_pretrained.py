@@ -425,7 +425,8 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
     with tempfile.TemporaryDirectory() as tmp:
         s = aggregate(cfg.env_id, kept, seeds, episodes, model, out=Path(tmp))
         folder = Path(tmp) / cfg.env_id.split("/")[-1]
-        shutil.copy(folder / "aggregate.md", out / "training_seeds.md")
+        text = (folder / "aggregate.md").read_text().replace("`plots/performance_profile.png`", "`performance_profile.png`")
+        (out / "training_seeds.md").write_text(text)  # (the profile lies beside the card)
         shutil.copy(folder / "plots" / "performance_profile.png", out / "performance_profile.png")
     runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
     return {"model": model, "runs": [{k: r[k] for k in ("seed", "run", "mean", "speed")} for r in s["runs"]], "reference": s["reference"],
