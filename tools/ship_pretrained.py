@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import csv
 import re
+import shlex
 import shutil
 import tempfile
 from pathlib import Path
@@ -331,8 +332,6 @@ def retrain(args) -> int:
     seeds = args.training_seeds or list(range(cfg.seed, cfg.seed + 5))
     if cfg.seed not in seeds:
         raise SystemExit(f"--training-seeds must include the card's own seed {cfg.seed} (the run that is shipped), got {seeds}")
-    import shlex
-
     base = _strip_option(shlex.split(card["command"])[1:], "--seed")
     before = set(args.runs.glob("*")) if args.runs.is_dir() else set()
     seed_args = ["--seeds", *map(str, seeds)] if len(seeds) > 1 else ["--seed", str(seeds[0])]
@@ -411,10 +410,11 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
     runs = [Path(r) for r in runs]
     if len({r.resolve() for r in runs}) < 2:
         raise SystemExit(f"an aggregate over training seeds needs >= 2 runs, got {[str(r) for r in runs]}")
+    wanted = recipe(cfg)
     for run in runs:
-        other = RunConfig.load(run / "config.yaml")
-        if recipe(other) != recipe(cfg):
-            differ = sorted(k for k, v in recipe(other).items() if recipe(cfg).get(k) != v)
+        other = recipe(RunConfig.load(run / "config.yaml"))
+        if other != wanted:
+            differ = sorted(k for k, v in other.items() if wanted.get(k) != v)
             raise SystemExit(f"{run} was not trained with the card's recipe: {differ} differ beyond the seed")
     kept = _kept(cfg, runs)
     for run, target in zip(runs, kept):
@@ -463,8 +463,6 @@ def card_model(card: dict) -> str | int:
 def card_recipe(card: dict) -> RunConfig:
     """The config the card's ``command`` trains today, refused where it is no longer the recipe the
     card records (``hyperparameters``; :func:`~gaitgym.training.run_config.recipe`)."""
-    import shlex
-
     from gaitgym.training.cli import build_parser, train_config
 
     words = shlex.split(card["command"])
