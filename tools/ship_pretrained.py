@@ -164,7 +164,7 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     on the robustness suite: the card's evaluation, primary-metric and robustness parts."""
     import gymnasium as gym
 
-    from gaitgym.training.safety import events_of, events_table
+    from gaitgym.training.safety import count_events, events_of, events_table
 
     env = gym.make(env_id)
     metric, units, events = env.unwrapped.primary_metric, metric_units(env), events_of(env)
@@ -188,7 +188,9 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     return {
         "table": markdown_table(rows) + "\n\n" + events_table(scored, events),
         "suite_text": suite_text,
-        "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes, "deterministic": True, "metrics": mine},
+        "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes, "deterministic": True, "metrics": mine,
+                       # {policy: {event: [episodes in which it happened, episodes]}}, every contender at nominal
+                       "safety_events": {p: {e: list(kn) for e, kn in c.items()} for p, c in count_events(scored, events).items()}},
         "primary_metric": {
             "name": metric,
             "unit": units[metric],
@@ -268,11 +270,15 @@ def main(argv=None):
     curve = checkpoint_curve(args.run, cfg.env_id, p["name"], args.seeds, cfg.residual)
     reached = reached_at([c for c in curve if c[0] > 0], p["best_baseline_value"])  # (step 0 is the base alone)
     plot_learning_curve(args.run, curve, p["name"], p["unit"], (p["best_baseline"], p["best_baseline_value"]), out / "learning_curve.png")
-    spread = {}
-    for run in dict.fromkeys([args.run, *args.other_runs, *args.training_runs]):
+    seeded = None
+    if args.training_runs:  # (its runs' means are the per-seed spread too: each run is evaluated once)
+        seeded = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out, args.model)
+    spread = {r["seed"]: float(r["mean"]) for r in (seeded or {}).get("runs", [])}
+    for run in dict.fromkeys([args.run, *args.other_runs]):
         seed = RunConfig.load(run / "config.yaml").seed
-        results = evaluate(cfg.env_id, [str(_model_path(run, args.model))], args.seeds, args.episodes, record=False)
-        spread[seed] = float(np.mean([r.metrics[p["name"]] for r in results]))
+        if seed not in spread:
+            results = evaluate(cfg.env_id, [str(_model_path(run, args.model))], args.seeds, args.episodes, record=False)
+            spread[seed] = float(np.mean([r.metrics[p["name"]] for r in results]))
     p.update({
         "checkpoints": [[s, v] for s, v in curve],
         "checkpoint_seeds": list(args.seeds),
@@ -307,8 +313,8 @@ def main(argv=None):
         "primary_metric": p,
         "robustness": m["robustness"],
     }
-    if args.training_runs:
-        card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out, args.model)
+    if seeded:
+        card["over_training_seeds"] = seeded
     (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
@@ -429,7 +435,7 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
         (out / "training_seeds.md").write_text(text)  # (the profile lies beside the card)
         shutil.copy(folder / "plots" / "performance_profile.png", out / "performance_profile.png")
     runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
-    return {"model": model, "runs": [{k: r[k] for k in ("seed", "run", "mean", "speed")} for r in s["runs"]], "reference": s["reference"],
+    return {"model": model, "runs": [{k: r[k] for k in ("seed", "run", "mean", "speed", "events")} for r in s["runs"]], "reference": s["reference"],
             "iqm": s["iqm"], "iqm_normalized": s["iqm_normalized"], "mean": s["mean"], "median": s["median"],
             "better_than_reference": s["better_than_reference"],
             "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"
