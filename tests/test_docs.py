@@ -122,3 +122,28 @@ def test_the_learned_vs_classical_tables_are_the_cards_own():
     for path in holding:
         text = path.read_text()
         assert tool.differences(text, tool.apply(text, section)) == [], path.name
+
+
+def test_a_cards_summary_line_says_better_or_worse_and_its_safety_events():
+    """The line under the learned-vs-classical table is the card's own: a ratio below 1 is
+    "better", above "worse"; the events that happened are counted, an event-free policy says
+    "none of n"; a card without an aggregate says which seeds it was trained for."""
+    card = {
+        "env_id": "gaitgym/ProsthesisRig-v0",
+        "residual_base": "ik_playback",
+        "primary_metric": {"ratio_to_best_baseline": 1.37, "best_baseline": "ik_playback_tuned", "per_training_seed": {0: 0.25, 1: 0.22}},
+        "robustness": {"ratio_to_best_baseline": 0.9, "best_baseline": "pd"},
+        "evaluation": {"safety_events": {"pretrained": {"belt_slip": [9, 20], "diverged": [0, 20]},
+                                         "ik_playback": {"belt_slip": [0, 20], "diverged": [0, 20]}}},
+    }  # fmt: skip
+    line = _readme_tool().card_summary(card)
+    assert "at nominal 1.37x `ik_playback_tuned` (worse)" in line and "on the suite 0.90x `pd` (better)" in line
+    assert "the shipped policy belt_slip 9/20, its base `ik_playback` none of 20" in line
+    assert "seed(s) 0, 1 only" in line
+    card["over_training_seeds"] = {
+        "runs": [{"seed": s, "events": {"belt_slip": [k, 20]}} for s, k in ((0, 3), (1, 0))],
+        "reference": {"policy": "ik_playback_tuned"}, "better_than_reference": 1,
+        "iqm_normalized": {"value": 0.8, "low": 0.7, "high": 0.9},
+    }  # fmt: skip
+    line = _readme_tool().card_summary(card)
+    assert "over 2 training seeds 1 of 2 runs beat `ik_playback_tuned`" in line and "runs of seed 0 (belt_slip 3/20)" in line

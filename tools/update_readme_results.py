@@ -93,7 +93,52 @@ def learned_vs_classical() -> str:
             f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | {seeds} | "
             f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
         )
-    return "\n".join(lines)
+    said = [card_summary(yaml.safe_load(c.read_text())) for c in sorted(PRETRAINED_DIR.glob("*/card.yaml"))]
+    return "\n".join(lines) + "\n\nWhat each card says (better or worse by the means, lower is better):\n\n" + "\n".join(line for line in said if line)
+
+
+def _events(counts: dict | None) -> str:
+    """``belt_slip 9/20, ...`` of the events that happened, "none of n" where none did."""
+    if not counts:
+        return "not recorded"
+    happened = [f"{e} {k}/{n}" for e, (k, n) in counts.items() if k]
+    return ", ".join(happened) or f"none of {next(iter(counts.values()))[1]}"
+
+
+def card_summary(card: dict) -> str:
+    """One line of what a model card says, in words and its own numbers: win or loss against the
+    best baseline at nominal and on the suite, how many training seeds beat the reference, and the
+    safety events of the shipped policy and its residual base at nominal."""
+    p, r = card.get("primary_metric"), card.get("robustness")
+    if p is None or r is None or p.get("ratio_to_best_baseline") is None:
+        return ""
+
+    def verdict(ratio: float) -> str:  # (by the means; their intervals are on the card)
+        return "better" if ratio < 1 else "worse"
+
+    name = card["env_id"].split("/")[-1]
+    nominal, suite = p["ratio_to_best_baseline"], r["ratio_to_best_baseline"]
+    line = (f"- {name}: at nominal {nominal:.2f}x `{p['best_baseline']}` ({verdict(nominal)}), on the suite "
+            f"{suite:.2f}x `{r['best_baseline']}` ({verdict(suite)});")  # fmt: skip
+    agg = card.get("over_training_seeds")
+    if agg:
+        n, ref, norm = len(agg["runs"]), agg["reference"]["policy"], agg["iqm_normalized"]
+        line += (f" over {n} training seeds {agg['better_than_reference']} of {n} runs beat `{ref}` (normalized IQM "
+                 f"{norm['value']:.2f} [{norm['low']:.2f}, {norm['high']:.2f}]);")  # fmt: skip
+        if all("events" in run for run in agg["runs"]):
+            hit = [f"{run['seed']} ({_events(run['events'])})" for run in agg["runs"] if any(k for k, _ in run["events"].values())]
+            line += f" safety events in the runs of seed {', '.join(hit)};" if hit else " no run has a safety event;"
+        else:
+            line += " the runs' safety events are in `training_seeds.md`;"
+    else:
+        seeds = ", ".join(str(s) for s in (p.get("per_training_seed") or {}))
+        line += f" trained for seed(s) {seeds} only, no aggregate over training seeds;"
+    events = card["evaluation"].get("safety_events")
+    base = card.get("residual_base")
+    line += f" safety events at nominal: the shipped policy {_events((events or {}).get('pretrained'))}"
+    if base and events and base in events:
+        line += f", its base `{base}` {_events(events[base])}"
+    return line + "."
 
 
 def _section(text: str, markers) -> str:
