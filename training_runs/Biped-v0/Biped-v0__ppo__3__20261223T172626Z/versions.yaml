@@ -1,0 +1,14 @@
+python: 3.11.7
+platform: Linux-6.18.44-fc-v5701-x86_64-with-glibc2.36
+machine: x86_64
+cpus: 2
+gaitgym: 0.1.0
+numpy: 2.4.6
+mujoco: 4.2.0
+gymnasium: 1.4.0
+stable-baselines3: 2.9.2
+sb3-contrib: 2.9.2
+torch: 2.13.0+cpu
+gaitgym_install: editable
+git_commit: f578871aa6c537a2ae1a68e69446de7004e7702d
+git_dirty: true
