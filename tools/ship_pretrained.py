@@ -188,9 +188,14 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     return {
         "table": markdown_table(rows) + "\n\n" + events_table(scored, events),
         "suite_text": suite_text,
-        "evaluation": {"seeds": list(seeds), "episodes_per_seed": episodes, "deterministic": True, "metrics": mine,
-                       # {policy: {event: [episodes in which it happened, episodes]}}, every contender at nominal
-                       "safety_events": {p: {e: list(kn) for e, kn in c.items()} for p, c in count_events(scored, events).items()}},
+        "evaluation": {
+            "seeds": list(seeds),
+            "episodes_per_seed": episodes,
+            "deterministic": True,
+            "metrics": mine,
+            # {policy: {event: [episodes in which it happened, episodes]}}, every contender at nominal
+            "safety_events": {p: {e: list(kn) for e, kn in c.items()} for p, c in count_events(scored, events).items()},
+        },
         "primary_metric": {
             "name": metric,
             "unit": units[metric],
@@ -435,7 +440,8 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
         (out / "training_seeds.md").write_text(text)  # (the profile lies beside the card)
         shutil.copy(folder / "plots" / "performance_profile.png", out / "performance_profile.png")
     runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
-    return {"model": model, "runs": [{k: r[k] for k in ("seed", "run", "mean", "speed", "events")} for r in s["runs"]], "reference": s["reference"],
+    kept_keys = ("seed", "run", "mean", "speed", "events")
+    return {"model": model, "runs": [{k: r[k] for k in kept_keys} for r in s["runs"]], "reference": s["reference"],
             "iqm": s["iqm"], "iqm_normalized": s["iqm_normalized"], "mean": s["mean"], "median": s["median"],
             "better_than_reference": s["better_than_reference"],
             "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"

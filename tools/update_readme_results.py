@@ -94,7 +94,8 @@ def learned_vs_classical() -> str:
             f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
         )
     said = [card_summary(yaml.safe_load(c.read_text())) for c in sorted(PRETRAINED_DIR.glob("*/card.yaml"))]
-    return "\n".join(lines) + "\n\nWhat each card says (better or worse by the means, lower is better):\n\n" + "\n".join(line for line in said if line)
+    intro = "What each card says (better or worse by the means, lower is better):"
+    return "\n".join(lines) + f"\n\n{intro}\n\n" + "\n".join(line for line in said if line)
 
 
 def _events(counts: dict | None) -> str:
