@@ -114,10 +114,14 @@ def test_a_card_is_rescored_against_todays_baselines_without_its_run(tmp_path, m
     before = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
     assert tool.main(["--rescore", "ProsthesisRig-v0", "--seeds", "0", "1"]) == 0
     card = yaml.safe_load((tmp_path / "ProsthesisRig-v0" / "card.yaml").read_text())
-    assert card["timesteps"] == tool.saved_timesteps(tmp_path / "ProsthesisRig-v0" / "model.zip") == 370_000  # (not the run's 504 k)
+    # the best model's steps: those of the evaluation that saved it, not the run's total
+    best_at = before["eval_during_training"]["best_at_timesteps"]
+    assert card["timesteps"] == tool.saved_timesteps(tmp_path / "ProsthesisRig-v0" / "model.zip") == best_at
+    assert best_at < before["hyperparameters"]["n_timesteps"]
     assert card["evaluation"]["seeds"] == [0, 1] and card["evaluation"]["metrics"]["rmse_thigh"]["n"] == 2
     assert card["primary_metric"]["per_training_seed"] == before["primary_metric"]["per_training_seed"]
-    assert card["primary_metric"]["per_training_seed_seeds"] == before["primary_metric"].get("per_training_seed_seeds", [0, 1, 2])
+    measured_on = before["primary_metric"].get("per_training_seed_seeds", before["evaluation"]["seeds"])  # (a fresh card: its own)
+    assert card["primary_metric"]["per_training_seed_seeds"] == measured_on
     curve = card["primary_metric"]["checkpoints"]
     assert curve[0][0] == 0 and curve[1][0] > 0  # from step 0: the base controller alone
     assert set(card["robustness"]["suite_mean"]) == set(policies.baseline_names("gaitgym/ProsthesisRig-v0")) | {"pretrained"}
