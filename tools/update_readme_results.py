@@ -101,7 +101,7 @@ def learned_vs_classical() -> str:
 def _events(counts: dict | None) -> str:
     """``belt_slip 9/20, ...`` of the events that happened, "none of n" where none did."""
     if not counts:
-        return "not recorded"
+        return "not in its card.yaml (the card's README lists them)"
     happened = [f"{e} {k}/{n}" for e, (k, n) in counts.items() if k]
     return ", ".join(happened) or f"none of {next(iter(counts.values()))[1]}"
 
