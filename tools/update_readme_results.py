@@ -70,9 +70,10 @@ def learned_vs_classical() -> str:
 
     head = ("| env | shipped policy | primary metric | best baseline | learned | ratio | per training seed "
             "| suite: best baseline | learned | ratio |")  # fmt: skip
-    lines = [head, "|---|---|---|---|---|---|---|---|---|---|"]
+    lines, said = [head, "|---|---|---|---|---|---|---|---|---|---|"], []
     for card_path in sorted(PRETRAINED_DIR.glob("*/card.yaml")):
         card = yaml.safe_load(card_path.read_text())
+        said.append(card_summary(card))
         p, r = card.get("primary_metric"), card.get("robustness")
         if p is None or r is None:
             lines.append(f"| {card['env_id']} | {card['algo'].upper()} | (card written before primary metrics were measured) |||||||| ")
@@ -93,17 +94,16 @@ def learned_vs_classical() -> str:
             f"{p['best_baseline']} {p['best_baseline_value']:.3g} | {p['pretrained']:.3g} | {ratio} | {seeds} | "
             f"{r['best_baseline']} {best_suite:.3g} | {r['suite_mean']['pretrained']:.3g} | {r['ratio_to_best_baseline']:.2f} |"
         )
-    said = [card_summary(yaml.safe_load(c.read_text())) for c in sorted(PRETRAINED_DIR.glob("*/card.yaml"))]
     intro = "What each card says (better or worse by the means, lower is better):"
     return "\n".join(lines) + f"\n\n{intro}\n\n" + "\n".join(line for line in said if line)
 
 
 def _events(counts: dict | None) -> str:
-    """``belt_slip 9/20, ...`` of the events that happened, "none of n" where none did."""
-    if not counts:
-        return "not in its card.yaml (the card's README lists them)"
-    happened = [f"{e} {k}/{n}" for e, (k, n) in counts.items() if k]
-    return ", ".join(happened) or f"none of {next(iter(counts.values()))[1]}"
+    """:func:`~gaitgym.training.safety.events_cell` of a card's counts (a card shipped before they
+    were recorded says where they are)."""
+    from gaitgym.training.safety import events_cell
+
+    return events_cell(counts) if counts else "not in its card.yaml (the card's README lists them)"
 
 
 def card_summary(card: dict) -> str:

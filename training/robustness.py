@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitgym.training.evaluate import EpisodeResult, Summary, _fmt, evaluate, format_cell, markdown_table, metric_units, summarize
-from gaitgym.training.safety import count_events, events_of, events_table
+from gaitgym.training.safety import count_events, events_cell, events_of, events_table
 
 __all__ = [
     "events_by_condition",
@@ -94,17 +94,12 @@ def spread_table(columns: list[tuple[str, list[EpisodeResult]]], metric: str) ->
     return f"{metric}, median / worst episode:\n\n" + "\n".join(lines)
 
 
-def _event_cell(counts: dict[str, tuple[int, int]]) -> str:
-    happened = [f"{name} {k}/{n}" for name, (k, n) in counts.items() if k]
-    return ", ".join(happened) if happened else f"none of {next(iter(counts.values()))[1]}"
-
-
 def events_by_condition(columns: list[tuple[str, list[EpisodeResult]]], events) -> str:
     """Policies as rows, one column per condition: the safety events that happened (k/n episodes)."""
     lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
     counts = [count_events(res, events) for _, res in columns]
     for policy in list(dict.fromkeys(r.policy for _, res in columns for r in res)):
-        lines.append(f"| {policy} | " + " | ".join(_event_cell(c[policy]) if policy in c else "" for c in counts) + " |")
+        lines.append(f"| {policy} | " + " | ".join(events_cell(c[policy]) if policy in c else "" for c in counts) + " |")
     return "Safety events (episodes in which each happened, k/n):\n\n" + "\n".join(lines)
 
 
@@ -260,7 +255,7 @@ def _summary(conditions, nominal_rows: list[Summary], metric: str, unit: str, ev
         per = [(label, r.mean) for label, rows, _ in conditions for r in rows if r.policy == policy and r.metric == metric]
         worst, median = max(per, key=lambda c: c[1]), float(np.median([v for _, v in per]))
         lines.append(f"| {policy} | {_fmt(at_nominal.get(policy, float('nan')))} | {_fmt(mean)} | {_fmt(median)} "
-                     f"| {_fmt(worst[1])} ({worst[0]}) | {_event_cell(totals[policy])} |")  # fmt: skip
+                     f"| {_fmt(worst[1])} ({worst[0]}) | {events_cell(totals[policy])} |")  # fmt: skip
     return (f"## Suite summary\n\n{metric} ({unit}) over the {len(conditions)} mismatched conditions above (each varied value and "
             "the randomized episodes; nominal excluded): the mean, median and worst of the conditions' means, and the safety "
             "events over all their episodes:\n\n" + "\n".join(lines))  # fmt: skip

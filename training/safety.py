@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from gaitgym.envs.core.metrics import SafetyEvent
 
-__all__ = ["DIVERGED", "count_events", "events_of", "events_table"]
+__all__ = ["DIVERGED", "count_events", "events_cell", "events_of", "events_table"]
 
 DIVERGED = SafetyEvent("diverged", "unstable", 0.5, "the simulation diverged (the episode was truncated, flagged sim_unstable)")
 
@@ -28,6 +28,12 @@ def count_events(results, events) -> dict[str, dict[str, tuple[int, int]]]:
         mine = [r.metrics for r in results if r.policy == policy]
         out[policy] = {e.name: (sum(e.happened(m) for m in mine), len(mine)) for e in events}
     return out
+
+
+def events_cell(counts: dict[str, tuple[int, int]]) -> str:
+    """``belt_slip 9/20, scuff 1/20`` of the events that happened, ``none of 20`` where none did."""
+    happened = [f"{name} {k}/{n}" for name, (k, n) in counts.items() if k]
+    return ", ".join(happened) if happened else f"none of {next(iter(counts.values()))[1]}"
 
 
 def events_table(results, events) -> str:
