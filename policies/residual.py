@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["WRAPPER", "ResidualPolicy", "ResidualVecEnv", "ResidualWrapper", "augmented_space", "from_env_wrapper", "make_base"]
+__all__ = ["WRAPPER", "ResidualPolicy", "ResidualVecEnv", "ResidualWrapper", "augmented_space", "env_wrappers", "from_env_wrapper", "make_base"]
 
 WRAPPER = "gaitgym.policies.residual.ResidualWrapper"  # its name in rl-zoo's env_wrapper
 
@@ -76,22 +76,36 @@ def check_scale(scale) -> float:
     return float(scale)
 
 
-def from_env_wrapper(spec) -> tuple[str, float] | None:
-    """``(base, scale)`` of an rl-zoo ``env_wrapper`` value that is this module's
-    :class:`ResidualWrapper`; ``None`` for no wrapper.  Any other wrapper is refused: gaitgym
-    could neither train nor evaluate with it faithfully."""
+def env_wrappers(spec) -> tuple[str | None, float, bool]:
+    """``(base, scale, past_action)`` of an rl-zoo ``env_wrapper`` value: this module's
+    :class:`ResidualWrapper` (``base`` None without one), then optionally
+    :class:`~gaitgym.policies.history.PastActionWrapper`, in that order.  Any other wrapper is
+    refused: gaitgym could neither train nor evaluate with it faithfully."""
+    from gaitgym.policies.history import WRAPPER as PAST_ACTION
+
     if spec is None or spec == []:
-        return None
+        return None, 0.2, False
     entries = spec if isinstance(spec, list) else [spec]
     names = [next(iter(e)) if isinstance(e, dict) and len(e) == 1 else e for e in entries]
-    if len(entries) != 1 or names[0] != WRAPPER:
-        raise ValueError(f"env_wrapper {spec!r} is not supported: gaitgym knows only [{{{WRAPPER}: {{base: ..., scale: ...}}}}]")
-    kwargs = entries[0][WRAPPER] if isinstance(entries[0], dict) else {}
-    kwargs = kwargs or {}
+    allowed = f"[{{{WRAPPER}: {{base: ..., scale: ...}}}}, {PAST_ACTION}] (either, or both in this order)"
+    if names not in ([WRAPPER], [PAST_ACTION], [WRAPPER, PAST_ACTION]):
+        raise ValueError(f"env_wrapper {spec!r} is not supported: gaitgym knows only {allowed}")
+    past_action = names[-1] == PAST_ACTION
+    if isinstance(entries[-1], dict) and past_action and entries[-1][PAST_ACTION]:
+        raise ValueError(f"{PAST_ACTION} takes no arguments, got {entries[-1][PAST_ACTION]!r}")
+    if names[0] != WRAPPER:
+        return None, 0.2, past_action
+    kwargs = (entries[0][WRAPPER] if isinstance(entries[0], dict) else {}) or {}
     unknown = sorted(set(kwargs) - {"base", "scale"})
     if "base" not in kwargs or unknown:
         raise ValueError(f"{WRAPPER} takes base (a baseline name) and scale, got {sorted(kwargs)}")
-    return str(kwargs["base"]), check_scale(kwargs.get("scale", 0.2))
+    return str(kwargs["base"]), check_scale(kwargs.get("scale", 0.2)), past_action
+
+
+def from_env_wrapper(spec) -> tuple[str, float] | None:
+    """``(base, scale)`` of the residual in an rl-zoo ``env_wrapper`` value (:func:`env_wrappers`); ``None`` without one."""
+    base, scale, _ = env_wrappers(spec)
+    return None if base is None else (base, scale)
 
 
 def _gym_wrapper():

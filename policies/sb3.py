@@ -50,7 +50,7 @@ __all__ = [
     "training_record",
 ]
 
-ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg")
+ALGORITHMS = ("ppo", "sac", "td3", "tqc", "a2c", "ddpg", "ppo_lstm")
 
 _SIGNATURES = (  # parameters stored in the zip's "data" that only one algorithm has
     ("tqc", "top_quantiles_to_drop_per_net"),
@@ -78,7 +78,7 @@ def _algorithms():
     try:
         import sb3_contrib
 
-        algos["tqc"] = sb3_contrib.TQC
+        algos["tqc"], algos["ppo_lstm"] = sb3_contrib.TQC, sb3_contrib.RecurrentPPO
     except ImportError:
         pass
     return algos
@@ -117,6 +117,8 @@ class TrainingRecord:
     zoo_folder: Path | None = None
     residual: str | None = None  # the baseline a residual policy corrects (gaitgym.policies.residual)
     residual_scale: float = 0.2
+    frame_stack: int = 1  # observation history (gaitgym.policies.history)
+    past_action: bool = False
 
 
 class _PlainLoader:
@@ -161,12 +163,14 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
         config = _PlainLoader.load((folder / "config.yml").read_text()) or {}
     except yaml.YAMLError as exc:
         raise ValueError(f"cannot read the rl-baselines3-zoo run files in {folder} as plain data: {exc}") from None
-    from gaitgym.policies.residual import from_env_wrapper
+    from gaitgym.policies.history import check_frame_stack
+    from gaitgym.policies.residual import env_wrappers
 
     kwargs = config.get("policy_kwargs")
     env_kwargs = {**(args.get("env_kwargs") or {}), **(config.get("env_kwargs") or {})}  # rl-zoo's precedence
-    try:  # a residual policy trained through rl-zoo's env_wrapper; any other wrapper cannot be rebuilt
-        base, scale = from_env_wrapper(config.get("env_wrapper")) or (None, 0.2)
+    try:  # a residual policy and past actions through rl-zoo's env_wrapper; any other wrapper cannot be rebuilt
+        base, scale, past_action = env_wrappers(config.get("env_wrapper"))
+        frame_stack = check_frame_stack(config.get("frame_stack") or 1)
     except ValueError as exc:
         raise ValueError(f"{folder / 'config.yml'}: {exc}") from None
     env_id = args.get("env")
@@ -177,7 +181,7 @@ def _zoo_record(path: Path, folder: Path) -> TrainingRecord:
     return TrainingRecord(
         "rl-zoo", folder, args.get("algo"), env_id, config.get("policy", "MlpPolicy"),
         kwargs if isinstance(kwargs, dict) or kwargs is None else None, bool(config.get("use_sde", False)),
-        env_kwargs, None, bool(config.get("normalize", False)), None, folder, base, scale,
+        env_kwargs, None, bool(config.get("normalize", False)), None, folder, base, scale, frame_stack, past_action,
     )  # fmt: skip
 
 
@@ -221,7 +225,7 @@ def training_record(path: Path | str) -> TrainingRecord | None:
         source, where, data.get("algo"), data.get("env_id"), data.get("policy", "MlpPolicy"), dict(data.get("policy_kwargs") or {}),
         bool((data.get("algo_kwargs") or {}).get("use_sde", False)), dict(data.get("env_kwargs") or {}), data.get("env_config"),
         data.get("normalize") is not None, _norm_obs(data.get("normalize")), None, data.get("residual"),
-        float(data.get("residual_scale", 0.2)),
+        float(data.get("residual_scale", 0.2)), int(data.get("frame_stack", 1)), bool(data.get("past_action", False)),
     )  # fmt: skip
 
 
@@ -302,12 +306,17 @@ def _load_weights(path: Path, policy) -> None:
 
 
 class SB3Policy:
-    """A trained policy: its SB3 network and frozen normalization statistics (never updated)."""
+    """A trained policy: its SB3 network, frozen normalization statistics (never updated) and its
+    memory of the episode (past action, frame stack, recurrent state: :class:`~gaitgym.policies.history.History`),
+    cleared by ``reset``."""
 
-    def __init__(self, policy, statistics: Statistics | None = None, name: str = "sb3"):
+    def __init__(self, policy, statistics: Statistics | None = None, name: str = "sb3", history=None):
+        from gaitgym.policies.history import History
+
         self.policy = policy
         self.statistics = statistics
         self.name = name
+        self.history = history if history is not None else History(policy.action_space.shape[0])
 
     @classmethod
     def load(cls, path, env, env_id: str | None = None, name: str | None = None, trust: bool = False) -> SB3Policy:
@@ -321,17 +330,22 @@ class SB3Policy:
         record = training_record(path)
         own = zip_record(path) or {}
         _check_agrees(path, own, record)
-        if record is not None and record.residual:  # the learned part also sees the base controller's action
-            from gaitgym.policies.residual import augmented_space
+        from gaitgym.policies.history import History, with_past_action
+        from gaitgym.policies.residual import augmented_space
 
+        if record is not None and record.residual:  # the learned part also sees the base controller's action
             obs_space = augmented_space(obs_space, act_space)
-        _check_fits(path, data, record, own, env_id, obs_space.shape, act_space.shape)
+        if record is not None and record.past_action:  # ... and the action it took before
+            obs_space = with_past_action(obs_space, act_space)
+        history = History(act_space.shape[0], record.frame_stack if record else 1, record.past_action if record else False)
+        input_space = _stacked(obs_space, history.frame_stack)  # what the network sees
+        _check_fits(path, data, record, own, env_id, input_space.shape, act_space.shape)
         policy_class = _alias(record) if record is not None and record.policy_kwargs is not None else None
         if policy_class is not None:  # rebuilt from the record: only the weights are read
             kwargs = policy_kwargs_for_sb3(record.policy_kwargs)
             if record.use_sde:  # (the algorithms pass it to the policies that have it; False is their default)
                 kwargs.setdefault("use_sde", True)
-            policy = policy_class(obs_space, act_space, lambda _: 0.0, **kwargs)
+            policy = policy_class(input_space, act_space, lambda _: 0.0, **kwargs)
             _load_weights(path, policy)
         elif trust:
             policy = _algorithms()[algorithm_of(path)].load(path, device="cpu").policy
@@ -341,7 +355,7 @@ class SB3Policy:
             raise TrustRequired(f"{path}: {why}, so its policy class and spaces are known only from the zip's pickled entries")
         policy.set_training_mode(False)
         statistics = _statistics(path, record, own, obs_space.shape, trust)
-        learned = cls(policy, statistics, name or path.parent.name)
+        learned = cls(policy, statistics, name or path.parent.name, history)
         if record is not None and record.residual:
             from gaitgym.policies.residual import ResidualPolicy, make_base
 
@@ -349,13 +363,34 @@ class SB3Policy:
         return learned
 
     def reset(self, seed: int | None = None) -> None:
-        pass
+        self.history.reset()
+
+    def _normalize(self, obs: np.ndarray) -> np.ndarray:
+        if self.statistics is not None and self.statistics.norm_obs:
+            return self.statistics.normalize(obs).astype(np.float32)
+        return obs
 
     def predict(self, obs, state=None, episode_start=None, deterministic: bool = True):
-        obs = np.asarray(obs, dtype=np.float32)
-        if self.statistics is not None and self.statistics.norm_obs:
-            obs = self.statistics.normalize(obs).astype(np.float32)
-        return self.policy.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        """The action for ``obs``; the episode's memory is this policy's own (``state`` and
+        ``episode_start``, where given, are a caller's recurrent state and override it)."""
+        h = self.history
+        x = h.inputs(obs, self._normalize)
+        if state is None:
+            state = h.state
+        if episode_start is None:
+            episode_start = np.full(x.shape[:-1] or (1,), h.episode_start)
+        action, state = self.policy.predict(x, state=state, episode_start=episode_start, deterministic=deterministic)
+        h.advance(action, state)
+        return action, state
+
+
+def _stacked(space, k: int):
+    """``space`` as a ``k``-frame stack sees it (SB3's VecFrameStack of a flat Box: the frames side by side)."""
+    from gymnasium import spaces
+
+    if k == 1:
+        return space
+    return spaces.Box(np.tile(space.low, k), np.tile(space.high, k), dtype=space.dtype)
 
 
 def _alias(record: TrainingRecord):
@@ -366,7 +401,7 @@ def _alias(record: TrainingRecord):
 
 # what a gaitgym model zip's own record says (training/storage.py) against its training record's field
 _OWN_FIELDS = (("algo", "algo"), ("policy", "policy"), ("policy_kwargs", "policy_kwargs"), ("residual", "residual"),
-               ("residual_scale", "residual_scale"))  # fmt: skip
+               ("residual_scale", "residual_scale"), ("frame_stack", "frame_stack"), ("past_action", "past_action"))  # fmt: skip
 
 
 def _check_agrees(path: Path, own: dict, record: TrainingRecord | None) -> None:

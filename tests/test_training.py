@@ -25,6 +25,8 @@ TINY = {
         "noise_std": 0.1,
         "policy_kwargs": {"net_arch": [16]},
     },
+    "ppo_lstm": {"n_envs": 2, "n_steps": 128, "batch_size": 64, "n_epochs": 2, "normalize": True, "policy": "MlpLstmPolicy",
+                 "policy_kwargs": {"net_arch": [16], "lstm_hidden_size": 8}},
     "tqc": {
         "learning_starts": 100,
         "buffer_size": 2000,
@@ -77,7 +79,7 @@ def run_dirs(tmp_path):
     return sorted((tmp_path / "runs").glob("BionicAnkle-v0__*"))
 
 
-@pytest.mark.parametrize("algo", ["ppo", "sac", "td3", "tqc"])
+@pytest.mark.parametrize("algo", ["ppo", "sac", "td3", "tqc", "ppo_lstm"])
 def test_each_algorithm_trains_and_evaluates(tmp_path, algo):
     cli(*train_args(tmp_path, algo, 400))
     (run,) = run_dirs(tmp_path)
@@ -93,6 +95,20 @@ def test_each_algorithm_trains_and_evaluates(tmp_path, algo):
     out = cli(
         "eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--env-kwargs", "n_cycles=1", "--no-plots", "--out", str(tmp_path)
     ).stdout
+    assert f"| {run.name} |" in out
+
+
+def test_a_run_with_observation_history_resumes_and_is_scored_with_it(tmp_path):
+    """``--frame-stack`` and ``--past-action`` travel with the run: the resumed model steps the same
+    stacked inputs (its statistics are of the unstacked observation), and ``eval`` rebuilds them."""
+    cli(*train_args(tmp_path, "ppo", 256, "--frame-stack", "3", "--past-action"))
+    (run,) = run_dirs(tmp_path)
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    assert (config["frame_stack"], config["past_action"]) == (3, True)
+    cli("train", "--resume", str(run), "--timesteps", "512", "--quiet")
+    assert yaml.safe_load((run / "status.yaml").read_text())["timesteps"] == 512
+    out = cli("eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--env-kwargs", "n_cycles=1", "--no-plots",
+              "--out", str(tmp_path)).stdout  # fmt: skip
     assert f"| {run.name} |" in out
 
 
@@ -678,3 +694,35 @@ def test_rl_zoo3_trains_our_ids_with_the_installed_yaml(tmp_path):
     assert "Env settings scored: preview_times=[0.1]." in cli(*base, "--trust", "--default-settings").stdout
     clash = cli(*base, "--trust", "--env-kwargs", "preview_times=[0.05]", check=False)
     assert clash.returncode == 2 and "preview_times=[0.05] (trained with [0.1])" in clash.stderr
+
+
+def test_rl_zoo3_trains_observation_history_and_gaitgym_scores_it(tmp_path):
+    """rl-zoo's ``frame_stack`` and the past-action wrapper in its ``env_wrapper`` (after the
+    residual): the zoo's model is rebuilt with the same stacked inputs (its zip's observation space
+    says their size; a policy rebuilt without them is refused for it)."""
+    pytest.importorskip("rl_zoo3", reason="the [zoo] extra is not installed")
+    from gaitgym.policies.history import WRAPPER as PAST_ACTION
+    from gaitgym.training.run_config import hyperparams_path
+
+    entry = yaml.safe_load(hyperparams_path("ppo").read_text())[ID]
+    entry.update(frame_stack=2, env_wrapper=[*entry["env_wrapper"], PAST_ACTION], n_envs=2, n_steps=128, batch_size=64, n_epochs=1)
+    conf = tmp_path / "ppo.yml"
+    conf.write_text(yaml.safe_dump({ID: entry}))
+    args = ["--algo", "ppo", "--env", ID, "--gym-packages", "gaitgym", "--conf-file", str(conf), "-n", "256",
+            "--env-kwargs", "n_cycles:1", "--eval-freq", "-1", "-f", str(tmp_path / "logs"), "--seed", "0"]  # fmt: skip
+    out = subprocess.run([sys.executable, "-m", "rl_zoo3.train", *args], cwd=tmp_path, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-3000:]
+    (run,) = (tmp_path / "logs" / "ppo").glob("gaitgym-BionicAnkle-v0_*")
+    import gymnasium as gym
+
+    from gaitgym.policies import make_policy
+
+    env = gym.make(ID, n_cycles=1)
+    policy = make_policy(str(run / "gaitgym-BionicAnkle-v0.zip"), env, trust=True)
+    history = policy.learned.history
+    assert (history.frame_stack, history.past_action) == (2, True)
+    obs, _ = env.reset(seed=0)
+    for _ in range(3):
+        obs, *_ = env.step(policy.predict(obs)[0])
+    scored = cli("eval", "--env", ID, "--policy", str(run), "--seeds", "0", "--no-plots", "--trust", "--out", str(tmp_path / "r")).stdout
+    assert f"| {run.name} |" in scored

@@ -296,6 +296,10 @@ def main(argv=None):
                f"--eval-freq {cfg.eval_freq} --n-envs {cfg.n_envs} --vec-env {cfg.vec_env}")  # fmt: skip
     if cfg.residual:
         command += f" --residual {cfg.residual} --residual-scale {cfg.residual_scale:g}"
+    if cfg.frame_stack > 1:
+        command += f" --frame-stack {cfg.frame_stack}"
+    if cfg.past_action:
+        command += " --past-action"
     randomize = (cfg.env_kwargs or {}).get("randomize") or {}
     steps = saved_timesteps(model)
     card = {
@@ -494,6 +498,9 @@ def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
     p, r = card["primary_metric"], card["robustness"]
     hours = card["wall_clock_s"] / 3600
     base = f", residual on `{cfg.residual}` (correction spans {cfg.residual_scale:g} of the action range)" if cfg.residual else ""
+    if cfg.frame_stack > 1 or cfg.past_action:
+        seen = [f"its last {cfg.frame_stack} observations"] if cfg.frame_stack > 1 else []
+        base += ", seeing " + " and ".join(seen + (["the action before each"] if cfg.past_action else []))
     randomized = ", ".join(f"`{k}` {v}" for k, v in card["trained_with_randomize"].items()) or "none"
     after = p["first_reached_best_baseline_after_s"]
     reached = (

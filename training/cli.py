@@ -22,6 +22,7 @@ from pathlib import Path
 import yaml
 
 from gaitgym.training.evaluate import policy_label
+from gaitgym.training.run_config import ALGORITHMS
 
 __all__ = ["main", "parse_env_kwargs"]
 
@@ -380,6 +381,8 @@ def train_config(args, seed: int):
         hyperparams=args.hyperparams,
         residual=args.residual,
         residual_scale=args.residual_scale,
+        frame_stack=args.frame_stack,
+        past_action=args.past_action,
         **_settings(args),
     )
 
@@ -676,7 +679,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_compare)
     p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
     p.add_argument("--env", type=env_id_arg, help="registered env id")
-    p.add_argument("--algo", choices=["ppo", "sac", "td3", "tqc"])
+    p.add_argument("--algo", choices=list(ALGORITHMS), help="ppo_lstm: sb3-contrib's RecurrentPPO (MlpLstmPolicy)")
     p.add_argument("--seed", type=seed_int, default=0, help="training seed")
     p.add_argument("--seeds", nargs="+", type=seed_int, help="several seeds, in parallel processes up to the core count")
     p.add_argument("--n-envs", type=positive_int, help="parallel envs (default: from the YAML)")
@@ -686,6 +689,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint-freq", type=positive_int, help="environment steps between checkpoints")
     p.add_argument("--residual", metavar="BASELINE", help="learn a correction to this baseline's actions (a residual policy)")
     p.add_argument("--residual-scale", type=float, help="share of the action range a residual correction spans (default 0.2)")
+    p.add_argument("--frame-stack", type=positive_int, help="the policy sees its last K observations (default: from the YAML, else 1)")
+    p.add_argument("--past-action", action=argparse.BooleanOptionalAction, default=None,
+                   help="each observation carries the action taken before it (default: from the YAML)")
     p.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest checkpoint")
     _add_trust(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or console logging")
@@ -694,7 +700,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_train)
     p = sub.add_parser("sweep", help="Optuna hyperparameter sweep (SQLite under runs/ or --storage)")
     p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
-    p.add_argument("--algo", required=True, choices=["ppo", "sac", "td3", "tqc"])
+    p.add_argument("--algo", required=True, choices=list(ALGORITHMS))
     p.add_argument("--trials", type=positive_int, default=10, help="trials this process runs")
     p.add_argument(
         "--storage",
@@ -747,7 +753,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--gamma-step", type=positive_float, default=0.001, help="continuation: the slope step (rad)")
     p.set_defaults(func=_cmd_limit_cycle)
     p = sub.add_parser("hyperparams", help="the installed hyperparameter YAMLs (paths or contents)")
-    p.add_argument("algo", nargs="?", choices=["ppo", "sac", "td3", "tqc", "sweep"], help="one file (default: list them)")
+    p.add_argument("algo", nargs="?", choices=[*ALGORITHMS, "sweep"], help="one file (default: list them)")
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
     p.set_defaults(func=_cmd_hyperparams)
     p = sub.add_parser("compile", help="compile and cache the envs' kernels now (else a first run compiles them, a few s per env)")

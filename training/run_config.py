@@ -2,9 +2,11 @@
 
 ``training/hyperparams/<algo>.yml`` holds one entry per env id and a ``default`` entry, so any
 registered id trains.  Reserved keys: ``n_timesteps``, ``policy``, ``n_envs``, ``normalize``
-(bool or VecNormalize kwargs), ``policy_kwargs``, ``env_kwargs``, and for a residual policy
-``env_wrapper`` (rl-zoo's key, naming :class:`gaitgym.policies.residual.ResidualWrapper` with its
-base and scale; ``residual``/``residual_scale`` say the same but rl-zoo does not know them);
+(bool or VecNormalize kwargs), ``policy_kwargs``, ``env_kwargs``, ``frame_stack`` (rl-zoo's key: the
+policy sees its last k observations), and ``env_wrapper`` (rl-zoo's key, naming
+:class:`gaitgym.policies.residual.ResidualWrapper` with its base and scale for a residual policy,
+and/or :class:`gaitgym.policies.history.PastActionWrapper` for observations that carry the action
+before them; ``residual``/``residual_scale``/``past_action`` say the same but rl-zoo does not know them);
 every other key is passed to the algorithm's constructor.  The resolved :class:`RunConfig` is written to each run directory
 and is all that ``--resume`` needs.
 """
@@ -21,8 +23,9 @@ import yaml
 __all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "load_hyperparams", "recipe", "resolve"]
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
-ALGORITHMS = ("ppo", "sac", "td3", "tqc")
-RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "env_wrapper", "residual", "residual_scale")
+ALGORITHMS = ("ppo", "sac", "td3", "tqc", "ppo_lstm")  # ppo_lstm: sb3-contrib's RecurrentPPO (rl-zoo's name)
+RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "env_wrapper", "residual", "residual_scale",
+            "frame_stack", "past_action")
 VEC_ENVS = ("dummy", "subproc", "batch")
 
 
@@ -49,6 +52,10 @@ class RunConfig:
     # action range a correction spans (gaitgym.policies.residual)
     residual: str | None = None
     residual_scale: float = 0.2
+    # observation history (gaitgym.policies.history): the last frame_stack observations, each with
+    # the action taken before it where past_action
+    frame_stack: int = 1
+    past_action: bool = False
 
     def __post_init__(self):
         if self.algo not in ALGORITHMS:
@@ -61,6 +68,11 @@ class RunConfig:
                 raise ValueError(f"{name} must be a positive integer, got {value!r}")
         if isinstance(self.residual_scale, bool) or not isinstance(self.residual_scale, (int, float)) or not 0 < self.residual_scale <= 2:
             raise ValueError(f"residual_scale must be a number in (0, 2], got {self.residual_scale!r}")
+        from gaitgym.policies.history import check_frame_stack
+
+        check_frame_stack(self.frame_stack)
+        if not isinstance(self.past_action, bool):
+            raise ValueError(f"past_action must be true or false, got {self.past_action!r}")
         if self.residual is not None:
             from gaitgym.policies import baseline_names
 
@@ -76,6 +88,7 @@ class RunConfig:
         return {
             "env_id": canonical_id(self.env_id), "algo": self.algo, "policy": self.policy, "policy_kwargs": self.policy_kwargs,
             "residual": self.residual, "residual_scale": self.residual_scale,
+            "frame_stack": self.frame_stack, "past_action": self.past_action,
             "interface": interface_of(self.env_id, self.env_config or {}),
         }  # fmt: skip
 
@@ -160,6 +173,8 @@ def resolve(
     overrides: dict | None = None,
     residual: str | None = None,
     residual_scale: float | None = None,
+    frame_stack: int | None = None,
+    past_action: bool | None = None,
     **settings,
 ) -> RunConfig:
     """Hyperparameters for (env, algo) with command-line values on top.
@@ -173,10 +188,13 @@ def resolve(
     normalize = hp.pop("normalize", False)
     normalize = {} if normalize is True else (dict(normalize) if normalize else None)
     n_timesteps, n = hp.pop("n_timesteps", 100_000), hp.pop("n_envs", 1)
-    from gaitgym.policies.residual import from_env_wrapper
+    from gaitgym.policies.residual import env_wrappers
 
-    # a residual policy, in rl-zoo's form (env_wrapper: the ResidualWrapper) or as gaitgym's own keys
-    yaml_base, yaml_scale = from_env_wrapper(hp.get("env_wrapper")) or (hp.get("residual"), hp.get("residual_scale", 0.2))
+    # a residual policy and past actions, in rl-zoo's form (env_wrapper) or as gaitgym's own keys
+    yaml_base, yaml_scale, yaml_past = env_wrappers(hp.get("env_wrapper"))
+    if yaml_base is None:
+        yaml_base, yaml_scale = hp.get("residual"), hp.get("residual_scale", 0.2)
+    yaml_past = yaml_past or hp.get("past_action", False)
     cfg = RunConfig(
         env_id=env_id,
         algo=algo,
@@ -193,6 +211,8 @@ def resolve(
         env_config=env_config,
         residual=residual if residual is not None else yaml_base,
         residual_scale=float(residual_scale if residual_scale is not None else yaml_scale),
+        frame_stack=frame_stack if frame_stack is not None else hp.get("frame_stack", 1),
+        past_action=past_action if past_action is not None else yaml_past,
         **settings,
     )
     return cfg

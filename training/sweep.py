@@ -99,18 +99,14 @@ def _objective(cfg_for, root: Path):
     optuna = _optuna()
 
     def objective(trial):
-        from stable_baselines3.common.vec_env import VecNormalize
-
         from gaitgym.training.callbacks import EpisodeInfoCallback, SaveBestCallback, TrialEvalCallback
-        from gaitgym.training.train import _eval_env, make_model, make_venv, say_rounding
+        from gaitgym.training.train import _eval_env, make_model, make_venv, model_venv, say_rounding
 
         cfg: RunConfig = cfg_for(trial)
         run_dir = root / f"trial_{trial.number}"
         run_dir.mkdir(parents=True, exist_ok=True)
         cfg.save(run_dir / "config.yaml")
-        venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor")
-        if cfg.normalize is not None:
-            venv = VecNormalize(venv, **cfg.normalize)
+        venv = model_venv(cfg, make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor"))
         model = make_model(cfg, venv, tensorboard_log=str(run_dir / "logs"))
         evaluation = TrialEvalCallback(
             _eval_env(cfg),

@@ -60,6 +60,7 @@ __all__ = [
     "usable_checkpoint",
     "make_model",
     "make_venv",
+    "model_venv",
     "new_run_dir",
     "resume",
     "say_rounding",
@@ -92,15 +93,16 @@ class Interrupted(KeyboardInterrupt):
 def algorithm_class(name: str):
     import stable_baselines3 as sb3
 
-    if name == "tqc":
+    contrib = {"tqc": "TQC", "ppo_lstm": "RecurrentPPO"}  # sb3-contrib's (rl-zoo's names)
+    if name in contrib:
         try:
-            from sb3_contrib import TQC
+            import sb3_contrib
         except ImportError as exc:
-            raise ValueError("TQC needs sb3-contrib: pip install sb3-contrib") from exc
-        return TQC
+            raise ValueError(f"{name} ({contrib[name]}) needs sb3-contrib: pip install sb3-contrib") from exc
+        return getattr(sb3_contrib, contrib[name])
     classes = {"ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3}
     if name not in classes:
-        raise ValueError(f"unknown algorithm {name!r}; allowed: {[*classes, 'tqc']}")
+        raise ValueError(f"unknown algorithm {name!r}; allowed: {[*classes, *contrib]}")
     return classes[name]
 
 
@@ -164,7 +166,9 @@ def say_rounding(model, steps: int, what: str = "--timesteps") -> None:
 
 def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None = None):
     """SB3 VecEnv of ``cfg.env_id``: ``dummy``, ``subproc`` or ``batch`` (``mujoco.batch`` physics),
-    wrapped in a :class:`~gaitgym.policies.residual.ResidualVecEnv` for a residual policy.
+    wrapped in a :class:`~gaitgym.policies.residual.ResidualVecEnv` for a residual policy and a
+    :class:`~gaitgym.policies.history.PastActionVecEnv` where observations carry the past action
+    (below normalization; the frame stack goes above it: :func:`model_venv`).
 
     Subprocess workers get the ``gaitgym:`` form of the id so that they register it themselves.  An
     env without a batch-ready task (no ``task_class``) falls back to DummyVecEnv, saying so.
@@ -204,7 +208,27 @@ def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None =
 
         base = make_base(cfg.residual, gym.make(cfg.env_id.split(":", 1)[-1], **cfg.env_kwargs), cfg.env_id)
         venv = ResidualVecEnv(venv, base, cfg.residual_scale)
+    if cfg.past_action:
+        from gaitgym.policies.history import PastActionVecEnv
+
+        venv = PastActionVecEnv(venv)
     return venv
+
+
+def model_venv(cfg: RunConfig, venv, statistics=None, training: bool = True):
+    """What the model steps: ``venv`` (:func:`make_venv`) normalized as ``cfg`` says (fresh, or
+    from ``statistics``), then its last ``cfg.frame_stack`` observations stacked (SB3's
+    ``VecFrameStack``, above normalization as rl-zoo stacks: :mod:`gaitgym.policies.history`)."""
+    from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
+
+    if statistics is not None:
+        venv = statistics.to_vecnormalize(venv, training=training)
+    elif cfg.normalize is not None and training:
+        venv = VecNormalize(venv, **cfg.normalize)
+    elif cfg.normalize is not None:  # an evaluation env: its statistics are the training env's (EvalCallback syncs them)
+        keep = {k: v for k, v in cfg.normalize.items() if k in ("norm_obs", "clip_obs", "epsilon")}
+        venv = VecNormalize(venv, training=False, norm_reward=False, **keep)
+    return VecFrameStack(venv, cfg.frame_stack) if cfg.frame_stack > 1 else venv
 
 
 def new_run_dir(root: Path, env_id: str, algo: str, seed: int) -> Path:
@@ -247,13 +271,8 @@ def _previous_best(run_dir: Path) -> float:
 
 
 def _eval_env(cfg: RunConfig):
-    from stable_baselines3.common.vec_env import VecNormalize
-
     env = make_venv(cfg, 1, cfg.seed + 10_000)  # reseeded so before each evaluation (MetricEvalCallback)
-    if cfg.normalize is not None:
-        keep = {k: v for k, v in cfg.normalize.items() if k in ("norm_obs", "clip_obs", "epsilon")}
-        env = VecNormalize(env, training=False, norm_reward=False, **keep)
-    return env
+    return model_venv(cfg, env, training=False)
 
 
 class _Signals:
@@ -367,7 +386,7 @@ def _disk_full(run_dir: Path, model, exc: OSError) -> str:
 def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progress: bool = True) -> TrainResult:
     """Train ``cfg`` in a new run directory under ``root``."""
     algorithm_class(cfg.algo)
-    probe = make_venv(cfg, 1, cfg.seed)  # a bad device or hyperparameter fails here, before any folder is made
+    probe = model_venv(cfg, make_venv(cfg, 1, cfg.seed), training=False)  # a bad device or hyperparameter fails here, before any folder is made
     try:
         make_model(cfg, probe)
     finally:
@@ -382,11 +401,7 @@ def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progre
 def _start(cfg: RunConfig, run_dir: Path, steps: int, quiet: bool, progress: bool, segment: str) -> TrainResult:
     """Train a fresh model of ``cfg`` for ``steps`` in ``run_dir`` (a new run, or one stopped
     before its first checkpoint), logging to ``segment``."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
-    venv = make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / segment)
-    if cfg.normalize is not None:
-        venv = VecNormalize(venv, **cfg.normalize)
+    venv = model_venv(cfg, make_venv(cfg, cfg.n_envs, cfg.seed, run_dir / "monitor" / segment))
     try:
         model = make_model(cfg, venv, verbose=0 if quiet else 1)
     except ValueError:
@@ -424,10 +439,11 @@ def usable_checkpoint(cfg: RunConfig, run_dir: Path, trust: bool = False) -> Pat
             if problem is None:
                 try:
                     if reference is None:
-                        reference = make_model(cfg, make_venv(cfg, 1, cfg.seed), verbose=0)
+                        probe = make_venv(cfg, 1, cfg.seed)
+                        want = probe.observation_space.shape  # what the statistics normalize (below the frame stack)
+                        reference = make_model(cfg, model_venv(cfg, probe, training=False), verbose=0)
                     if normalized:
                         shape = _statistics_of(path, trust).obs_mean.shape
-                        want = reference.observation_space.shape
                         if shape != want:
                             raise ValueError(f"its statistics are for observations of shape {shape}, the env gives {want}")
                     _restore(reference, path)
@@ -503,8 +519,7 @@ def resume(
         # a resumed run's seed differs, so its episodes are new samples rather than a replay
         segment = _segment(run_dir, steps)
         venv = make_venv(cfg, cfg.n_envs, cfg.seed + steps, run_dir / "monitor" / segment)
-        if normalized:
-            venv = _statistics_of(checkpoint, trust).to_vecnormalize(venv, training=True)
+        venv = model_venv(cfg, venv, _statistics_of(checkpoint, trust) if normalized else None)
         model = make_model(cfg, venv, verbose=0 if quiet else 1)
         _restore(model, checkpoint)
         if getattr(model, "replay_buffer", None) is not None:
