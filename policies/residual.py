@@ -23,7 +23,16 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["WRAPPER", "ResidualPolicy", "ResidualVecEnv", "ResidualWrapper", "augmented_space", "env_wrappers", "from_env_wrapper", "make_base"]
+__all__ = [
+    "WRAPPER",
+    "ResidualPolicy",
+    "ResidualVecEnv",
+    "ResidualWrapper",
+    "augmented_space",
+    "env_wrappers",
+    "from_env_wrapper",
+    "make_base",
+]
 
 WRAPPER = "gaitgym.policies.residual.ResidualWrapper"  # its name in rl-zoo's env_wrapper
 

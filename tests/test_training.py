@@ -25,8 +25,15 @@ TINY = {
         "noise_std": 0.1,
         "policy_kwargs": {"net_arch": [16]},
     },
-    "ppo_lstm": {"n_envs": 2, "n_steps": 128, "batch_size": 64, "n_epochs": 2, "normalize": True, "policy": "MlpLstmPolicy",
-                 "policy_kwargs": {"net_arch": [16], "lstm_hidden_size": 8}},
+    "ppo_lstm": {
+        "n_envs": 2,
+        "n_steps": 128,
+        "batch_size": 64,
+        "n_epochs": 2,
+        "normalize": True,
+        "policy": "MlpLstmPolicy",
+        "policy_kwargs": {"net_arch": [16], "lstm_hidden_size": 8},
+    },
     "tqc": {
         "learning_starts": 100,
         "buffer_size": 2000,

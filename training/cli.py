@@ -690,8 +690,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--residual", metavar="BASELINE", help="learn a correction to this baseline's actions (a residual policy)")
     p.add_argument("--residual-scale", type=float, help="share of the action range a residual correction spans (default 0.2)")
     p.add_argument("--frame-stack", type=positive_int, help="the policy sees its last K observations (default: from the YAML, else 1)")
-    p.add_argument("--past-action", action=argparse.BooleanOptionalAction, default=None,
-                   help="each observation carries the action taken before it (default: from the YAML)")
+    p.add_argument(
+        "--past-action",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="each observation carries the action taken before it (default: from the YAML)",
+    )
     p.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest checkpoint")
     _add_trust(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar or console logging")

@@ -24,8 +24,19 @@ __all__ = ["ALGORITHMS", "HYPERPARAMS_DIR", "RunConfig", "hyperparams_path", "lo
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGORITHMS = ("ppo", "sac", "td3", "tqc", "ppo_lstm")  # ppo_lstm: sb3-contrib's RecurrentPPO (rl-zoo's name)
-RESERVED = ("n_timesteps", "policy", "n_envs", "normalize", "policy_kwargs", "env_kwargs", "env_wrapper", "residual", "residual_scale",
-            "frame_stack", "past_action")
+RESERVED = (
+    "n_timesteps",
+    "policy",
+    "n_envs",
+    "normalize",
+    "policy_kwargs",
+    "env_kwargs",
+    "env_wrapper",
+    "residual",
+    "residual_scale",
+    "frame_stack",
+    "past_action",
+)
 VEC_ENVS = ("dummy", "subproc", "batch")
 
 

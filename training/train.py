@@ -386,7 +386,8 @@ def _disk_full(run_dir: Path, model, exc: OSError) -> str:
 def train(cfg: RunConfig, root: Path | str = "runs", quiet: bool = False, progress: bool = True) -> TrainResult:
     """Train ``cfg`` in a new run directory under ``root``."""
     algorithm_class(cfg.algo)
-    probe = model_venv(cfg, make_venv(cfg, 1, cfg.seed), training=False)  # a bad device or hyperparameter fails here, before any folder is made
+    # a bad device or hyperparameter fails here, before any folder is made
+    probe = model_venv(cfg, make_venv(cfg, 1, cfg.seed), training=False)
     try:
         make_model(cfg, probe)
     finally:
