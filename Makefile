@@ -21,7 +21,7 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet torch==2.13.0
-	$(BIN)/python -m pip install --quiet -e ".[dev,train,sweep,video,zoo,docs]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,train,sweep,video,zoo,export,docs]"
 	$(BIN)/gaitgym compile
 	touch $(STAMP)
 

@@ -27,6 +27,8 @@ EXTRAS = {
     "imageio": "video",
     "imageio_ffmpeg": "video",
     "rl_zoo3": "zoo",
+    "onnx": "export",
+    "onnxruntime": "export",
 }
 
 
@@ -35,7 +37,13 @@ class MissingExtra(ImportError):
 
 
 # the modules whose presence says an extra is installed
-_PROBES = {"train": ("torch", "stable_baselines3"), "sweep": ("optuna",), "video": ("imageio",), "zoo": ("rl_zoo3",)}
+_PROBES = {
+    "train": ("torch", "stable_baselines3"),
+    "sweep": ("optuna",),
+    "video": ("imageio",),
+    "zoo": ("rl_zoo3",),
+    "export": ("onnx", "onnxruntime"),
+}
 
 
 def has(extra: str) -> bool:

@@ -30,6 +30,8 @@ TINY = {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_a
 def saved_run(tmp_path, algo="ppo", **options):
     """A model of the recipe with non-trivial normalization statistics, saved as a run directory."""
     hp = {**TINY, "n_envs": 1, "normalize": True, "env_kwargs": ENV}  # not the shipped recipe (its randomized draws, its residual)
+    if algo == "sac":
+        hp = {"n_envs": 1, "normalize": True, "env_kwargs": ENV, "learning_starts": 10, "policy_kwargs": {"net_arch": [16]}}
     if algo == "ppo_lstm":
         hp.update(policy="MlpLstmPolicy", policy_kwargs={"net_arch": [16], "lstm_hidden_size": 8, "log_std_init": -1.0})
     (tmp_path / "hp.yml").write_text(yaml.safe_dump({ID: hp}))

@@ -2,8 +2,8 @@
 documentation's results page (``docs/results.md``), the shipped policies' model cards into the
 learned-vs-classical table (there and in the README), the output of ``gaitgym limit-cycle
 --continuation`` into the CompassGait page, and the last runs of ``benchmarks/env_step.py``,
-``benchmarks/vec_env.py`` and ``benchmarks/cold_start.py`` (``results/benchmarks/``, where
-present) into the benchmarks page: each between its markers, in whichever file holds them.
+``benchmarks/vec_env.py``, ``benchmarks/cold_start.py`` and ``benchmarks/policy_inference.py``
+(``results/benchmarks/``, where present) into the benchmarks and deployment pages: each between its markers, in whichever file holds them.
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
@@ -31,7 +31,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
-BENCHMARKS = {name: (f"<!-- {name}:start -->", f"<!-- {name}:end -->") for name in ("env_step", "vec_env", "cold_start")}
+BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in ("env_step", "vec_env", "cold_start", "policy_inference")}
 # per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
 # digit).  The comparison tables are means over seeded episodes of deterministic controllers and
 # policies: another CPU moves them by last bits that the contact dynamics grow, far below 1 %.

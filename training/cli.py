@@ -261,6 +261,26 @@ def _cmd_eval(args) -> int:
     return 0
 
 
+def _cmd_export(args) -> int:
+    import gymnasium as gym
+
+    from gaitgym.extras import require
+    from gaitgym.policies import make_policy
+    from gaitgym.training.evaluate import policy_env_kwargs
+
+    require("export", "gaitgym export")
+    if args.out.suffix != ".onnx":
+        raise ValueError(f"--out must name a .onnx file, got {args.out}")
+    env = gym.make(args.env, **policy_env_kwargs(args.policy, args.env, parse_env_kwargs(args.env_kwargs)))
+    policy = make_policy(args.policy, env, trust=args.trust)
+    from gaitgym.policies.export import export_onnx, graph_io
+
+    path = export_onnx(policy, env, args.out)
+    inputs, outputs = graph_io(path)
+    print(f"{path}: inputs {', '.join(inputs)}; outputs {', '.join(outputs)} (see gaitgym.policies.export)")
+    return 0
+
+
 def _cmd_compare(args) -> int:
     from gaitgym.policies import baseline_names, pretrained_path
 
@@ -756,6 +776,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--gamma-max", type=finite_float, default=0.02, help="continuation: the largest slope (rad)")
     p.add_argument("--gamma-step", type=positive_float, default=0.001, help="continuation: the slope step (rad)")
     p.set_defaults(func=_cmd_limit_cycle)
+    p = sub.add_parser("export", help="write a learned policy (normalization, history, residual composition) to ONNX")
+    p.add_argument("--env", required=True, type=env_id_arg, help="registered env id")
+    p.add_argument("--policy", required=True, help="'pretrained', a run dir or a model .zip")
+    p.add_argument("--out", required=True, type=Path, help="the .onnx file to write")
+    p.add_argument("--env-kwargs", nargs="*", metavar="K=V", help="env settings the policy's interface needs (as for eval)")
+    p.add_argument("--trust", action="store_true", help="allow loading files that can only be unpickled (runs their code)")
+    p.set_defaults(func=_cmd_export)
     p = sub.add_parser("hyperparams", help="the installed hyperparameter YAMLs (paths or contents)")
     p.add_argument("algo", nargs="?", choices=[*ALGORITHMS, "sweep"], help="one file (default: list them)")
     p.add_argument("--path", action="store_true", help="print the path only (the folder if no algo is given)")
