@@ -412,7 +412,8 @@ def _kept(cfg, runs) -> list[Path]:
     return [TRAINING_RUNS / cfg.env_id.split("/")[-1] / Path(r).name for r in runs]
 
 
-SLIM = ("config.yaml", "versions.yaml", "status.yaml")  # what re-scoring a run needs, beside the model scored
+# what re-scoring a run needs, beside the model scored, and its logs' scalars (time to threshold: gaitgym.training.threshold)
+SLIM = ("config.yaml", "versions.yaml", "status.yaml")
 
 
 def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final") -> dict:
@@ -434,7 +435,7 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
     kept = _kept(cfg, runs)
     for run, target in zip(runs, kept):
         if run.resolve() != target.resolve():
-            for path in [*(run / name for name in SLIM), _model_path(run, model)]:
+            for path in [*(run / name for name in SLIM), _model_path(run, model), *sorted(run.glob("logs/from_*/progress.csv"))]:
                 (target / path.relative_to(run)).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy(path, target / path.relative_to(run))
     with tempfile.TemporaryDirectory() as tmp:

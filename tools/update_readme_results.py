@@ -7,7 +7,7 @@ learned-vs-classical table (there and in the README), the output of ``gaitgym li
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
-python tools/update_readme_results.py --cards                 # only the learned-vs-classical table (from the cards)
+python tools/update_readme_results.py --cards                 # only the tables from the cards (and training_runs/)
 
 ``--check`` regenerates the sections without writing and compares them with the files row by row
 (a row: its table's title and header, and its first cell; for the limit cycles its first three).
@@ -31,6 +31,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
+THRESHOLD = "<!-- threshold:start -->", "<!-- threshold:end -->"
 BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in ("env_step", "vec_env", "cold_start", "policy_inference")}
 # per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
 # digit).  The comparison tables are means over seeded episodes of deterministic controllers and
@@ -96,6 +97,42 @@ def learned_vs_classical() -> str:
         )
     intro = "What each card says (better or worse by the means, lower is better):"
     return "\n".join(lines) + f"\n\n{intro}\n\n" + "\n".join(line for line in said if line)
+
+
+def time_to_threshold() -> str:
+    """Per shipped env: when each of its training runs (``training_runs/<Env>/``, their logs)
+    first reached the card's best baseline on its own evaluation episodes (:mod:`gaitgym.training.threshold`)."""
+    import numpy as np
+    import yaml
+
+    from gaitgym.policies import PRETRAINED_DIR
+    from gaitgym.training.threshold import time_to_threshold as reached
+
+    lines = ["| env | threshold: the card's best baseline, on each run's evaluation episodes | runs that reach it "
+             "| steps (median [min, max] of those) | wall clock (s) | each run: steps / s (total steps / s) |",
+             "|---|---|---|---|---|---|"]  # fmt: skip
+
+    def spread(values, fmt):
+        return f"{fmt(np.median(values))} [{fmt(min(values))}, {fmt(max(values))}]" if values else "—"
+
+    def when(r):
+        return "never" if r.steps is None else f"{'≤ ' * r.at_first_evaluation}{r.steps / 1e3:.0f} k / {r.seconds:.0f}"
+
+    for card_path in sorted(PRETRAINED_DIR.glob("*/card.yaml")):
+        card = yaml.safe_load(card_path.read_text())
+        p, env = card.get("primary_metric") or {}, card["env_id"].split("/")[-1]
+        runs = sorted(d for d in (ROOT / "training_runs" / env).glob("*") if (d / "logs").is_dir())
+        if not p or not runs:
+            lines.append(f"| {card['env_id']} | {p.get('best_baseline', '?')} | (no training logs in training_runs/{env}) ||||")
+            continue
+        rows = reached(runs, p["best_baseline"], p["name"], p["unit"])
+        hit = [r for r in rows if r.steps is not None]
+        each = ", ".join(f"{r.seed}: {when(r)} ({r.total_steps / 1e3:.0f} k / {r.total_seconds:.0f})" for r in rows)
+        steps = spread([r.steps for r in hit], lambda v: f"{v / 1e3:.0f} k")
+        seconds = spread([r.seconds for r in hit], lambda v: f"{v:.0f}")
+        reach = f"{len(hit)} of {len(rows)}"
+        lines.append(f"| {card['env_id']} | {p['best_baseline']} ({p['name']}) | {reach} | {steps} | {seconds} | {each} |")
+    return "\n".join(lines)
 
 
 def _events(counts: dict | None) -> str:
@@ -246,7 +283,8 @@ def generated() -> dict[tuple[str, str], str] | None:
         sections = (folder / "robustness.md").read_text().split("\n## ")[1:]  # drop the file's title and preamble
         titled = [f"*{head}*\n{body}" for head, _, body in (section.strip().partition("\n") for section in sections)]
         robust.append(f"**{env_id}**\n\n" + "\n\n".join(titled))
-    out = {(START, END): "\n\n".join(parts), ROBUSTNESS: "\n\n".join(robust), LEARNED: learned_vs_classical()}
+    out = {(START, END): "\n\n".join(parts), ROBUSTNESS: "\n\n".join(robust), LEARNED: learned_vs_classical(),
+           THRESHOLD: time_to_threshold()}  # fmt: skip
     for name, markers in BENCHMARKS.items():
         report = ROOT / "results" / "benchmarks" / f"{name}.md"
         if report.is_file():
@@ -281,9 +319,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Copy make demo's tables into the README and the docs, or check that they reproduce.")
     parser.add_argument("--check", action="store_true", help="write nothing; list the rows that differ by more than their tolerance")
     parser.add_argument("--cards", action="store_true",
-                        help="only the learned-vs-classical table (from the model cards, not from make demo's results/)")  # fmt: skip
+                        help="only the learned-vs-classical and time-to-threshold tables (from the model cards and training_runs/, "
+                        "not from make demo's results/)")  # fmt: skip
     args = parser.parse_args(argv)
-    sections = {LEARNED: learned_vs_classical()} if args.cards else generated()
+    sections = {LEARNED: learned_vs_classical(), THRESHOLD: time_to_threshold()} if args.cards else generated()
     if sections is None:
         return 1
     bad = []
