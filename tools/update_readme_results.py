@@ -99,9 +99,10 @@ def learned_vs_classical() -> str:
     return "\n".join(lines) + f"\n\n{intro}\n\n" + "\n".join(line for line in said if line)
 
 
-def time_to_threshold() -> str:
-    """Per shipped env: when each of its training runs (``training_runs/<Env>/``, their logs)
-    first reached the card's best baseline on its own evaluation episodes (:mod:`gaitgym.training.threshold`)."""
+def time_to_threshold(envs=None) -> str:
+    """Per shipped env (or those of ``envs``, names such as ``Biped-v0``): when each of its training
+    runs (``training_runs/<Env>/``, their logs) first reached the card's best baseline on its own
+    evaluation episodes (:mod:`gaitgym.training.threshold`)."""
     import numpy as np
     import yaml
 
@@ -121,6 +122,8 @@ def time_to_threshold() -> str:
     for card_path in sorted(PRETRAINED_DIR.glob("*/card.yaml")):
         card = yaml.safe_load(card_path.read_text())
         p, env = card.get("primary_metric") or {}, card["env_id"].split("/")[-1]
+        if envs is not None and env not in envs:
+            continue
         runs = sorted(d for d in (ROOT / "training_runs" / env).glob("*") if (d / "logs").is_dir())
         if not p or not runs:
             lines.append(f"| {card['env_id']} | {p.get('best_baseline', '?')} | (no training logs in training_runs/{env}) ||||")
