@@ -2,7 +2,7 @@
 documentation's results page (``docs/results.md``), the shipped policies' model cards into the
 learned-vs-classical table (there and in the README), the output of ``gaitgym limit-cycle
 --continuation`` into the CompassGait page, and the last runs of ``benchmarks/env_step.py``,
-``benchmarks/vec_env.py``, ``benchmarks/cold_start.py`` and ``benchmarks/policy_inference.py``
+``benchmarks/vec_env.py``, ``benchmarks/cold_start.py``, ``benchmarks/training_time.py`` and ``benchmarks/policy_inference.py``
 (``results/benchmarks/``, where present) into the benchmarks and deployment pages: each between its markers, in whichever file holds them.
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
@@ -32,7 +32,8 @@ CYCLES = "<!-- limit-cycle:start -->", "<!-- limit-cycle:end -->"
 ROBUSTNESS = "<!-- robustness:start -->", "<!-- robustness:end -->"
 LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
 THRESHOLD = "<!-- threshold:start -->", "<!-- threshold:end -->"
-BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in ("env_step", "vec_env", "cold_start", "policy_inference")}
+_BENCHMARK_NAMES = ("env_step", "vec_env", "cold_start", "policy_inference", "training_time")
+BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in _BENCHMARK_NAMES}
 # per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
 # digit).  The comparison tables are means over seeded episodes of deterministic controllers and
 # policies: another CPU moves them by last bits that the contact dynamics grow, far below 1 %.
