@@ -38,13 +38,31 @@ WRAPPER = "gaitgym.policies.residual.ResidualWrapper"  # its name in rl-zoo's en
 
 
 def make_base(name: str, env, env_id: str):
-    """The base controller ``name`` for ``env`` (a registered baseline of ``env_id``)."""
-    from gaitgym.policies import BASELINES, canonical_id
+    """The base controller ``name`` for ``env``: a registered baseline of ``env_id``, or its shipped
+    tuned version (``<baseline>_tuned``, ``policies/tuned/``)."""
+    from gaitgym.policies import BASELINES, baseline_names, canonical_id, tuned_baseline, tuned_records
 
     baselines = BASELINES.get(canonical_id(env_id), {})
-    if name not in baselines:
-        raise ValueError(f"residual base {name!r} is not a baseline of {canonical_id(env_id)}; allowed: {sorted(baselines)}")
-    return baselines[name](env)
+    if name in baselines:
+        return baselines[name](env)
+    tuned = tuned_records(env_id)
+    if name in tuned:
+        return tuned_baseline(tuned[name], env, env_id)
+    raise ValueError(f"residual base {name!r} is not a baseline of {canonical_id(env_id)}; allowed: {baseline_names(env_id)}")
+
+
+def base_params(name: str | None, env_id: str) -> dict | None:
+    """The tuned parameters a residual base ``name`` is built with (its shipped record's), ``None``
+    for an untuned baseline or no base: a model trained on a tuned base records them, and scoring
+    it refuses a record whose parameters have changed since (the base would not be the one it corrects)."""
+    from gaitgym.policies import tuned_records
+
+    tuned = tuned_records(env_id) if name else {}
+    if name not in tuned:
+        return None
+    from gaitgym.training.tune import load_record
+
+    return dict(load_record(tuned[name], env_id)["params"])
 
 
 def augmented_space(observation_space, action_space):

@@ -137,3 +137,17 @@ def test_rl_zoo_form_of_past_action_and_frame_stack_resolves_like_gaitgyms_own_k
     cfg = resolve(ID, "ppo", hyperparams=zoo)
     assert (cfg.frame_stack, cfg.past_action, cfg.residual, cfg.residual_scale) == (4, True, "smc", 0.1)
     assert "frame_stack" not in cfg.algo_kwargs and "env_wrapper" not in cfg.algo_kwargs
+
+
+def test_a_residual_on_a_tuned_base_is_refused_once_its_tuned_record_changes(tmp_path, monkeypatch):
+    """The model records the tuned parameters of the base it corrects; a record tuned again since is
+    another base, and scoring the model on it is refused, naming both."""
+    import gaitgym.policies.residual as residual
+
+    _, _, _, run = saved_run(tmp_path, "ppo", residual="computed_torque_tuned", residual_scale=0.05)
+    env = gym.make(ID, **ENV)
+    assert make_policy(str(run), env).base.name == "computed_torque_tuned"
+    real = residual.base_params
+    monkeypatch.setattr(residual, "base_params", lambda name, env_id: {**real(name, env_id), "kp.0": 1.0})
+    with pytest.raises(ValueError, match="not the one it learned to correct"):
+        make_policy(str(run), env)

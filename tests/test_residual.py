@@ -127,3 +127,21 @@ def test_the_yaml_says_residual_in_rl_zoos_env_wrapper_form():
         from_env_wrapper([{WRAPPER: {"scale": 0.1}}])
     with pytest.raises(ValueError, match=r"residual scale must be in \(0, 2\]"):
         from_env_wrapper([{WRAPPER: {"base": "pd", "scale": 5}}])
+
+
+def test_a_residual_can_correct_a_tuned_baseline():
+    """``--residual computed_torque_tuned``: the base is the shipped tuned record's controller (its
+    gains, not the defaults), so a zero correction scores as the tuned baseline does."""
+    from gaitgym.policies import make_policy
+
+    env = gym.make("gaitgym/BionicAnkle-v0")
+    base = make_base("computed_torque_tuned", env, "gaitgym/BionicAnkle-v0")
+    tuned = make_policy("computed_torque_tuned", env)
+    obs, _ = env.reset(seed=0)
+    np.testing.assert_array_equal(base.predict(obs)[0], tuned.predict(obs)[0])
+    assert base.name == "computed_torque_tuned"
+    default = make_base("computed_torque", env, "gaitgym/BionicAnkle-v0")
+    obs, *_ = env.step(default.predict(obs)[0])
+    assert not np.allclose(base.predict(obs)[0], default.predict(obs)[0])  # the tuned gains act
+    with pytest.raises(ValueError, match="allowed: .*computed_torque_tuned"):
+        make_base("computed_torque_untuned", env, "gaitgym/BionicAnkle-v0")

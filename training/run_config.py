@@ -95,10 +95,12 @@ class RunConfig:
         """What a model trained from this config depends on, as plain data; its zips carry it
         (:func:`~gaitgym.training.storage.save_model`) and loaders refuse a record that disagrees."""
         from gaitgym.policies import canonical_id, interface_of
+        from gaitgym.policies.residual import base_params
 
         return {
             "env_id": canonical_id(self.env_id), "algo": self.algo, "policy": self.policy, "policy_kwargs": self.policy_kwargs,
             "residual": self.residual, "residual_scale": self.residual_scale,
+            "residual_params": base_params(self.residual, self.env_id),
             "frame_stack": self.frame_stack, "past_action": self.past_action,
             "interface": interface_of(self.env_id, self.env_config or {}),
         }  # fmt: skip
