@@ -37,24 +37,30 @@ __all__ = [
 WRAPPER = "gaitgym.policies.residual.ResidualWrapper"  # its name in rl-zoo's env_wrapper
 
 
-def make_base(name: str, env, env_id: str):
+def make_base(name: str, env, env_id: str, trained_with: dict | None = None):
     """The base controller ``name`` for ``env``: a registered baseline of ``env_id``, or its shipped
-    tuned version (``<baseline>_tuned``, ``policies/tuned/``)."""
-    from gaitgym.policies import BASELINES, baseline_names, canonical_id, tuned_baseline, tuned_records
+    tuned version (``<baseline>_tuned``, ``policies/tuned/``).  ``trained_with``: the tuned
+    parameters a run or model recorded (:func:`base_params`); a record tuned again since is another
+    base, refused rather than trained on or scored with."""
+    from gaitgym.policies import BASELINES, baseline_names, canonical_id, plain_value, tuned_baseline, tuned_records
 
     baselines = BASELINES.get(canonical_id(env_id), {})
     if name in baselines:
         return baselines[name](env)
     tuned = tuned_records(env_id)
-    if name in tuned:
-        return tuned_baseline(tuned[name], env, env_id)
-    raise ValueError(f"residual base {name!r} is not a baseline of {canonical_id(env_id)}; allowed: {baseline_names(env_id)}")
+    if name not in tuned:
+        raise ValueError(f"residual base {name!r} is not a baseline of {canonical_id(env_id)}; allowed: {baseline_names(env_id)}")
+    today = base_params(name, env_id)
+    if trained_with is not None and plain_value(trained_with) != plain_value(today):
+        raise ValueError(f"the residual base {name} was tuned with {trained_with} when this was trained, but {tuned[name]} now says "
+                         f"{today}: the base it would correct is not the one it learned to correct; refusing")  # fmt: skip
+    return tuned_baseline(tuned[name], env, env_id)
 
 
 def base_params(name: str | None, env_id: str) -> dict | None:
-    """The tuned parameters a residual base ``name`` is built with (its shipped record's), ``None``
-    for an untuned baseline or no base: a model trained on a tuned base records them, and scoring
-    it refuses a record whose parameters have changed since (the base would not be the one it corrects)."""
+    """The tuned parameters of the residual base ``name`` (its shipped record's); ``None`` for an
+    untuned baseline or no base.  A run records them (``RunConfig.residual_params``), and so does
+    every model zip it writes."""
     from gaitgym.policies import tuned_records
 
     tuned = tuned_records(env_id) if name else {}

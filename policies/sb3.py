@@ -357,14 +357,10 @@ class SB3Policy:
         statistics = _statistics(path, record, own, obs_space.shape, trust)
         learned = cls(policy, statistics, name or path.parent.name, history)
         if record is not None and record.residual:
-            from gaitgym.policies import plain_value
-            from gaitgym.policies.residual import ResidualPolicy, base_params, make_base
+            from gaitgym.policies.residual import ResidualPolicy, make_base
 
-            trained, today = own.get("residual_params"), base_params(record.residual, env_id or record.env_id)
-            if trained is not None and plain_value(trained) != plain_value(today):
-                raise ValueError(f"{path} corrects {record.residual} as tuned with {trained}, but its record now says {today}: "
-                                 "the base it would be scored on is not the one it learned to correct; refusing to score it")  # fmt: skip
-            return ResidualPolicy(make_base(record.residual, env, env_id), learned, record.residual_scale, learned.name)
+            base = make_base(record.residual, env, env_id, own.get("residual_params"))
+            return ResidualPolicy(base, learned, record.residual_scale, learned.name)
         return learned
 
     def reset(self, seed: int | None = None) -> None:

@@ -140,8 +140,8 @@ def test_rl_zoo_form_of_past_action_and_frame_stack_resolves_like_gaitgyms_own_k
 
 
 def test_a_residual_on_a_tuned_base_is_refused_once_its_tuned_record_changes(tmp_path, monkeypatch):
-    """The model records the tuned parameters of the base it corrects; a record tuned again since is
-    another base, and scoring the model on it is refused, naming both."""
+    """The run and its models record the tuned parameters of the base they correct; a record tuned
+    again since is another base, and scoring the model on it (or resuming the run) is refused, naming both."""
     import gaitgym.policies.residual as residual
 
     _, _, _, run = saved_run(tmp_path, "ppo", residual="computed_torque_tuned", residual_scale=0.05)
@@ -151,3 +151,9 @@ def test_a_residual_on_a_tuned_base_is_refused_once_its_tuned_record_changes(tmp
     monkeypatch.setattr(residual, "base_params", lambda name, env_id: {**real(name, env_id), "kp.0": 1.0})
     with pytest.raises(ValueError, match="not the one it learned to correct"):
         make_policy(str(run), env)
+    from gaitgym.training.run_config import RunConfig
+
+    cfg = RunConfig.load(run / "config.yaml")  # the run recorded them too: resuming it on the new record is refused alike
+    assert cfg.residual_params == real("computed_torque_tuned", ID)
+    with pytest.raises(ValueError, match="not the one it learned to correct"):
+        make_venv(cfg, 1, seed=0)

@@ -63,6 +63,9 @@ class RunConfig:
     # action range a correction spans (gaitgym.policies.residual)
     residual: str | None = None
     residual_scale: float = 0.2
+    # a tuned base's parameters when the run started (filled in from policies/tuned/; a run resumed
+    # or a model scored after the record was tuned again is refused: policies.residual.make_base)
+    residual_params: dict | None = None
     # observation history (gaitgym.policies.history): the last frame_stack observations, each with
     # the action taken before it where past_action
     frame_stack: int = 1
@@ -90,17 +93,20 @@ class RunConfig:
             names = baseline_names(self.env_id)
             if self.residual not in names:
                 raise ValueError(f"residual base {self.residual!r} is not a baseline of {self.env_id}; allowed: {names}")
+            if self.residual_params is None:
+                from gaitgym.policies.residual import base_params
+
+                self.residual_params = base_params(self.residual, self.env_id)
 
     def model_record(self) -> dict[str, Any]:
         """What a model trained from this config depends on, as plain data; its zips carry it
         (:func:`~gaitgym.training.storage.save_model`) and loaders refuse a record that disagrees."""
         from gaitgym.policies import canonical_id, interface_of
-        from gaitgym.policies.residual import base_params
 
         return {
             "env_id": canonical_id(self.env_id), "algo": self.algo, "policy": self.policy, "policy_kwargs": self.policy_kwargs,
             "residual": self.residual, "residual_scale": self.residual_scale,
-            "residual_params": base_params(self.residual, self.env_id),
+            "residual_params": self.residual_params,
             "frame_stack": self.frame_stack, "past_action": self.past_action,
             "interface": interface_of(self.env_id, self.env_config or {}),
         }  # fmt: skip

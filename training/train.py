@@ -206,7 +206,7 @@ def make_venv(cfg: RunConfig, n_envs: int, seed: int, monitor_dir: Path | None =
     if cfg.residual is not None:  # the learned part corrects a baseline's actions
         from gaitgym.policies.residual import ResidualVecEnv, make_base
 
-        base = make_base(cfg.residual, gym.make(cfg.env_id.split(":", 1)[-1], **cfg.env_kwargs), cfg.env_id)
+        base = make_base(cfg.residual, gym.make(cfg.env_id.split(":", 1)[-1], **cfg.env_kwargs), cfg.env_id, cfg.residual_params)
         venv = ResidualVecEnv(venv, base, cfg.residual_scale)
     if cfg.past_action:
         from gaitgym.policies.history import PastActionVecEnv
