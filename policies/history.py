@@ -23,7 +23,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["WRAPPER", "History", "PastActionVecEnv", "PastActionWrapper", "check_frame_stack", "with_past_action"]
+from gaitgym.policies.residual import augmented_space  # the observation with an action appended
+
+__all__ = ["WRAPPER", "History", "PastActionVecEnv", "PastActionWrapper", "check_frame_stack", "stacked_space"]
 
 WRAPPER = "gaitgym.policies.history.PastActionWrapper"  # its name in rl-zoo's env_wrapper
 
@@ -34,11 +36,21 @@ def check_frame_stack(k) -> int:
     return k
 
 
-def with_past_action(observation_space, action_space):
-    """The observation space with the previous action appended."""
-    from gaitgym.policies.residual import augmented_space
+def _frames(n: int, k: int, size: int):
+    """SB3's ``StackedObservations`` of ``n`` rows of ``size``-long observations, ``k`` frames."""
+    from gymnasium import spaces
+    from stable_baselines3.common.vec_env.stacked_observations import StackedObservations
 
-    return augmented_space(observation_space, action_space)
+    return StackedObservations(n, k, spaces.Box(-np.inf, np.inf, (size,), np.float32))
+
+
+def stacked_space(space, k: int):
+    """``space`` as a ``k``-frame stack sees it (SB3's ``StackedObservations``: the frames side by side)."""
+    if k == 1:
+        return space
+    from stable_baselines3.common.vec_env.stacked_observations import StackedObservations
+
+    return StackedObservations(1, k, space).stacked_observation_space
 
 
 def _gym_wrapper():
@@ -52,7 +64,7 @@ class PastActionWrapper(_gym_wrapper()):
 
     def __init__(self, env):
         super().__init__(env)
-        self.observation_space = with_past_action(env.observation_space, env.action_space)
+        self.observation_space = augmented_space(env.observation_space, env.action_space)
         self._zero = np.zeros(env.action_space.shape, dtype=self.observation_space.dtype)
 
     def reset(self, *, seed=None, options=None):
@@ -75,7 +87,7 @@ class PastActionVecEnv(_vec_env_wrapper()):
     """SB3 vector env whose observations carry the action taken before them (module docstring)."""
 
     def __init__(self, venv):
-        super().__init__(venv, observation_space=with_past_action(venv.observation_space, venv.action_space))
+        super().__init__(venv, observation_space=augmented_space(venv.observation_space, venv.action_space))
         self._actions = np.zeros((venv.num_envs, *venv.action_space.shape), dtype=self.observation_space.dtype)
 
     def reset(self):
@@ -120,10 +132,13 @@ class History:
         obs = normalize(obs)
         if self.frame_stack == 1:
             return obs
-        if self.stack is None:  # frames before the episode's first are zeros (SB3's StackedObservations)
-            self.stack = np.zeros((*obs.shape[:-1], obs.shape[-1] * self.frame_stack), dtype=np.float32)
-        self.stack = np.concatenate([self.stack[..., obs.shape[-1] :], obs], -1)
-        return self.stack
+        batch = obs.reshape(-1, obs.shape[-1])
+        if self.stack is None:  # SB3's own stacking (VecFrameStack's): the frames before the episode's first are zeros
+            self.stack = _frames(len(batch), self.frame_stack, batch.shape[-1])
+            stacked = self.stack.reset(batch)
+        else:
+            stacked, _ = self.stack.update(batch, np.zeros(len(batch), bool), [{} for _ in batch])
+        return stacked.reshape(*obs.shape[:-1], -1)
 
     def advance(self, action: np.ndarray, state) -> None:
         self.action, self.state, self.episode_start = np.asarray(action, dtype=np.float32), state, False

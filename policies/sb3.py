@@ -330,15 +330,15 @@ class SB3Policy:
         record = training_record(path)
         own = zip_record(path) or {}
         _check_agrees(path, own, record)
-        from gaitgym.policies.history import History, with_past_action
+        from gaitgym.policies.history import History, stacked_space
         from gaitgym.policies.residual import augmented_space
 
         if record is not None and record.residual:  # the learned part also sees the base controller's action
             obs_space = augmented_space(obs_space, act_space)
         if record is not None and record.past_action:  # ... and the action it took before
-            obs_space = with_past_action(obs_space, act_space)
+            obs_space = augmented_space(obs_space, act_space)
         history = History(act_space.shape[0], record.frame_stack if record else 1, record.past_action if record else False)
-        input_space = _stacked(obs_space, history.frame_stack)  # what the network sees
+        input_space = stacked_space(obs_space, history.frame_stack)  # what the network sees
         _check_fits(path, data, record, own, env_id, input_space.shape, act_space.shape)
         policy_class = _alias(record) if record is not None and record.policy_kwargs is not None else None
         if policy_class is not None:  # rebuilt from the record: only the weights are read
@@ -383,15 +383,6 @@ class SB3Policy:
         action, state = self.policy.predict(x, state=state, episode_start=episode_start, deterministic=deterministic)
         h.advance(action, state)
         return action, state
-
-
-def _stacked(space, k: int):
-    """``space`` as a ``k``-frame stack sees it (SB3's VecFrameStack of a flat Box: the frames side by side)."""
-    from gymnasium import spaces
-
-    if k == 1:
-        return space
-    return spaces.Box(np.tile(space.low, k), np.tile(space.high, k), dtype=space.dtype)
 
 
 def _alias(record: TrainingRecord):
