@@ -3,7 +3,7 @@
 Each run's evaluations during training (``logs/from_*/progress.csv``: ``eval/<metric>`` at
 ``time/total_timesteps``, with ``time/time_elapsed``) score the deterministic policy on the same
 episodes every time (:class:`~gaitgym.training.callbacks.MetricEvalCallback`: the eval env of the
-run's config reseeded with ``seed + 10000``, drawn as the recipe trains: its ``randomize``
+run's config reseeded with :func:`~gaitgym.training.train.eval_seed`, drawn as the recipe trains: its ``randomize``
 ranges included).  The threshold is the baseline's score on *those*
 episodes -- scored here, per run, with the same env arguments -- so a run reaches it when its
 policy is as good as the baseline on the episodes it was evaluated on.  Lower is better (every
@@ -82,10 +82,11 @@ def baseline_on_eval_episodes(cfg, baseline: str, metric: str) -> float:
 
     from gaitgym.policies import make_policy
     from gaitgym.training.evaluate import run_episode
+    from gaitgym.training.train import eval_seed
 
     env = gym.make(cfg.env_id.split(":", 1)[-1], **(cfg.env_kwargs or {}))
     policy = make_policy(baseline, env, cfg.env_id)
-    seeds = [cfg.seed + 10_000] + [None] * (cfg.n_eval_episodes - 1)  # DummyVecEnv: seeded once, then reset on
+    seeds = [eval_seed(cfg)] + [None] * (cfg.n_eval_episodes - 1)  # DummyVecEnv: seeded once, then reset on
     return float(np.mean([run_episode(env, policy, seed)[0][metric] for seed in seeds]))
 
 

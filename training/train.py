@@ -59,6 +59,7 @@ __all__ = [
     "algorithm_class",
     "usable_checkpoint",
     "make_model",
+    "eval_seed",
     "make_venv",
     "model_venv",
     "new_run_dir",
@@ -270,8 +271,14 @@ def _previous_best(run_dir: Path) -> float:
     return -float("inf")
 
 
+def eval_seed(cfg: RunConfig) -> int:
+    """The seed of a run's evaluation episodes: its eval env is reseeded with it before every
+    evaluation (MetricEvalCallback), so each evaluation scores the same episodes."""
+    return cfg.seed + 10_000
+
+
 def _eval_env(cfg: RunConfig):
-    env = make_venv(cfg, 1, cfg.seed + 10_000)  # reseeded so before each evaluation (MetricEvalCallback)
+    env = make_venv(cfg, 1, eval_seed(cfg))
     return model_venv(cfg, env, training=False)
 
 
@@ -320,7 +327,7 @@ def _learn(model, cfg: RunConfig, run_dir: Path, steps: int, reset: bool, quiet:
     n = cfg.n_envs
     evaluation = MetricEvalCallback(
         eval_env,
-        eval_seed=cfg.seed + 10_000,
+        eval_seed=eval_seed(cfg),
         best_model_save_path=None,  # SaveBestCallback writes it, with its statistics and score, atomically
         log_path=str(run_dir / "eval" / segment),
         eval_freq=max(cfg.eval_freq // n, 1),
