@@ -38,12 +38,34 @@ import numpy as np
 __all__ = ["OnnxPolicy", "export_onnx", "graph_io"]
 
 
-def _module(learned, residual_scale: float | None, action_scale):
-    """The torch module of the graph (module docstring) around a loaded :class:`SB3Policy`."""
+# the state a graph takes and returns: each input fed back from its output of the last tick
+_FED_BACK = {"past_action": "policy_action", "frames": "frames_out", "lstm_h": "lstm_h_out", "lstm_c": "lstm_c_out"}
+
+
+def _inputs(learned, env, residual: bool, recurrent: bool) -> dict:
+    """The graph's inputs in order, each as a zero tensor of its shape (the tracing example)."""
     import torch
 
-    policy, stats, h = learned.policy, learned.statistics, learned.history
-    recurrent = hasattr(policy, "lstm_actor")
+    h, nu = learned.history, env.action_space.shape[0]
+    out = {"observation": torch.zeros(1, env.observation_space.shape[0])}
+    if residual:
+        out["base_action"] = torch.zeros(1, nu)
+    if h.past_action:
+        out["past_action"] = torch.zeros(1, nu)
+    if h.frame_stack > 1:
+        out["frames"] = torch.zeros(1, learned.policy.observation_space.shape[0])
+    if recurrent:
+        out["lstm_h"] = out["lstm_c"] = torch.zeros(learned.policy.lstm_hidden_state_shape)  # (layers, 1, hidden)
+    return out
+
+
+def _module(learned, names: list[str], residual_scale: float | None, action_scale, recurrent: bool):
+    """The torch module of the graph (module docstring) around a loaded :class:`SB3Policy`; its
+    inputs are ``names`` (:func:`_inputs`), its outputs action, command, policy_action, then the
+    fed-back state (frames_out, lstm_h_out, lstm_c_out) where it has them."""
+    import torch
+
+    policy, stats = learned.policy, learned.statistics
     low = torch.as_tensor(policy.action_space.low, dtype=torch.float32)
     high = torch.as_tensor(policy.action_space.high, dtype=torch.float32)
 
@@ -58,72 +80,29 @@ def _module(learned, residual_scale: float | None, action_scale):
             self.register_buffer("centre", torch.as_tensor(action_scale.centre, dtype=torch.float32))
             self.register_buffer("half_range", torch.as_tensor(action_scale.half_range, dtype=torch.float32))
 
-        def forward(self, observation, *state):
-            state = list(state)
-            base = state.pop(0) if residual_scale is not None else None
-            x = observation if base is None else torch.cat([observation, base], -1)
-            if h.past_action:
-                x = torch.cat([x, state.pop(0)], -1)
+        def forward(self, *tensors):
+            given = dict(zip(names, tensors))
+            # the order training fed them: observation, base action, past action; normalized; stacked
+            x = torch.cat([given[n] for n in ("observation", "base_action", "past_action") if n in given], -1)
             x = torch.clamp((x - self.mean) / self.std, -self.clip, self.clip)
-            outputs = []
-            if h.frame_stack > 1:
-                x = torch.cat([state.pop(0)[:, x.shape[-1] :], x], -1)
-                outputs.append(x)
-            if recurrent:
-                lstm_h, lstm_c = state.pop(0), state.pop(0)
-                actions, (lstm_h, lstm_c) = _recurrent_action(self.policy, x, (lstm_h, lstm_c))
-                outputs += [lstm_h, lstm_c]
-            elif hasattr(self.policy, "action_net"):  # PPO/A2C: the Gaussian's mean
-                features = self.policy.extract_features(x, self.policy.pi_features_extractor)
-                actions = self.policy.action_net(self.policy.mlp_extractor.forward_actor(features))
-            elif hasattr(self.policy.actor, "get_action_dist_params"):  # SAC/TQC: the squashed Gaussian's mean
-                actions = torch.tanh(self.policy.actor.get_action_dist_params(x)[0])
-            else:  # TD3: the deterministic actor
-                actions = self.policy.actor(x)
-            if self.policy.squash_output:  # SAC/TD3/TQC: tanh-squashed in [-1, 1], unscaled to the action range
+            state = []
+            if "frames" in given:
+                x = torch.cat([given["frames"][:, x.shape[-1] :], x], -1)
+                state.append(x)
+            if recurrent:  # SB3's own deterministic step; the loop zeroes the state at an episode's start
+                actions, lstm = self.policy._predict(x, (given["lstm_h"], given["lstm_c"]), torch.zeros(x.shape[0]), True)
+                state += list(lstm)
+            else:
+                actions = self.policy._predict(x, deterministic=True)
+            if self.policy.squash_output:  # SAC/TD3/TQC: tanh-squashed in [-1, 1], unscaled to the action range (SB3's predict)
                 actions = low + 0.5 * (actions + 1.0) * (high - low)
             else:
                 actions = torch.maximum(torch.minimum(actions, high), low)
+            base = given.get("base_action")
             action = actions if base is None else torch.clamp(base + residual_scale * actions, -1.0, 1.0)
-            return (action, self.centre + self.half_range * action, actions, *outputs)
+            return (action, self.centre + self.half_range * action, actions, *state)
 
-    return Graph().eval(), recurrent
-
-
-def _recurrent_action(policy, x, lstm_states):
-    """RecurrentPPO's deterministic action (the Gaussian's mean) and the actor LSTM's next state,
-    one step of one sequence (the loop zeroes the state at an episode's start; the critic's LSTM
-    does not act)."""
-    features = policy.extract_features(x, policy.pi_features_extractor)
-    latent, states = policy.lstm_actor(features.unsqueeze(0), lstm_states)
-    return policy.action_net(policy.mlp_extractor.forward_actor(latent.squeeze(0))), states
-
-
-def _names(learned, residual: bool, recurrent: bool) -> tuple[list[str], list[str]]:
-    h = learned.history
-    inputs = ["observation", *(["base_action"] if residual else []), *(["past_action"] if h.past_action else []),
-              *(["frames"] if h.frame_stack > 1 else []), *(["lstm_h", "lstm_c"] if recurrent else [])]  # fmt: skip
-    outputs = ["action", "command", "policy_action", *(["frames_out"] if h.frame_stack > 1 else []),
-               *(["lstm_h_out", "lstm_c_out"] if recurrent else [])]  # fmt: skip
-    return inputs, outputs
-
-
-def _example_inputs(learned, env, residual: bool, recurrent: bool):
-    import torch
-
-    h, nu = learned.history, env.action_space.shape[0]
-    obs = torch.zeros(1, env.observation_space.shape[0])
-    out = [obs]
-    if residual:
-        out.append(torch.zeros(1, nu))
-    if h.past_action:
-        out.append(torch.zeros(1, nu))
-    if h.frame_stack > 1:
-        out.append(torch.zeros(1, learned.policy.observation_space.shape[0]))
-    if recurrent:
-        shape = learned.policy.lstm_hidden_state_shape  # (layers, 1, hidden)
-        out += [torch.zeros(shape), torch.zeros(shape)]
-    return tuple(out)
+    return Graph().eval()
 
 
 def export_onnx(policy, env, path: Path | str) -> Path:
@@ -140,9 +119,11 @@ def export_onnx(policy, env, path: Path | str) -> Path:
     learned = policy.learned if residual else policy
     if not isinstance(learned, SB3Policy):
         raise ValueError(f"only learned policies export to ONNX (a classical controller runs as it is), got {type(learned).__name__}")
-    module, recurrent = _module(learned, policy.scale if residual else None, env.unwrapped.action_scale)
-    inputs, outputs = _names(learned, residual, recurrent)
-    example = _example_inputs(learned, env, residual, recurrent)
+    recurrent = hasattr(learned.policy, "lstm_actor")
+    example = _inputs(learned, env, residual, recurrent)
+    inputs = list(example)
+    outputs = ["action", "command", "policy_action", *(_FED_BACK[n] for n in inputs if n in ("frames", "lstm_h", "lstm_c"))]
+    module = _module(learned, inputs, policy.scale if residual else None, env.unwrapped.action_scale, recurrent)
     batch = {name: {1 if name.startswith("lstm") else 0: "batch"} for name in inputs + outputs}
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -151,7 +132,7 @@ def export_onnx(policy, env, path: Path | str) -> Path:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
         warnings.simplefilter("ignore", torch.jit.TracerWarning)
-        torch.onnx.export(module, example, str(path), dynamo=False, input_names=inputs, output_names=outputs,
+        torch.onnx.export(module, tuple(example.values()), str(path), dynamo=False, input_names=inputs, output_names=outputs,
                           dynamic_axes=batch, opset_version=17)  # fmt: skip
     return path
 
@@ -199,9 +180,5 @@ class OnnxPolicy:
                 zeros = np.zeros([1 if not isinstance(n, int) else n for n in shape], np.float32)
                 feed[name] = self.state.get(name, zeros)
         result = dict(zip(self.outputs, self.session.run(self.outputs, feed)))
-        if "past_action" in self.inputs:
-            self.state["past_action"] = result["policy_action"]
-        for name in ("frames", "lstm_h", "lstm_c"):
-            if name in self.inputs:
-                self.state[name] = result[f"{name}_out"]
+        self.state = {name: result[out] for name, out in _FED_BACK.items() if name in self.inputs}
         return result["action"][0], None
