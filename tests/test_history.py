@@ -95,7 +95,7 @@ def scoring_side_actions(run, episodes: int, steps: int):
 def test_a_policy_is_scored_on_the_inputs_it_was_trained_on(tmp_path, algo, options):
     """Two episodes (the second starts from cleared memory: no stale frames, action or LSTM state)."""
     cfg, model, venv, run = saved_run(tmp_path, algo, **options)
-    assert yaml.safe_load((run / "config.yaml").read_text())["frame_stack"] == cfg.frame_stack
+    assert yaml.safe_load((run / "config.yaml").read_text())["frame_stack"] == options.get("frame_stack", 1)  # as asked
     trained = training_side_actions(model, venv, episodes=2, steps=40)
     scored = scoring_side_actions(run, episodes=2, steps=40)
     np.testing.assert_allclose(scored, trained, atol=1e-5)

@@ -131,17 +131,20 @@ def test_the_yaml_says_residual_in_rl_zoos_env_wrapper_form():
 
 def test_a_residual_can_correct_a_tuned_baseline():
     """``--residual computed_torque_tuned``: the base is the shipped tuned record's controller (its
-    gains, not the defaults), so a zero correction scores as the tuned baseline does."""
-    from gaitgym.policies import make_policy
+    gains, not the defaults): on the record's own tuning seeds it scores the objective the record
+    says tuning reached (1e-4: another CPU moves a deterministic episode by last bits, the
+    defaults are 2x off)."""
+    import yaml
+
+    from gaitgym.policies import tuned_records
 
     env = gym.make("gaitgym/BionicAnkle-v0")
     base = make_base("computed_torque_tuned", env, "gaitgym/BionicAnkle-v0")
-    tuned = make_policy("computed_torque_tuned", env)
-    obs, _ = env.reset(seed=0)
-    np.testing.assert_array_equal(base.predict(obs)[0], tuned.predict(obs)[0])
     assert base.name == "computed_torque_tuned"
-    default = make_base("computed_torque", env, "gaitgym/BionicAnkle-v0")
-    obs, *_ = env.step(default.predict(obs)[0])
-    assert not np.allclose(base.predict(obs)[0], default.predict(obs)[0])  # the tuned gains act
+    record = yaml.safe_load(tuned_records("gaitgym/BionicAnkle-v0")["computed_torque_tuned"].read_text())
+    objective = record["objective"]
+    scores = [run_episode(env, base, seed)[0][objective["metric"]] for seed in objective["tuning_seeds"]]
+    assert np.mean(scores) == pytest.approx(objective["best"], rel=1e-4)
+    assert not np.isclose(objective["best"], objective["defaults"], rtol=0.05)  # the tuned gains act
     with pytest.raises(ValueError, match="allowed: .*computed_torque_tuned"):
         make_base("computed_torque_untuned", env, "gaitgym/BionicAnkle-v0")
