@@ -4,6 +4,9 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.gaitgym-installed
 PYTEST_ARGS ?=
+# both cores (pytest-xdist; a file's tests stay on one worker, so its module fixtures are built once)
+# and the slowest tests named at the end
+PYTEST_RUN := -n $(or $(JOBS),2) --dist loadfile --durations=15
 
 # The tests whose numbers come from the compiled kernels, NumPy's SIMD loops or the physics, run as
 # on another CPU: Numba compiling for a generic x86-64 (no AVX, no FMA) into a cache of its own, and
@@ -14,7 +17,7 @@ CPU_SENSITIVE_TESTS := tests/test_agreement.py tests/test_envs_generic.py tests/
 	tests/test_pretrained.py
 GENERIC_CPU_CACHE ?= $(CURDIR)/.numba-generic-cpu
 
-.PHONY: demo test test-slow test-generic-cpu install lint clean docs
+.PHONY: demo test test-slow test-generic-cpu install lint clean docs reproduce
 
 $(STAMP): pyproject.toml
 	tools/ensure_headless_gl.sh
@@ -31,15 +34,21 @@ demo: $(STAMP)
 	$(BIN)/gaitgym demo
 
 test: $(STAMP)
-	$(BIN)/python -m pytest $(PYTEST_ARGS)
+	$(BIN)/python -m pytest $(PYTEST_RUN) $(PYTEST_ARGS)
 
+# (the kernels compiled once for that CPU before the workers start, so that none waits for another's)
 test-generic-cpu: $(STAMP)
 	rm -rf $(GENERIC_CPU_CACHE)
 	NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=$(GENERIC_CPU_CACHE) NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" \
-		$(BIN)/python -m pytest -p no:cacheprovider $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)
+		sh -c '$(BIN)/gaitgym compile >/dev/null && $(BIN)/python -m pytest -p no:cacheprovider $(PYTEST_RUN) $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)'
 
 test-slow: $(STAMP)
-	$(BIN)/python -m pytest -m slow $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -m slow $(PYTEST_RUN) $(PYTEST_ARGS)
+
+# re-derive every published number (the cards, their suites and training runs, the README and docs
+# tables, the pelvis findings, the card retrains): hours; a report of what moved, exit 1 if anything did
+reproduce: $(STAMP)
+	$(BIN)/python tools/reproduce.py $(if $(STAGES),--stages $(STAGES),)
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

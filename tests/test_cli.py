@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from gaitgym.training.cli import main, parse_env_kwargs
+from gaitgym.training.intervals import MIN_EPISODES
 
 ID = "gaitgym/BionicAnkle-v0"
 BASELINES = ["zero", "ik_playback", "pd", "smc", "computed_torque"]
@@ -16,7 +17,8 @@ METRICS = ["rmse_theta_x", "rmse_theta_y", "peak_arc_torque", "rms_arc_torque", 
 
 
 def test_compare_writes_markdown_csv_and_plots(tmp_path, capsys):
-    assert main(["compare", "--env", ID, "--seeds", "0", "1", "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)]) == 0
+    seeds = [str(s) for s in range(MIN_EPISODES)]  # the fewest episodes that get an interval
+    assert main(["compare", "--env", ID, "--seeds", *seeds, "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)]) == 0
     folder = tmp_path / "BionicAnkle-v0"
     text = (folder / "compare.md").read_text()
     for name in BASELINES:
@@ -29,12 +31,12 @@ def test_compare_writes_markdown_csv_and_plots(tmp_path, capsys):
     assert {(r["policy"], r["metric"]) for r in rows} >= {(p, m) for p in BASELINES for m in METRICS}
     smc = {r["metric"]: r for r in rows if r["policy"] == "smc"}
     assert float(smc["rmse_theta_y"]["ci_low"]) <= float(smc["rmse_theta_y"]["mean"]) <= float(smc["rmse_theta_y"]["ci_high"])
-    assert int(smc["return"]["n"]) == 2
+    assert int(smc["return"]["n"]) == MIN_EPISODES
     err = capsys.readouterr().err
     assert "compare.md" not in err
     from gaitgym.policies import baseline_names
 
-    total = 2 * (len(baseline_names(ID)) + 1)  # the baselines (tuned ones included) and the shipped policy, x 2 seeds
+    total = MIN_EPISODES * (len(baseline_names(ID)) + 1)  # the baselines (tuned ones included) and the shipped policy, x the seeds
     assert "BionicAnkle-v0: 100%" in err and f"{total}/{total}" in err
 
 
@@ -213,7 +215,7 @@ def test_compare_under_mismatch_writes_the_primary_metric_per_condition(tmp_path
     """``--vary`` / ``--randomize``: the controllers keep the nominal model while the episodes run
     with a heavier or lighter wearer; PD (no load model) tracks worse under the heavier load."""
     argv = ["compare", "--env", ID, "--policies", "pd", "smc", "--seeds", "0", "--env-kwargs", "n_cycles=1", "--out", str(tmp_path)]
-    assert main([*argv, "--vary", "robot_mass=40,120", "--randomize", "walking_speed=0.8:1.6"]) == 0
+    assert main([*argv, "--vary", "robot_mass=40,120", "--randomize", "walking_speed=0.8:1.6", "--draws", "3"]) == 0
     folder = tmp_path / "BionicAnkle-v0"
     text = (folder / "robustness.md").read_text()
     assert "| policy | nominal | robot_mass = 40 | robot_mass = 120 |" in text and "| policy | nominal | randomized |" in text

@@ -110,6 +110,7 @@ def test_limit_cycle_command_reports_both_passive_gaits(capsys):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(600)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_continuation_follows_both_gaits_until_the_long_one_loses_stability():
     """Over the slope: the long-period gait loses stability near gamma = 0.015 (Garcia: 0.0151),
     the short-period gait is unstable all along."""
@@ -124,6 +125,7 @@ def test_continuation_follows_both_gaits_until_the_long_one_loses_stability():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(150)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_passive_gait_loses_stability_by_period_doubling():
     """Continuation in slope: an eigenvalue leaves through -1 near gamma = 0.015 (Garcia et al.: 0.0151)."""
     z = passive_slope_cycle().z
@@ -142,6 +144,7 @@ def test_flat_hipswing_walker_has_a_stable_limit_cycle(flat):
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(120)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_flat_hipswing_gait_attracts_perturbed_steps(flat):
     _, converged = basin_samples(FLAT_HIP, flat, n=4, radius=0.03, steps=12, controller=FLAT_HIPSWING)
     assert converged.all()

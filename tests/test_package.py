@@ -155,6 +155,7 @@ print(json.dumps(seen))
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(400)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_the_wheel_runs_the_envs_and_baselines_with_only_the_core_requirements(wheel, tmp_path):
     """``pip install gaitgym`` (the wheel, its own requirements resolved by pip) pulls no torch, and
     the envs, vector envs, baselines and a baseline comparison run; what needs ``[train]`` says so."""

@@ -491,6 +491,7 @@ def test_the_baselines_read_the_swing_duration_from_the_observed_clock():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(300)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_the_optimum_replans_for_the_observed_swing_duration():
     """On a drawn 0.6 s swing ``optimal_informed`` is the optimum solved for an env whose nominal swing
     is 0.6 s (the same episode to 0.1 mm); ``optimal``, the nominal 0.45 s plan replayed by progress,
@@ -511,6 +512,7 @@ def test_the_optimum_replans_for_the_observed_swing_duration():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(600)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_optimal_swing_reproduces_the_source_findings():
     """The findings that hold over start guesses and seeds (docs/envs/PelvisSwingAssist-v0.md, "What
     reproduces"): at the source's 0.60 s swing most of the effort goes into the tilt (abducting the
@@ -545,6 +547,7 @@ def test_a_start_perturbation_is_seeded_checked_and_keyed():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(400)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_the_bounded_optimum_does_not_move_with_the_last_bits_of_its_start():
     """The sensitivity table (docs/envs/PelvisSwingAssist-v0.md): the bounded optimum reached from the
     baselines' three start guesses moved by a relative 1e-12 (another CPU's last bits) is the

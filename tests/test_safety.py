@@ -70,7 +70,7 @@ def test_a_fall_is_an_event_and_the_source_controller_has_none():
 def test_a_varied_value_equal_to_the_nominal_one_is_not_a_mismatch_condition(tmp_path):
     assert mismatched_values([15000, 20000.0, 30000], 20000) == ([15000.0, 30000.0], [20000.0])
     assert mismatched_values([1, 2], None) == ([1.0, 2.0], [])
-    text = run_suite("gaitgym/ProsthesisRig-v0", ["pd"], [0], env_kwargs={"n_cycles": 1}, out=tmp_path,
+    text, _ = run_suite("gaitgym/ProsthesisRig-v0", ["pd"], [0], env_kwargs={"n_cycles": 1}, out=tmp_path,
                      vary_spec={"belt_stiffness": [15000, 20000]}, randomize_spec={})  # fmt: skip
     assert "| policy | nominal | belt_stiffness = 15000 |" in text and "belt_stiffness = 20000 |" not in text
     assert "(`belt_stiffness` = 20000 is the nominal value: its column is `nominal`.)" in text

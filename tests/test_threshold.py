@@ -37,19 +37,3 @@ def test_a_run_without_logs_or_without_the_metric_is_a_clear_error(tmp_path):
     write_segment(tmp_path / "logs" / "from_0" / "progress.csv", [(4096, 10, None)])
     with pytest.raises(ValueError, match="logged no eval/rmse_deg"):
         eval_curve(tmp_path, COLUMN)
-
-
-@pytest.mark.slow
-def test_the_readmes_time_to_threshold_table_is_the_training_runs_own():
-    """The biped's row regenerated from training_runs/ (its baseline re-scored on each run's 3
-    evaluation episodes; the cheapest row: every row is made by the same code)."""
-    import sys
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[1]
-    sys.path.insert(0, str(root / "tools"))
-    import update_readme_results as u
-
-    table = u._section((root / "README.md").read_text(), u.THRESHOLD).strip().splitlines()
-    head, rule, row = u.time_to_threshold(["Biped-v0"]).splitlines()
-    assert table[:2] == [head, rule] and row in table

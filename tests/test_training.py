@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 ID = "gaitgym/BionicAnkle-v0"
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(300)]  # the longest takes ~50 s on 2 busy cores
 
 # tiny networks and early learning so a few hundred steps exercise the gradient updates
 TINY = {

@@ -47,7 +47,8 @@ from gaitgym.policies import PRETRAINED_DIR, baseline_names, competing_baselines
 from gaitgym.policies.normalization import zip_statistics
 from gaitgym.training.aggregate import model_choice, model_file
 from gaitgym.training.contenders import SPEED_WINDOW, contenders
-from gaitgym.training.evaluate import evaluate, markdown_table, metric_units, summarize
+from gaitgym.training.evaluate import evaluate, interval_note, markdown_table, metric_bounds, metric_units, summarize
+from gaitgym.training.intervals import RANDOMIZED_EPISODES
 from gaitgym.training.run_config import RunConfig, recipe
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -145,21 +146,43 @@ def plot_learning_curve(run: Path, curve, metric: str, unit: str, baseline: tupl
     plt.close(fig)
 
 
-def suite(env_id: str, policies, seeds, nominal) -> tuple[str, dict]:
-    """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}});
-    ``nominal``: the nominal episodes already scored (not run again)."""
+def suite(env_id: str, policies, seeds, nominal, metric: str, draws: int = RANDOMIZED_EPISODES) -> tuple[str, dict, dict]:
+    """The env's robustness suite: (markdown, {policy: {condition: mean primary metric}}, every
+    condition's episodes); ``nominal``: the nominal episodes already scored (not run again);
+    ``draws``: the randomized condition's (:func:`~gaitgym.training.robustness.randomized_seeds`)."""
     from gaitgym.training.robustness import run_suite
 
     with tempfile.TemporaryDirectory() as tmp:
-        text = run_suite(env_id, policies, seeds, out=Path(tmp), nominal=nominal)
-        rows = list(csv.DictReader((Path(tmp) / env_id.split("/")[-1] / "robustness.csv").open()))
+        text, conditions = run_suite(env_id, policies, seeds, out=Path(tmp), nominal=nominal, draws=draws)
     table: dict[str, dict[str, float]] = {}
-    for r in rows:
-        table.setdefault(r["policy"], {})[r["condition"]] = float(r["mean"])
-    return text, table
+    for condition, results in conditions.items():
+        for policy in dict.fromkeys(r.policy for r in results):
+            table.setdefault(policy, {})[condition] = float(np.mean([r.metrics[metric] for r in results if r.policy == policy]))
+    return text, table, conditions
 
 
-def measure(env_id: str, seeds, episodes: int) -> dict:
+def episode_record(conditions: dict, metric: str) -> dict:
+    """The card's per-episode results (``episodes.json``): at nominal every metric of every policy,
+    under each suite condition the primary metric -- seed by seed, so that re-scoring any few seeds
+    checks the card episode for episode (``tests/test_pretrained.py``, ``tools/reproduce.py``)."""
+    out = {}
+    for condition, results in conditions.items():
+        keys = list(dict.fromkeys((r.seed, r.episode) for r in results))
+        entry = {"seeds": [s for s, _ in keys], "episodes": [e for _, e in keys], "policies": {}}
+        for policy in dict.fromkeys(r.policy for r in results):
+            mine = {(r.seed, r.episode): r.metrics for r in results if r.policy == policy}
+            names = list(next(iter(mine.values()))) if condition == "nominal" else [metric]
+            entry["policies"][policy] = {m: [_plain(mine[k][m]) for k in keys] for m in names}
+        out[condition] = entry
+    return out
+
+
+def _plain(x: float):
+    """A number as JSON holds it (NaN, an episode's undefined metric, as null)."""
+    return None if not np.isfinite(x) else float(x)
+
+
+def measure(env_id: str, seeds, episodes: int, draws: int = RANDOMIZED_EPISODES) -> dict:
     """The shipped policy against the env's baselines (tuned ones included) at nominal settings and
     on the robustness suite: the card's evaluation, primary-metric and robustness parts."""
     import gymnasium as gym
@@ -167,12 +190,12 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
     from gaitgym.training.safety import count_events, events_of, events_table
 
     env = gym.make(env_id)
-    metric, units, events = env.unwrapped.primary_metric, metric_units(env), events_of(env)
+    metric, units, events, bounds = env.unwrapped.primary_metric, metric_units(env), events_of(env), metric_bounds(env)
     speed_metric = getattr(env.unwrapped, "speed_metric", None)
     env.close()
     baselines = baseline_names(env_id)
     scored = evaluate(env_id, [*baselines, "pretrained"], seeds, episodes, record=False)
-    rows = summarize(scored, units)
+    rows = summarize(scored, units, bounds)
     mine = {r.metric: {"mean": r.mean, "ci_low": r.ci_low, "ci_high": r.ci_high, "unit": r.unit, "n": r.n} for r in rows
             if r.policy == "pretrained"}  # fmt: skip
     nominal = {r.policy: r.mean for r in rows if r.metric == metric}
@@ -182,12 +205,13 @@ def measure(env_id: str, seeds, episodes: int) -> dict:
         raise SystemExit(f"no competing baseline of {env_id} walks within {SPEED_WINDOW}x of the learned policy's speed: "
                          "tune one at its speed (gaitgym tune --match-speed) before shipping")  # fmt: skip
     best = min(rivals, key=nominal.get)
-    suite_text, robustness = suite(env_id, [*baselines, "pretrained"], seeds, scored)
+    suite_text, robustness, conditions = suite(env_id, [*baselines, "pretrained"], seeds, scored, metric, draws)
     suite_mean = {p: float(np.mean([v for c, v in conds.items() if c != "nominal"])) for p, conds in robustness.items()}
     best_robust = min((p for p in rivals if p in suite_mean), key=suite_mean.get)
     return {
         "table": markdown_table(rows) + "\n\n" + events_table(scored, events),
         "suite_text": suite_text,
+        "episodes": episode_record(conditions, metric),
         "evaluation": {
             "seeds": list(seeds),
             "episodes_per_seed": episodes,
@@ -242,6 +266,8 @@ def main(argv=None):
     )
     parser.add_argument("--seeds", nargs="+", type=int, default=list(range(20)))
     parser.add_argument("--episodes", type=int, default=1)
+    parser.add_argument("--draws", type=int, default=RANDOMIZED_EPISODES,
+                        help="draws of the suite's randomized condition (its mean and interval hold from the default on)")  # fmt: skip
     parser.add_argument("--other-runs", nargs="*", type=Path, default=[], help="the same recipe trained with other seeds")
     parser.add_argument("--note", default=None, help="what a user should know about this policy (shown in the card)")
     parser.add_argument("--training-runs", nargs="+", type=Path, default=[], metavar="RUN",
@@ -270,7 +296,7 @@ def main(argv=None):
 
     # provisional card: the evaluation below reads the interface env arguments (action mode) from it
     (out / "card.yaml").write_text(yaml.safe_dump({"env_id": cfg.env_id, "hyperparameters": cfg.to_dict()}, sort_keys=False))
-    m = measure(cfg.env_id, args.seeds, args.episodes)
+    m = measure(cfg.env_id, args.seeds, args.episodes, args.draws)
     p = m["primary_metric"]
     curve = checkpoint_curve(args.run, cfg.env_id, p["name"], args.seeds, cfg.residual)
     reached = reached_at([c for c in curve if c[0] > 0], p["best_baseline_value"])  # (step 0 is the base alone)
@@ -324,12 +350,29 @@ def main(argv=None):
     }
     if seeded:
         card["over_training_seeds"] = seeded
-    (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
+    write_card(out, card, m["episodes"])
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
     print(m["suite_text"])
     print(f"shipped to {out}")
     return 0
+
+
+EPISODES = "episodes.json"  # beside card.yaml: the card's per-episode results (episode_record)
+
+
+def write_card(out: Path, card: dict, episodes: dict) -> None:
+    """``card.yaml`` and its per-episode results ``episodes.json`` (the training runs' episodes
+    taken out of the card's aggregate into it); the card names the file."""
+    import json
+
+    record = dict(episodes)
+    seeded = card.get("over_training_seeds")
+    if seeded and "episodes" in seeded:
+        record["training_runs"] = seeded.pop("episodes")
+    card["evaluation"]["per_episode"] = EPISODES
+    (out / EPISODES).write_text(json.dumps(record, separators=(",", ":")) + "\n")
+    (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
 
 
 def retrain(args) -> int:
@@ -373,7 +416,7 @@ def rescore(args) -> int:
     card = yaml.safe_load((out / "card.yaml").read_text())
     checked_env_id(card.get("env_id"), out / "card.yaml")
     cfg = RunConfig(**card["hyperparameters"])
-    m = measure(cfg.env_id, args.seeds, args.episodes)
+    m = measure(cfg.env_id, args.seeds, args.episodes, args.draws)
     p, old = m["primary_metric"], card["primary_metric"]
     curve = [list(c) for c in old.get("checkpoints") or []]
     curve_seeds = old.get("checkpoint_seeds", card["evaluation"]["seeds"])
@@ -390,7 +433,8 @@ def rescore(args) -> int:
         "per_training_seed": old.get("per_training_seed", {}),
         "per_training_seed_seeds": old.get("per_training_seed_seeds", card["evaluation"]["seeds"]),
     })  # fmt: skip
-    command = f"python tools/ship_pretrained.py --rescore {args.rescore} --seeds {' '.join(map(str, args.seeds))}"
+    command = f"python tools/ship_pretrained.py --rescore {args.rescore} --seeds {' '.join(map(str, args.seeds))}" + (
+        "" if args.draws == RANDOMIZED_EPISODES else f" --draws {args.draws}")
     card.update({"timesteps": saved_timesteps(out / "model.zip"), "evaluation": m["evaluation"], "primary_metric": p,
                  "robustness": m["robustness"], "rescored": {"seeds": list(args.seeds), "episodes_per_seed": args.episodes,
                                                              "command": command}})  # fmt: skip
@@ -400,7 +444,7 @@ def rescore(args) -> int:
         card["over_training_seeds"] = over_training_seeds(cfg, args.training_runs, args.seeds, args.episodes, out, card_model(card))
         command += " --training-runs " + " ".join(str(Path(c).relative_to(ROOT)) for c in _kept(cfg, args.training_runs))
         card["rescored"]["command"] = command
-    (out / "card.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
+    write_card(out, card, m["episodes"])
     (out / "README.md").write_text(_readme(card, cfg, card["machine"], m["table"], m["suite_text"]))
     print(m["table"])
     print(f"re-scored {out}")
@@ -447,6 +491,7 @@ def over_training_seeds(cfg, runs, seeds, episodes: int, out: Path, model="final
     runs_arg = " ".join(str(k.relative_to(ROOT)) for k in kept)
     kept_keys = ("seed", "run", "mean", "speed", "events")
     return {"model": model, "runs": [{k: r[k] for k in kept_keys} for r in s["runs"]], "reference": s["reference"],
+            "episodes": {r["run"]: [_plain(v) for v in r["episodes"]] for r in s["runs"]},
             "iqm": s["iqm"], "iqm_normalized": s["iqm_normalized"], "mean": s["mean"], "median": s["median"],
             "better_than_reference": s["better_than_reference"],
             "command": f"gaitgym aggregate --env {cfg.env_id} --runs {runs_arg} --seeds {' '.join(map(str, seeds))}"
@@ -525,8 +570,8 @@ def _readme(card, cfg, versions, table: str, suite_text: str) -> str:
         + _history_line(card["eval_during_training"])
         + f"- Machine: {versions.get('cpus')} CPU cores, {versions.get('platform')}, torch {versions.get('torch')}, "
         f"MuJoCo {versions.get('mujoco')}\n"
-        f"- Evaluation: seeds {ev['seeds']}, {ev['episodes_per_seed']} episode(s) each, deterministic actions; mean [95 % t-interval "
-        f"of the mean over the n = {len(ev['seeds']) * ev['episodes_per_seed']} episodes]\n"
+        f"- Evaluation: seeds {ev['seeds']}, {ev['episodes_per_seed']} episode(s) each, deterministic actions; "
+        f"{interval_note(len(ev['seeds']) * ev['episodes_per_seed'])}\n"
         + (f"- Re-scored against today's baselines: `{card['rescored']['command']}`\n" if card.get("rescored") else "")
         + "\n"
         f"## Primary metric\n\n`{p['name']}` ({p['unit']}): {p['pretrained']:.4g} against the best baseline's "

@@ -1,13 +1,15 @@
 """Copy the comparison tables of ``results/<EnvName>/compare.md`` and ``robustness.md`` into the
 documentation's results page (``docs/results.md``), the shipped policies' model cards into the
 learned-vs-classical table (there and in the README), the output of ``gaitgym limit-cycle
---continuation`` into the CompassGait page, and the last runs of ``benchmarks/env_step.py``,
+--continuation`` into the CompassGait page, the last runs of ``tools/pelvis_findings.py`` (where
+present in ``results/PelvisSwingAssist-v0/``) into the pelvis page, and the last runs of ``benchmarks/env_step.py``,
 ``benchmarks/vec_env.py``, ``benchmarks/cold_start.py``, ``benchmarks/training_time.py`` and ``benchmarks/policy_inference.py``
 (``results/benchmarks/``, where present) into the benchmarks and deployment pages: each between its markers, in whichever file holds them.
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
 python tools/update_readme_results.py --cards                 # only the tables from the cards (and training_runs/)
+python tools/update_readme_results.py --check --sections pelvis-starts   # only some sections
 
 ``--check`` regenerates the sections without writing and compares them with the files row by row
 (a row: its table's title and header, and its first cell; for the limit cycles its first three).
@@ -37,8 +39,14 @@ BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in _BENCHMAR
 # per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
 # digit).  The comparison tables are means over seeded episodes of deterministic controllers and
 # policies: another CPU moves them by last bits that the contact dynamics grow, far below 1 %.
-TOLERANCE = {"results": 0.01, "robustness": 0.01, "learned": 0.01, "limit-cycle": 1e-3}
-SECTIONS = {"results": (START, END), "robustness": ROBUSTNESS, "learned": LEARNED, "limit-cycle": CYCLES}
+# The pelvis tables (tools/pelvis_findings.py) are solved optima replayed on seeded episodes: SLSQP's
+# path moves a variant's optimum by last bits of its start (its sensitivity table), so 1 % as well.
+PELVIS = {name: (f"<!-- {name}:start -->", f"<!-- {name}:end -->") for name in ("pelvis-findings", "pelvis-sensitivity", "pelvis-starts")}
+_PELVIS_RESULTS = {"pelvis-findings": "findings.md", "pelvis-sensitivity": "sensitivity.md", "pelvis-starts": "starts.md"}
+TOLERANCE = {"results": 0.01, "robustness": 0.01, "learned": 0.01, "threshold": 0.01, "limit-cycle": 1e-3,
+             **dict.fromkeys(PELVIS, 0.01)}  # fmt: skip
+SECTIONS = {"results": (START, END), "robustness": ROBUSTNESS, "learned": LEARNED, "threshold": THRESHOLD, "limit-cycle": CYCLES,
+            **PELVIS}  # fmt: skip
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _INTERVAL = re.compile(r"^\s*(\S+) \[(\S+), (\S+)\]\s*$")
 
@@ -209,8 +217,11 @@ def _rows(section: str) -> dict[tuple, list[str]]:
             header, firsts = line.strip(), set()
             continue
         key = (env, title, header, cells[0])
-        if key in rows or cells[0] in firsts:
-            key = (env, title, header, *cells[:2])
+        if key in rows or cells[0] in firsts:  # the first cell repeats: as many leading cells as make the row's key unique
+            width = 2
+            while (env, title, header, *cells[:width]) in rows and width < len(cells):
+                width += 1
+            key = (env, title, header, *cells[:width])
         firsts.add(cells[0])
         rows[key] = cells
     return rows
@@ -235,11 +246,13 @@ def _cell_agrees(old: str, new: str, rel: float) -> bool:
                for a, b in zip(old_numbers, new_numbers))  # fmt: skip
 
 
-def differences(readme: str, regenerated: str) -> list[str]:
+def differences(readme: str, regenerated: str, names=None) -> list[str]:
     """What of the checked sections of ``readme`` (the README or a page) the ``regenerated`` text
-    does not reproduce."""
+    does not reproduce (``names``: only those sections)."""
     out = []
     for name, markers in SECTIONS.items():
+        if names is not None and name not in names:
+            continue
         old, new = _rows(_section(readme, markers)), _rows(_section(regenerated, markers))
         for key in old.keys() | new.keys():
             where = " ".join(k for k in key[:2] if k) + ("" if key[2] == "text" else " | " + " | ".join(key[3:]))
@@ -296,7 +309,15 @@ def generated() -> dict[tuple[str, str], str] | None:
         else:
             print(f"no {report.relative_to(ROOT)}: the docs keep the last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
     out[CYCLES] = limit_cycles()
+    out.update(pelvis_tables())
     return out
+
+
+def pelvis_tables() -> dict:
+    """The pelvis page's tables from ``tools/pelvis_findings.py``'s last runs (``results/PelvisSwingAssist-v0/``),
+    where present (the page keeps the last ones otherwise: they are not ``make demo``'s)."""
+    folder = ROOT / "results" / "PelvisSwingAssist-v0"
+    return {PELVIS[name]: (folder / file).read_text().strip() for name, file in _PELVIS_RESULTS.items() if (folder / file).is_file()}
 
 
 def apply(text: str, sections: dict) -> str:
@@ -322,19 +343,29 @@ def documents() -> list[Path]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Copy make demo's tables into the README and the docs, or check that they reproduce.")
     parser.add_argument("--check", action="store_true", help="write nothing; list the rows that differ by more than their tolerance")
+    parser.add_argument("--sections", nargs="+", choices=sorted(SECTIONS), default=None,
+                        help="only these generated sections (written or checked)")  # fmt: skip
     parser.add_argument("--cards", action="store_true",
                         help="only the learned-vs-classical and time-to-threshold tables (from the model cards and training_runs/, "
                         "not from make demo's results/)")  # fmt: skip
     args = parser.parse_args(argv)
-    sections = {LEARNED: learned_vs_classical(), THRESHOLD: time_to_threshold()} if args.cards else generated()
+    if args.cards:
+        sections = {LEARNED: learned_vs_classical(), THRESHOLD: time_to_threshold()}
+    elif args.sections and set(args.sections) <= set(PELVIS):
+        sections = pelvis_tables()  # (not make demo's: no results/ comparisons needed)
+    else:
+        sections = generated()
     if sections is None:
         return 1
+    if args.sections:
+        wanted = {SECTIONS[name] for name in args.sections}
+        sections = {markers: content for markers, content in sections.items() if markers in wanted}
     bad = []
     for path in documents():
         text = path.read_text()
         regenerated = apply(text, sections)
         if args.check:
-            bad += [f"{path.relative_to(ROOT)}: {line}" for line in differences(text, regenerated)]
+            bad += [f"{path.relative_to(ROOT)}: {line}" for line in differences(text, regenerated, args.sections)]
         elif regenerated != text:
             path.write_text(regenerated)
             print(f"updated {path.relative_to(ROOT)}")

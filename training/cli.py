@@ -22,6 +22,7 @@ from pathlib import Path
 import yaml
 
 from gaitgym.training.evaluate import policy_label
+from gaitgym.training.intervals import RANDOMIZED_EPISODES
 from gaitgym.training.run_config import ALGORITHMS
 
 __all__ = ["main", "parse_env_kwargs"]
@@ -158,6 +159,7 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
         count_episodes,
         describe_settings,
         evaluate,
+        metric_bounds,
         metric_units,
         summarize,
         write_csv,
@@ -171,13 +173,15 @@ def _compare(env_id: str, policies, seeds, episodes, env_kwargs, out: Path, plot
         def advance(policy, seed, episode):
             bar.set_postfix_str(f"{policy} seed {seed}", refresh=False)
             bar.update()
+            if getattr(bar, "n", 0) >= total:  # a batch's episodes arrive at once: show the last one
+                bar.refresh()
 
         results = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=plots, progress=advance, trust=trust,
                            trained_settings=trained_settings)  # fmt: skip
     from gaitgym.training.safety import events_of, events_table
 
     env = gym.make(env_id, **env_kwargs)
-    rows = summarize(results, metric_units(env))
+    rows = summarize(results, metric_units(env), metric_bounds(env))
     folder = out / _env_name(env_id)
     events = events_table(results, events_of(env))
     text = write_markdown(folder / f"{stem}.md", env_id, rows, seeds, episodes, describe_settings(results), events)
@@ -304,17 +308,20 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
     import gymnasium as gym
 
     from gaitgym.training.evaluate import count_episodes
-    from gaitgym.training.robustness import parse_randomize_args, parse_vary_args, run_suite
+    from gaitgym.training.robustness import parse_randomize_args, parse_vary_args, randomized_seeds, run_suite
 
     env_id = env_id or args.env
     suite = gym.make(env_id).unwrapped.robustness_suite if getattr(args, "suite", False) else {}
     vary = parse_vary_args(args.vary) if getattr(args, "vary", None) else dict(suite.get("vary", {}))
     spec = parse_randomize_args(args.randomize) if getattr(args, "randomize", None) else suite.get("randomize")
-    conditions = 1 + sum(len(v) for v in vary.values()) + bool(spec)
+    draws = getattr(args, "draws", RANDOMIZED_EPISODES)
+    conditions = 1 + sum(len(v) for v in vary.values())
     total = conditions * count_episodes(policies, args.seeds, args.episodes)
+    if spec:
+        total += count_episodes(policies, randomized_seeds(args.seeds, args.episodes, draws), args.episodes)
     with _progress(total, f"{_env_name(env_id)} robustness", "episode") as bar:
-        text = run_suite(env_id, policies, args.seeds, args.episodes, kwargs, Path(args.out), getattr(args, "trust", False),
-                         lambda *a: bar.update(), vary_spec=vary, randomize_spec=spec or {})  # fmt: skip
+        text, _ = run_suite(env_id, policies, args.seeds, args.episodes, kwargs, Path(args.out), getattr(args, "trust", False),
+                            lambda *a: bar.update(), vary_spec=vary, randomize_spec=spec or {}, draws=draws)  # fmt: skip
     _show(text)
     return 0
 
@@ -696,6 +703,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "read the nominal model); one table per value and the primary metric against it")  # fmt: skip
     p.add_argument("--randomize", nargs="+", metavar="FIELD=LOW:HIGH", help="score over episodes with FIELD drawn uniformly")
     p.add_argument("--suite", action="store_true", help="the env's own robustness suite (its variations and ranges)")
+    p.add_argument("--draws", type=positive_int, default=RANDOMIZED_EPISODES,
+                   help="episodes of a randomized condition (--randomize, --suite): the seeds and the next ones up to this many; "
+                   "fewer give no interval")  # fmt: skip
     p.set_defaults(func=_cmd_compare)
     p = sub.add_parser("train", help="train an SB3 agent (run directory under runs/)")
     p.add_argument("--env", type=env_id_arg, help="registered env id")

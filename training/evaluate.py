@@ -1,17 +1,14 @@
 """Evaluation and comparison: one loop scores baselines and learned policies alike.
 
 Each policy runs ``episodes`` episodes for every seed in ``seeds`` (the first reset of a seed is
-seeded, later ones continue its random stream), with deterministic actions.  Per episode the
-env's published ``episode_metrics`` are computed from ``info``; the summary gives the mean and a
-95 % Student-t interval of the mean over the n episodes (:func:`mean_interval`).
-
-The interval: a percentile bootstrap over 3 episodes -- the default before -- covers the mean about
-3 times in 4 (over 2, half the time; over 1 it is a point).  The t-interval holds its coverage at
-small n where episodes are normal or moderately skewed: simulated at n = 3, 5 and 20 it covers
-0.95 of normal and >= 0.93 of gamma(4) (skewness 1) samples (``tests/test_evaluate.py``); on
-strongly skewed data it undercovers (exponential: 0.89 at n = 3 to 0.92 at n = 20), which more
-episodes, not another formula, repair.  With one episode there is no interval (NaN, shown as
-"n = 1: no interval"); ``eval`` and ``compare`` score 20 episodes by default.
+seeded, later ones continue its random stream), with deterministic actions.  Where the env has a
+batched form every seed's episodes run as one simulation of a batch (:mod:`gaitgym.training.batched`:
+the same episodes, stepped together); CompassGait-v0 runs them one by one.  Per episode the env's
+published ``episode_metrics`` are computed from ``info``; the summary gives the mean and a 95 %
+bootstrap-t interval of the mean over the n episodes, within the range the metric can take
+(:mod:`gaitgym.training.intervals`: its coverage is measured on the envs' own episodes).  Fewer
+than ``MIN_EPISODES`` (10) episodes allow no interval that holds its level: the tables print the
+mean and say so.  ``eval`` and ``compare`` score 20 episodes by default.
 """
 
 from __future__ import annotations
@@ -28,6 +25,7 @@ import numpy as np
 import gaitgym  # noqa: F401  (registers the ids)
 from gaitgym.policies import canonical_id, interface_kwargs, interface_mismatch, make_policy, model_path, plain_value
 from gaitgym.policies.sb3 import training_record
+from gaitgym.training.intervals import LEVEL, MIN_EPISODES, mean_interval
 
 __all__ = [
     "EpisodeResult",
@@ -37,11 +35,12 @@ __all__ = [
     "describe_settings",
     "evaluate",
     "format_cell",
+    "interval_note",
     "mean_interval",
+    "metric_bounds",
     "metric_units",
     "policy_label",
     "summarize",
-    "t_intervals",
     "write_csv",
     "write_markdown",
 ]
@@ -73,6 +72,14 @@ def metric_units(env) -> dict[str, str]:
     units = {m.name: m.unit for m in env.unwrapped.episode_metrics}
     units.update({"return": "1", "steps": "1", "unstable": "1", "terminated": "1"})
     return units
+
+
+def metric_bounds(env) -> dict[str, tuple[float, float]]:
+    """The range every reported metric can take (:attr:`~gaitgym.envs.core.metrics.EpisodeMetric.limits`):
+    the intervals of its mean are cut to it."""
+    bounds = {m.name: m.limits for m in env.unwrapped.episode_metrics}
+    bounds.update({"return": (-math.inf, math.inf), "steps": (0.0, math.inf), "unstable": (0.0, 1.0), "terminated": (0.0, 1.0)})
+    return bounds
 
 
 def run_episode(env, policy, seed: int | None, record: bool = False) -> tuple[dict[str, float], dict | None]:
@@ -173,8 +180,12 @@ def evaluate(
     progress=None,
     trust: bool = False,
     trained_settings: bool = False,
+    batched: bool | None = None,
 ) -> list[EpisodeResult]:
     """Score each policy spec (baseline name, run dir, ``.zip``) on the same seeds.
+
+    ``batched``: every seed one simulation of a batch (:mod:`gaitgym.training.batched`); None
+    (the default) where the env has a batched form, False one episode after another.
 
     ``trust=True`` allows loading models or statistics that can only be unpickled (which runs
     their code): only for files from a trusted source (:mod:`gaitgym.policies.sb3`).
@@ -195,14 +206,25 @@ def evaluate(
             raise ValueError(f"policy {str(spec)!r} is named twice: its episodes would be pooled twice under one name")
         if other != str(spec):
             raise ValueError(f"policies {other!r} and {str(spec)!r} would both be reported as {policy_label(spec)!r}: pass one of them")
+    from gaitgym.training.batched import has_batch, run_batch
+
+    use_batch = has_batch(env_id) if batched is None else bool(batched)
     results = []
     for spec in policies:
         name = policy_label(spec)
         for m, member in enumerate(_expand(spec)):
-            settings = policy_env_kwargs(member, env_id, env_kwargs, trained_settings)
-            env = gym.make(env_id, **settings)
+            made_with = policy_env_kwargs(member, env_id, env_kwargs, trained_settings)
+            env = gym.make(env_id, **made_with)
             policy = make_policy(member, env, env_id, trust=trust)
-            settings = _non_default(settings, env)
+            settings = _non_default(made_with, env)
+            if use_batch:
+                scored, trace = run_batch(env_id, made_with, policy, seeds, episodes, record and m == 0)
+                for j, (seed, episode, metrics) in enumerate(scored):
+                    results.append(EpisodeResult(name, seed, episode, metrics, trace if j == 0 else None, settings))
+                    if progress is not None:
+                        progress(name, seed, episode)
+                env.close()
+                continue
             for i, seed in enumerate(seeds):
                 for episode in range(episodes):
                     first = m == 0 and i == 0 and episode == 0  # the trace of the first episode is kept for plots
@@ -240,42 +262,31 @@ def _expand(spec) -> list[str]:
     return matches
 
 
-def mean_interval(values, level: float = 0.95) -> tuple[float, float]:
-    """Student-t interval of the mean of ``values`` (the finite ones): NaN for fewer than two
-    values, which allow no interval; a point where they do not vary."""
-    values = np.asarray(values, dtype=float)
-    values = values[np.isfinite(values)]
-    if len(values) < 2:
-        return math.nan, math.nan
-    low, high = t_intervals(values[None], level)
-    return float(low[0]), float(high[0])
-
-
-def t_intervals(samples: np.ndarray, level: float = 0.95) -> tuple[np.ndarray, np.ndarray]:
-    """Student-t intervals of the mean of each row of ``samples`` (``scipy.stats.t``; rows of at
-    least two finite values)."""
-    from scipy import stats
-
-    n = samples.shape[-1]
-    mean = samples.mean(axis=-1)
-    half = stats.t.ppf(0.5 + level / 2, n - 1) * samples.std(axis=-1, ddof=1) / math.sqrt(n)
-    return mean - half, mean + half
-
-
 def format_cell(r: Summary) -> str:
-    """``mean [low, high]``, or ``mean (n = 1: no interval)`` where one episode allows none."""
-    if not (math.isfinite(r.ci_low) and math.isfinite(r.ci_high)) and r.n < 2:
-        return f"{_fmt(r.mean)} (n = {r.n}: no interval)"
+    """``mean [low, high]``, or the mean alone where its episodes allow no interval (too few)."""
+    if math.isnan(r.ci_low) or math.isnan(r.ci_high):
+        return _fmt(r.mean)
     return f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]"
 
 
-def summarize(results: list[EpisodeResult], units: dict[str, str]) -> list[Summary]:
+def interval_note(n: int) -> str:
+    """What a table's ``mean [low, high]`` cells are, at ``n`` episodes per cell."""
+    if n < MIN_EPISODES:
+        return (f"the mean over the n = {n} episodes (no interval: fewer than {MIN_EPISODES} episodes allow none that holds "
+                f"{LEVEL * 100:.0f} % on the envs' skewed episodes)")  # fmt: skip
+    return f"mean [{LEVEL * 100:.0f} % bootstrap-t interval of the mean over the n = {n} episodes, within the metric's range]"
+
+
+def summarize(results: list[EpisodeResult], units: dict[str, str], bounds: dict[str, tuple[float, float]] | None = None) -> list[Summary]:
+    """Per policy and metric: the mean over its episodes and its interval (:func:`mean_interval`,
+    cut to ``bounds[metric]`` where given: :func:`metric_bounds`)."""
     rows = []
+    bounds = bounds or {}
     for policy in dict.fromkeys(r.policy for r in results):
         mine = [r for r in results if r.policy == policy]
         for metric in mine[0].metrics:
             values = [r.metrics[metric] for r in mine]
-            low, high = mean_interval(values)
+            low, high = mean_interval(values, bounds=bounds.get(metric, (-math.inf, math.inf)))
             rows.append(Summary(policy, metric, units.get(metric, ""), float(np.nanmean(values)), low, high, len(values)))
     return rows
 
@@ -288,7 +299,7 @@ def _fmt(x: float) -> str:
 
 
 def markdown_table(rows: list[Summary], metrics: list[str] | None = None) -> str:
-    """Policies as rows, metrics as columns: ``mean [95 % t-interval]`` (:func:`format_cell`)."""
+    """Policies as rows, metrics as columns: ``mean [95 % interval]`` (:func:`format_cell`)."""
     metrics = metrics or list(dict.fromkeys(r.metric for r in rows if r.metric not in ("steps", "unstable", "terminated")))
     units = {r.metric: r.unit for r in rows}
     header = "| policy | " + " | ".join(f"{m} ({units[m]})" for m in metrics) + " |"
@@ -312,7 +323,7 @@ def write_markdown(
     text = (
         f"# {canonical_id(env_id)}: policy comparison\n\n"
         f"{n} episodes per policy (seeds {list(seeds)}, {episodes} per seed), deterministic actions; "
-        f"mean [95 % Student-t interval of the mean over the n = {n} episodes].\n{settings}\n\n{markdown_table(rows)}\n"
+        f"{interval_note(n)}.\n{settings}\n\n{markdown_table(rows)}\n"
     ) + (f"\n{events}\n" if events else "")
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)

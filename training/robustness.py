@@ -9,7 +9,7 @@ controllers read -- stays the default while the episodes run elsewhere:
 Each env declares its ``primary_metric`` (lower is better) and its default ``robustness_suite``
 (the variations that matter for that device); :func:`run_suite` runs it and writes
 ``robustness.md`` -- per policy at nominal, at each varied value (the nominal one is not a
-mismatch: it is dropped) and under the randomized draws: the primary metric's mean [t-interval],
+mismatch: it is dropped) and under the randomized draws (at least 200, compared pair by pair): the primary metric's mean [interval],
 its median and worst episode and the env's safety events (a fall, a belt slip, a scuff), then each
 policy's mean, median and worst condition -- the full tables and a plot of the primary metric
 against the varied value.
@@ -22,7 +22,19 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitgym.training.evaluate import EpisodeResult, Summary, _fmt, evaluate, format_cell, markdown_table, metric_units, summarize
+from gaitgym.training.evaluate import (
+    EpisodeResult,
+    Summary,
+    _fmt,
+    evaluate,
+    format_cell,
+    interval_note,
+    markdown_table,
+    metric_bounds,
+    metric_units,
+    summarize,
+)
+from gaitgym.training.intervals import RANDOMIZED_EPISODES, mean_interval
 from gaitgym.training.safety import count_events, events_cell, events_of, events_table
 
 __all__ = [
@@ -32,6 +44,7 @@ __all__ = [
     "parse_vary_args",
     "primary_table",
     "randomized",
+    "randomized_seeds",
     "run_suite",
     "spread_table",
     "suite_means",
@@ -54,9 +67,44 @@ def vary(env_id, policies, field: str, values, seeds, episodes=1, env_kwargs=Non
     ]  # fmt: skip
 
 
+def randomized_seeds(seeds, episodes: int = 1, draws: int = RANDOMIZED_EPISODES) -> list[int]:
+    """The seeds of a randomized condition: ``seeds`` and the next ones after the largest, until
+    their episodes make at least ``draws`` draws (the mean of a heavy-tailed condition is unstable
+    over fewer).  More seeds rather than more episodes per seed: each seed's episodes run in turn,
+    the seeds side by side in one batch."""
+    seeds = [int(s) for s in seeds]
+    more = max(0, -(-int(draws) // int(episodes)) - len(seeds))
+    return seeds + list(range(max(seeds) + 1, max(seeds) + 1 + more))
+
+
 def randomized(env_id, policies, spec: dict, seeds, episodes=1, env_kwargs=None, trust=False, progress=None):
-    """Results over episodes drawn from the ``randomize`` ``spec``."""
+    """Results over episodes drawn from the ``randomize`` ``spec`` (each seed's episodes continue
+    its generator: distinct draws, the same for every policy)."""
     return evaluate(env_id, policies, seeds, episodes, _merge(env_kwargs, spec), record=False, progress=progress, trust=trust)
+
+
+def paired_table(results: list[EpisodeResult], metric: str, unit: str = "") -> str:
+    """Each policy against the condition's best (lowest mean) on the same episodes: the mean of the
+    per-episode differences [interval], and in how many episodes it did worse -- the comparison
+    that one hard draw shared by every policy cannot move."""
+    by: dict[str, dict[tuple, float]] = {}
+    for r in results:
+        by.setdefault(r.policy, {})[(r.seed, r.episode)] = r.metrics[metric]
+    means = {p: float(np.nanmean(list(v.values()))) for p, v in by.items()}
+    best = min(means, key=lambda p: (np.isnan(means[p]), means[p]))
+    keys = list(by[best])
+    lines = [f"| policy | minus {best} ({unit}) | worse in |".replace(" ()", ""), "|---|---|---|"]
+    n = 0
+    for policy, values in by.items():
+        if policy == best:
+            continue
+        d = np.array([values[k] - by[best][k] for k in keys if k in values], dtype=float)
+        n = len(d)
+        low, high = mean_interval(d)
+        cell = _fmt(float(np.nanmean(d))) + ("" if np.isnan(low) else f" [{_fmt(low)}, {_fmt(high)}]")
+        lines.append(f"| {policy} | {cell} | {int(np.sum(d > 0))}/{len(d)} |")
+    return (f"{metric}, paired on the same episodes: each policy minus the best ({best}), {interval_note(n)}; "
+            f"the episodes in which it was worse:\n\n" + "\n".join(lines))
 
 
 def _cell(r: Summary | None) -> str:
@@ -68,7 +116,7 @@ def _policies(columns) -> list[str]:
 
 
 def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
-    """Policies as rows, one column per condition: the primary metric's mean [95 % t-interval]."""
+    """Policies as rows, one column per condition: the primary metric's mean [95 % interval]."""
     unit = next((r.unit for _, rows in columns for r in rows if r.metric == metric), "")
     lines = ["| policy | " + " | ".join(label for label, _ in columns) + " |", "|" + "---|" * (len(columns) + 1)]
     for policy in _policies(columns):
@@ -143,8 +191,8 @@ def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: 
     return save_figure(fig, path)
 
 
-def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str) -> list[Summary]:
-    rows = summarize(results, units)
+def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str, bounds=None) -> list[Summary]:
+    rows = summarize(results, units, bounds)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / f"{stem}.md").write_text(f"{header}\n\n{markdown_table(rows)}\n\n{events_table(results, events)}\n")
     with (folder / f"{stem}.csv").open("w", newline="") as f:
@@ -167,14 +215,18 @@ def mismatched_values(values, nominal: float | None) -> tuple[list[float], list[
 
 def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = Path("results"), trust=False, progress=None,
               vary_spec: dict | None = None, randomize_spec: dict | None = None,
-              nominal: list[EpisodeResult] | None = None) -> str:  # fmt: skip
+              nominal: list[EpisodeResult] | None = None, draws: int = RANDOMIZED_EPISODES,
+              ) -> tuple[str, dict[str, list[EpisodeResult]]]:  # fmt: skip
     """The env's robustness suite (or the given ``vary_spec`` {field: values} / ``randomize_spec``);
-    writes the tables and plots under ``out/<EnvName>/`` and returns ``robustness.md``'s text.
+    writes the tables and plots under ``out/<EnvName>/`` and returns ``robustness.md``'s text and
+    every condition's episodes ({"nominal": ..., "<field> = <value>": ..., "randomized": ...}).
     ``nominal``: the episodes at nominal settings, where already scored.
 
     A varied value equal to the nominal one is dropped (the nominal column shows it).  Each
-    condition reports the primary metric's mean [t-interval], its median and worst episode and the
-    env's safety events; the suite summary gives each policy's mean, median and worst condition."""
+    condition reports the primary metric's mean [interval], its median and worst episode and the
+    env's safety events; the randomized condition is scored on at least ``draws`` draws
+    (:func:`randomized_seeds`) and compared on them pair by pair (:func:`paired_table`); the
+    suite summary gives each policy's mean, median and worst condition."""
     import gymnasium as gym
 
     env = gym.make(env_id)
@@ -186,17 +238,21 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     suite = getattr(u, "robustness_suite", {}) or {}
     vary_spec = suite.get("vary", {}) if vary_spec is None else vary_spec
     randomize_spec = suite.get("randomize") if randomize_spec is None else randomize_spec
-    metric, units, events = u.primary_metric, metric_units(env), events_of(env)
+    metric, units, events, bounds = u.primary_metric, metric_units(env), events_of(env), metric_bounds(env)
     nominal_config, nominal_of = u.config, getattr(u, "nominal_value", lambda field: None)
     env.close()
     folder = Path(out) / env_id.split("/")[-1]
     if nominal is None:
         nominal = evaluate(env_id, policies, seeds, episodes, env_kwargs, record=False, progress=progress, trust=trust)
-    nominal_rows = summarize(nominal, units)
+    nominal_rows = summarize(nominal, units, bounds)
     n = len(seeds) * episodes
+    drawn_seeds = randomized_seeds(seeds, episodes, draws) if randomize_spec else seeds
+    n_drawn = len(drawn_seeds) * episodes
+    drawn = (f"; the randomized condition seeds {drawn_seeds[0]}-{drawn_seeds[-1]} x {episodes} episode(s) (n = {n_drawn} draws: "
+             f"{interval_note(n_drawn)})") if randomize_spec else ""  # fmt: skip
     sections = [f"# {env_id}: robustness", f"Policies scored where the simulated device is not the nominal model the controllers "
-                f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: mean [95 % Student-t interval of the mean over "
-                f"the n = {n} episodes], the median and worst episode, and the safety events."]  # fmt: skip
+                f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: {interval_note(n)}, the median and worst "
+                f"episode, and the safety events{drawn}."]  # fmt: skip
     conditions: list[tuple[str, list[Summary], list[EpisodeResult]]] = []  # every mismatched condition
     for field, given in vary_spec.items():
         unit, at = field_unit_and_nominal(nominal_config, field)
@@ -205,7 +261,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
         per_value = []
         for value, res in vary(env_id, policies, field, values, seeds, episodes, env_kwargs, trust, progress):
             header = f"# {env_id}: {field} = {value:g} (controllers read the nominal model)"
-            per_value.append((value, _write(folder / "robustness", f"{field}={value:g}", res, units, events, header), res))
+            per_value.append((value, _write(folder / "robustness", f"{field}={value:g}", res, units, events, header, bounds), res))
         labelled = [(f"{field} = {v:g}", rows, res) for v, rows, res in per_value]
         conditions += labelled
         note = f"\n\n(`{field}` = {', '.join(f'{v:g}' for v in dropped)} is the nominal value: its column is `nominal`.)" if dropped else ""
@@ -215,12 +271,13 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
             curve = [(v, rows) for v, rows, _ in per_value]
             plot_vary(field, curve, metric, f"{env_id}: {metric} vs {field}", folder / "plots" / f"vary_{field}.png", unit, at)
     if randomize_spec:
-        res = randomized(env_id, policies, randomize_spec, seeds, episodes, env_kwargs, trust, progress)
+        res = randomized(env_id, policies, randomize_spec, drawn_seeds, episodes, env_kwargs, trust, progress)
         header = f"# {env_id}: randomized episodes, randomize = {randomize_spec}"
-        rows = _write(folder / "robustness", "randomized", res, units, events, header)
+        rows = _write(folder / "robustness", "randomized", res, units, events, header, bounds)
         spec = ", ".join(f"`{k}` {v}" for k, v in randomize_spec.items())
         sections.append(f"## Randomized episodes ({spec})\n\n"
-                        + _condition_tables([("nominal", nominal_rows, nominal), ("randomized", rows, res)], metric, events))  # fmt: skip
+                        + _condition_tables([("nominal", nominal_rows, nominal), ("randomized", rows, res)], metric, events)
+                        + "\n\n" + paired_table(res, metric, units.get(metric, "")))  # fmt: skip
         conditions.append(("randomized", rows, res))
     folder.mkdir(parents=True, exist_ok=True)
     if conditions:
@@ -232,7 +289,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
             w.writerows([r.policy, label, r.metric, r.mean, r.ci_low, r.ci_high, r.n] for r in rows if r.metric == metric)
     text = "\n\n".join(sections) + "\n"
     (folder / "robustness.md").write_text(text)
-    return text
+    return text, {"nominal": nominal, **{label: res for label, _, res in conditions}}
 
 
 def _condition_tables(columns, metric: str, events) -> str:

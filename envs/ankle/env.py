@@ -18,7 +18,7 @@ from gaitgym.envs.ankle.task import AnkleTask
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
-from gaitgym.envs.core.metrics import EpisodeMetric, TrackedSignal
+from gaitgym.envs.core.metrics import NONNEGATIVE, EpisodeMetric, TrackedSignal
 
 __all__ = ["AnkleConfig", "AnkleRewardWeights", "BionicAnkleEnv"]
 
@@ -149,8 +149,9 @@ class BionicAnkleEnv(GaitEnv):
         EpisodeMetric("rms_arc_torque", "arc_torque", "rms", "N m"),
         EpisodeMetric("peak_slider_force", "slider_force", "max_abs", "N"),
         EpisodeMetric("rms_slider_force", "slider_force", "rms", "N"),
-        EpisodeMetric("max_loop_residual", "loop_residual", "max", "mm", 1e3),
-        EpisodeMetric("rmse_worst_axis", "tracking_error_x", _worst_axis_rms, "deg", _DEG, keys=("tracking_error_x", "tracking_error_y")),
+        EpisodeMetric("max_loop_residual", "loop_residual", "max", "mm", 1e3, bounds=NONNEGATIVE),
+        EpisodeMetric("rmse_worst_axis", "tracking_error_x", _worst_axis_rms, "deg", _DEG, keys=("tracking_error_x", "tracking_error_y"),
+                      bounds=NONNEGATIVE),
     )
     primary_metric = "rmse_worst_axis"
     # a heavier or lighter humanoid, another cadence, a ballscrew that is not the model's, encoder

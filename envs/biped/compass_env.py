@@ -38,7 +38,7 @@ from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.imperfections import ActionDelay, Sensing
 from gaitgym.envs.core.kernels import compiling_for
 from gaitgym.envs.core.layout import ActionScale, Layout
-from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent
+from gaitgym.envs.core.metrics import NONNEGATIVE, EpisodeMetric, SafetyEvent
 from gaitgym.envs.core.randomization import episode_config, sample
 from gaitgym.envs.core.rewards import exp_tracking, normalized_effort
 
@@ -160,12 +160,12 @@ class CompassGaitEnv(gym.Env):
     episode_metrics = (
         EpisodeMetric("mean_speed", "speed", "mean", "l sqrt(g/l)"),
         EpisodeMetric("step_length", "step_length", "final", "l"),
-        EpisodeMetric("step_period", "step_period", "final", "sqrt(l/g)"),
+        EpisodeMetric("step_period", "step_period", "final", "sqrt(l/g)", bounds=NONNEGATIVE),
         EpisodeMetric("distance", "distance", "final", "l"),
-        EpisodeMetric("heel_strikes", "heel_strikes", "final", "1"),
-        EpisodeMetric("cost_of_transport", "cost_of_transport", "final", "1"),
+        EpisodeMetric("heel_strikes", "heel_strikes", "final", "1", bounds=NONNEGATIVE),
+        EpisodeMetric("cost_of_transport", "cost_of_transport", "final", "1", bounds=NONNEGATIVE),
         EpisodeMetric("rms_torque", "hip_torque", "rms", "M g l"),
-        EpisodeMetric("stalled", "stalled", "max", "1"),
+        EpisodeMetric("stalled", "stalled", "max", "1", bounds=(0.0, 1.0)),
     )
     tracked_signals = ()
     effort_signals = (("hip_torque", "M g l"), ("speed", "l sqrt(g/l)"))

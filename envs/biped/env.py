@@ -25,7 +25,7 @@ from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
 from gaitgym.envs.core.layout import ActionScale
-from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
+from gaitgym.envs.core.metrics import NONNEGATIVE, EpisodeMetric, SafetyEvent, TrackedSignal
 
 __all__ = ["BipedConfig", "BipedEnv", "BipedRewardWeights", "vector_env"]
 
@@ -186,13 +186,14 @@ class BipedEnv(GaitEnv):
             EpisodeMetric(
                 "step_length", "left_foot_x", _step_length, "m", keys=("left_foot_x", "right_foot_x", "left_contact", "right_contact")
             ),
-            EpisodeMetric("step_period", "torso_x", _step_period(dt), "s", keys=("left_contact", "right_contact")),
+            EpisodeMetric("step_period", "torso_x", _step_period(dt), "s", keys=("left_contact", "right_contact"), bounds=NONNEGATIVE),
             EpisodeMetric(
                 "cost_of_transport",
                 "power",
                 lambda v: np.sum(v["power"]) * dt / (weight * max(v["torso_x"][-1] - v["torso_x"][0], 1e-3)),
                 "1",
                 keys=("power", "torso_x"),
+                bounds=NONNEGATIVE,
             ),  # fmt: skip
         )
 

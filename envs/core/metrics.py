@@ -9,11 +9,14 @@ plotted the same way.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["EpisodeMetric", "SafetyEvent", "TrackedSignal"]
+__all__ = ["NONNEGATIVE", "EpisodeMetric", "SafetyEvent", "TrackedSignal"]
+
+NONNEGATIVE = (0.0, math.inf)  # the bounds of a quantity that cannot be negative
 
 _REDUCTIONS = {
     "rms": lambda x: float(np.sqrt(np.mean(np.square(x)))),
@@ -25,6 +28,7 @@ _REDUCTIONS = {
     "final": lambda x: float(x[-1]),
     "sum": lambda x: float(np.sum(x)),
 }
+_MAGNITUDES = ("rms", "max_abs", "mean_abs")  # reductions that are never negative
 
 
 @dataclass(frozen=True)
@@ -33,6 +37,9 @@ class EpisodeMetric:
 
     ``reduce`` is a named reduction, or a function of the dict ``{key: array}`` of all ``keys``
     for metrics that combine several signals (e.g. cost of transport from power and distance).
+    ``bounds`` is the range the quantity can take (an error, a force, a cost: ``(0, inf)``); None
+    infers it from the reduction (an rms or a peak magnitude is never negative), else unbounded.
+    Intervals of its mean are cut to it (``gaitgym.training.intervals``).
     """
 
     name: str
@@ -41,10 +48,22 @@ class EpisodeMetric:
     unit: str
     scale: float = 1.0
     keys: tuple[str, ...] = ()
+    bounds: tuple[float, float] | None = None
 
     def __post_init__(self):
         if not callable(self.reduce) and self.reduce not in _REDUCTIONS:
             raise ValueError(f"unknown reduction {self.reduce!r}; allowed: {sorted(_REDUCTIONS)} or a function")
+        if self.bounds is not None and not (len(self.bounds) == 2 and self.bounds[0] < self.bounds[1]):
+            raise ValueError(f"metric {self.name}: bounds must be (low, high) with low < high, got {self.bounds!r}")
+
+    @property
+    def limits(self) -> tuple[float, float]:
+        """``bounds``, or the range its reduction implies: ``(0, inf)`` for a magnitude, else unbounded."""
+        if self.bounds is not None:
+            return float(self.bounds[0]), float(self.bounds[1])
+        if self.reduce in _MAGNITUDES and self.scale > 0:
+            return 0.0, math.inf
+        return -math.inf, math.inf
 
     @property
     def inputs(self) -> tuple[str, ...]:

@@ -37,7 +37,7 @@ from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
-from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
+from gaitgym.envs.core.metrics import NONNEGATIVE, EpisodeMetric, SafetyEvent, TrackedSignal
 from gaitgym.envs.pelvis.task import SwingTask
 
 __all__ = ["PelvisSwingAssistEnv", "SwingConfig", "SwingRewardWeights", "vector_env"]
@@ -184,15 +184,16 @@ class PelvisSwingAssistEnv(GaitEnv):
     controlled_actuators = ("tilt_motor", "swivel_motor")
     actuator_units = ("N m", "N m")
     episode_metrics = (
-        EpisodeMetric("final_position_error", "position_error", "final", "mm", 1e3),
-        EpisodeMetric("final_joint_error", "joint_error", "final", "deg", _DEG),
-        EpisodeMetric("robot_effort", "effort", "sum", "N^2 m^2 s"),
+        EpisodeMetric("final_position_error", "position_error", "final", "mm", 1e3, bounds=NONNEGATIVE),
+        EpisodeMetric("final_joint_error", "joint_error", "final", "deg", _DEG, bounds=NONNEGATIVE),
+        EpisodeMetric("robot_effort", "effort", "sum", "N^2 m^2 s", bounds=NONNEGATIVE),
         EpisodeMetric(
             "tilt_effort_share",
             "tilt_moment",
             lambda v: (v["tilt_moment"] ** 2).sum() / max(float((v["tilt_moment"] ** 2 + v["swivel_moment"] ** 2).sum()), 1e-12),
             "1",
             keys=("tilt_moment", "swivel_moment"),
+            bounds=(0.0, 1.0),
         ),  # fmt: skip
         EpisodeMetric("peak_tilt", "pelvis_tilt", "max_abs", "deg", _DEG),
         EpisodeMetric("peak_swivel", "pelvis_swivel", "max_abs", "deg", _DEG),
@@ -201,10 +202,10 @@ class PelvisSwingAssistEnv(GaitEnv):
         EpisodeMetric("peak_swivel_moment", "swivel_moment", "max_abs", "N m"),
         EpisodeMetric("peak_stance_hip_force", "stance_hip_force", "max_abs", "N"),
         EpisodeMetric("heel_strike_slip", "heel_slip", "final", "m/s"),
-        EpisodeMetric("peak_scuff_force", "scuff_force", "max", "N"),
-        EpisodeMetric("scuff_duration", "scuff_time", "sum", "s"),
-        EpisodeMetric("scuff_impulse", "scuff_impulse", "sum", "N s"),
-        EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s"),
+        EpisodeMetric("peak_scuff_force", "scuff_force", "max", "N", bounds=NONNEGATIVE),
+        EpisodeMetric("scuff_duration", "scuff_time", "sum", "s", bounds=NONNEGATIVE),
+        EpisodeMetric("scuff_impulse", "scuff_impulse", "sum", "N s", bounds=NONNEGATIVE),
+        EpisodeMetric("max_foot_slip", "foot_slip", "max", "m/s", bounds=NONNEGATIVE),
     )
     primary_metric = "final_position_error"
     safety_events = (

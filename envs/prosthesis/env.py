@@ -19,7 +19,7 @@ from gaitgym.assets import asset_path
 from gaitgym.envs.core.base import GaitEnv
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, param
 from gaitgym.envs.core.docs import document_arguments
-from gaitgym.envs.core.metrics import EpisodeMetric, SafetyEvent, TrackedSignal
+from gaitgym.envs.core.metrics import NONNEGATIVE, EpisodeMetric, SafetyEvent, TrackedSignal
 from gaitgym.envs.prosthesis.task import ProsthesisTask
 
 __all__ = ["ProsthesisConfig", "ProsthesisRewardWeights", "ProsthesisRigEnv", "vector_env"]
@@ -169,15 +169,15 @@ class ProsthesisRigEnv(GaitEnv):
         EpisodeMetric("rmse_thigh", "thigh_error", "rms", "deg", _DEG),
         EpisodeMetric("max_knee_flexion", "knee_flexion", "max", "deg", _DEG),
         EpisodeMetric("min_knee_flexion", "knee_flexion", "min", "deg", _DEG),
-        EpisodeMetric("peak_grf", "vertical_grf", "max", "N"),
-        EpisodeMetric("peak_contact_force", "contact_force", "max", "N"),
-        EpisodeMetric("lift_off_phase", "contact_force", _lift_off, "%", 100.0, keys=("contact_force", "gait_phase")),
+        EpisodeMetric("peak_grf", "vertical_grf", "max", "N", bounds=NONNEGATIVE),
+        EpisodeMetric("peak_contact_force", "contact_force", "max", "N", bounds=NONNEGATIVE),
+        EpisodeMetric("lift_off_phase", "contact_force", _lift_off, "%", 100.0, keys=("contact_force", "gait_phase"), bounds=(0.0, 100.0)),
         EpisodeMetric("peak_hip_voltage", "hip_voltage", "max_abs", "V"),
         EpisodeMetric("peak_thigh_voltage", "thigh_voltage", "max_abs", "V"),
         EpisodeMetric("rms_hip_voltage", "hip_voltage", "rms", "V"),
         EpisodeMetric("rms_thigh_voltage", "thigh_voltage", "rms", "V"),
         EpisodeMetric("max_foot_slip", "foot_slip", "max_abs", "m/s"),
-        EpisodeMetric("saturated_share", "saturated", "mean", "%", 100.0),
+        EpisodeMetric("saturated_share", "saturated", "mean", "%", 100.0, bounds=(0.0, 100.0)),
     )
     primary_metric = "rmse_thigh"
     safety_events = (
