@@ -177,6 +177,36 @@ def test_env_walks_on_its_limit_cycle(model, policy):
     assert metrics["distance"] > 1.5
 
 
+STANCE_REASONS = {"time": 0, "strike": 1, "fall": 2}
+
+
+@pytest.mark.parametrize("params", [PASSIVE_SLOPE, FLAT_HIP], ids=["slope", "flat"])
+def test_the_compiled_stance_is_solve_ivps_integration_step_for_step(params):
+    """The env's compiled tick (stance.py) against CompassWalker.integrate (SciPy's RK45 and
+    events) from perturbed starts, torques and tick lengths that end by time, by heel strike
+    (through mid-stance scuffs) and by a fall: the same reason, end time, end state and hip work
+    within 1e-9 -- far inside the integrator's tolerance (rtol 1e-8): the same steps, rounded
+    differently (a sum's order, Cramer's rule for LAPACK's solve)."""
+    from gaitgym.envs.biped.stance import integrate_at_torque, parameter_row
+
+    walker, row = CompassWalker(params), parameter_row(params)
+    theta, w1, w2 = START["passive_slope" if params is PASSIVE_SLOPE else "flat_hip"]
+    rng = np.random.default_rng(0)
+    out, work, seen = np.empty(4), np.empty(2), set()
+    for _ in range(30):
+        x = np.array([-theta, theta, w1, w2]) * (1 + rng.uniform(-0.3, 0.3, 4))
+        torque, t0 = rng.uniform(-0.1, 0.1), rng.uniform(0.0, 2.0)
+        t1 = t0 + rng.choice([0.05, 1.0, 4.0])
+        ts, xs, reason = walker.integrate(x, lambda t, y, torque=torque: torque, t0, t1, rtol=1e-8, max_step=0.05)
+        expected_work = float(np.sum(np.abs(torque * (xs[:, 2] - xs[:, 3])[1:]) * np.diff(ts)))
+        t, code = integrate_at_torque(row, x, torque, t0, t1, 1e-8, 0.05, out, work)
+        assert code == STANCE_REASONS[reason]
+        assert t == pytest.approx(ts[-1], abs=1e-9) and work[0] == pytest.approx(expected_work, abs=1e-9)
+        np.testing.assert_allclose(out, xs[-1], atol=1e-9)
+        seen.add(reason)
+    assert seen == {"time", "strike", "fall"}
+
+
 def test_env_flags_a_diverged_state_and_returns_the_last_finite_observation():
     """As the MuJoCo envs do (not zeros from nan_to_num)."""
     env = gym.make("gaitgym/CompassGait-v0")

@@ -23,6 +23,10 @@ theta1 > 0.  The swing foot also touches the slope near mid-stance, where the le
 collision is perfectly inelastic at the new contact point and the trailing foot leaves the
 ground: solved as an impulse on the floating-base model ``[M_f -J_c^T; J_c 0]``, then the legs
 swap roles.  ``heel_strike`` returns the post-impact state.
+
+``CompassWalker.integrate`` runs SciPy's ``solve_ivp`` with a Python torque law (the limit-cycle
+analyses' controllers); CompassGait-v0's ticks, at a constant torque, run its compiled twin
+(``stance.py``), tested against it.
 """
 
 from __future__ import annotations

@@ -3,8 +3,9 @@
 The walker of ``envs/biped/compass.py`` with a hip motor; one action per control tick: the hip
 torque, normalized to [-1, 1] of ``max_torque`` and held over the tick (the source's Hipswing
 gains are the baseline controller, not the action).  Between ticks the single-stance equations are
-integrated with heel-strike events; a heel strike inside a tick applies the jump map and the
-integration continues.  Units are the source's nondimensional ones (g = l = 1).
+integrated with heel-strike events -- compiled (``envs/biped/stance.py``: the walker's own
+equations and ``solve_ivp``'s RK45 and events, step for step, in a few microseconds per tick); a
+heel strike inside a tick applies the jump map and the integration continues.  Units are the source's nondimensional ones (g = l = 1).
 
 Presets (``model``): ``flat_hip`` -- the source's flat-ground walker with round feet (M = 1,
 m = 0.5, I = 0.02, c = 0.5, r = 0.2, gamma = 0), which needs the hip motor; ``passive_slope`` --
@@ -15,9 +16,8 @@ zero torque.  Episodes start on the preset's period-1 limit cycle just after a h
 
 Reward terms: ``speed`` (hip velocity along the slope), ``periodicity`` (at each heel strike,
 exp(-|z_k - z_{k-1}|^2 / 0.01^2) of successive post-impact states), ``effort`` (squared normalized
-torque), ``alive``, ``work`` (absolute hip power over the weight).  This env has no batch-ready
-task (its event-driven integration is per-step Python): ``--vec-env batch`` falls back to
-DummyVecEnv.
+torque), ``alive``, ``work`` (absolute hip power over the weight).  This env has no batched form
+(its episodes' events fall at different times): ``--vec-env batch`` falls back to DummyVecEnv.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ import numpy as np
 from gymnasium import spaces
 
 from gaitgym.envs.biped.compass import FLAT_HIP, PASSIVE_SLOPE, CompassParameters, CompassWalker
+from gaitgym.envs.biped.stance import FAILED, FALL, STRIKE, integrate_at_torque, parameter_row
 from gaitgym.envs.core.config import GaitConfig, RewardWeights, configure, param
 from gaitgym.envs.core.contract import RewardComposer, check_action, check_not_ended, check_reset
 from gaitgym.envs.core.docs import document_arguments
@@ -183,6 +184,8 @@ class CompassGaitEnv(gym.Env):
         self._init_args = dict(render_mode=render_mode, config=cfg)
         self.params = self.parameters(cfg)
         self.walker = CompassWalker(self.params)
+        self._stance = parameter_row(self.params)  # the walker as the compiled stance's row (stance.py)
+        self._end, self._work = np.empty(4), np.empty(2)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.render_mode = render_mode
@@ -231,6 +234,7 @@ class CompassGaitEnv(gym.Env):
         if cfg is self._episode_config:
             return
         self.walker = CompassWalker(self.parameters(cfg))
+        self._stance = parameter_row(self.walker.p)
         self._sensing, self._delay = Sensing(cfg, self.observation_layout), ActionDelay(cfg.action_latency, 1)
         self._episode_config = cfg
 
@@ -297,20 +301,20 @@ class CompassGaitEnv(gym.Env):
         check_not_ended(self._ended)
         a = check_action(action, self.action_space.shape, self.action_scale.names)
         torque = float(self.action_scale.to_physical(self._delay.push(a))[0]) * self._episode_config.actuator_strength
-        law = lambda t, x: torque  # noqa: E731  held over the tick
         x_before, t_end, work_before = self._distance(), self.time + self.dt, self.work
         fell, periodic = False, 0.0
         try:
-            while self.time < t_end - 1e-12:
-                ts, xs, reason = self.walker.integrate(self.state, law, self.time, t_end, rtol=1e-8, max_step=0.05)
-                rel = xs[:, 2] - xs[:, 3]  # inter-leg angular velocity the torque works on
-                self.work += float(np.sum(np.abs(torque * rel[1:]) * np.diff(ts)))
-                self.time_in_step += ts[-1] - self.time
-                self.time, self.state = float(ts[-1]), xs[-1]
-                if reason == "fall":
+            while self.time < t_end - 1e-12:  # the torque held over the tick; compiled (stance.py), as walker.integrate
+                t, reason = integrate_at_torque(self._stance, self.state, torque, self.time, t_end, 1e-8, 0.05, self._end, self._work)
+                if reason == FAILED:
+                    raise FloatingPointError("the stance integration's step size fell below its floor")
+                self.work += float(self._work[0])  # |torque x inter-leg rate| on the integrator's nodes
+                self.time_in_step += t - self.time
+                self.time, self.state = float(t), self._end.copy()
+                if reason == FALL:
                     fell = True
                     break
-                if reason == "strike":
+                if reason == STRIKE:
                     x_hip = self._distance()
                     self.step_length = 2.0 * (self.walker.p.l - self.walker.p.r) * float(np.sin(self.state[0]))
                     self.state = self.walker.heel_strike(self.state)
