@@ -5,7 +5,9 @@
 * ``_generated/core.md`` -- the design of ``gaitgym.envs.core`` and the training modules, from
   their module docstrings;
 * ``_generated/cards/<EnvName>.md`` -- the shipped policies' model cards (``tools/ship_pretrained.py``
-  writes them) with their learning curves.
+  writes them) with their learning curves;
+* ``_generated/reproduce_stages.md`` -- what each stage of ``make reproduce`` re-derives, from
+  ``tools/reproduce.py``'s docstring (read as text: the tool is not imported).
 
 ``conf.py`` runs :func:`generate` before every build; ``make docs`` builds with warnings as errors.
 """
@@ -76,6 +78,15 @@ def cards() -> list[str]:
     return names
 
 
+def reproduce_stages() -> str:
+    """The stage list of ``tools/reproduce.py``'s module docstring, in Markdown."""
+    import ast
+
+    doc = ast.get_docstring(ast.parse((HERE.parent / "tools" / "reproduce.py").read_text()))
+    stages = "* ``" + doc.split("* ``", 1)[1].split("\n\nEach check", 1)[0]
+    return stages.replace("``", "`") + "\n"
+
+
 def generate() -> None:
     from gaitgym.envs import ALL_ENV_IDS
 
@@ -84,6 +95,7 @@ def generate() -> None:
     for env_id in ALL_ENV_IDS:
         (OUT / "help" / f"{env_id.split('/')[-1]}.md").write_text(env_help(env_id))
     (OUT / "core.md").write_text(core_design())
+    (OUT / "reproduce_stages.md").write_text(reproduce_stages())
     cards()
 
 

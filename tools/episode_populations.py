@@ -9,8 +9,7 @@ randomized robustness condition (its ``robustness_suite["randomize"]``: model mi
 ``gaitgym``'s own evaluation loop.  ``tests/test_intervals.py`` resamples n episodes from each
 population and counts how often the printed interval holds the population's mean: the coverage of
 an interval at its n on the episodes the tables are made of, skew and heavy tails included (the
-ankle's randomized episodes: a median well below the mean).  CompassGait-v0 has no batched form;
-its populations hold ``--compass-episodes`` episodes of its best baselines.
+ankle's randomized episodes: a median well below the mean).
 """
 
 from __future__ import annotations
@@ -28,7 +27,7 @@ OUT = ROOT / "tests" / "data" / "episode_populations.json"
 REL = 1e-6  # --check: per episode, deterministic policies on seeded episodes (another CPU moves last bits)
 
 
-def measure(episodes: int, compass_episodes: int, compass_policies: int) -> dict:
+def measure(episodes: int) -> dict:
     import gymnasium as gym
 
     from gaitgym.envs import ALL_ENV_IDS
@@ -43,8 +42,6 @@ def measure(episodes: int, compass_episodes: int, compass_policies: int) -> dict
         metric, spec = u.primary_metric, (u.robustness_suite or {}).get("randomize")
         policies = [p for p in baseline_names(env_id) if p != "zero"]
         n = episodes
-        if env_id.endswith("CompassGait-v0"):
-            n, policies = compass_episodes, policies[:compass_policies]
         seeds = list(range(n))
         conditions = {"nominal": evaluate(env_id, policies, seeds, 1, record=False)}
         if spec:
@@ -80,21 +77,17 @@ def differences(old: dict, new: dict) -> list[str]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--episodes", type=int, default=240, help="episodes per population")
-    parser.add_argument("--compass-episodes", type=int, default=120, help="CompassGait-v0's episodes per population (no batched form)")
-    parser.add_argument("--compass-policies", type=int, default=3, help="CompassGait-v0's baselines measured (the first of its list)")
     parser.add_argument("--out", type=Path, default=OUT)
     parser.add_argument("--check", action="store_true", help="re-measure the committed file's populations and compare")
     args = parser.parse_args(argv)
     if args.check:
         old = json.loads(args.out.read_text())
         first = next(iter(old.values()))["conditions"]["nominal"]
-        n = len(next(iter(first.values())))
-        compass = old.get("gaitgym/CompassGait-v0", {}).get("conditions", {}).get("nominal", {})
-        new = measure(n, len(next(iter(compass.values()))) if compass else args.compass_episodes, len(compass) or args.compass_policies)
+        new = measure(len(next(iter(first.values()))))
         moved = differences(old, new)
         print("\n".join(moved) if moved else f"{args.out.name}: every population reproduces (per episode, rel {REL:g})")
         return 1 if moved else 0
-    data = measure(args.episodes, args.compass_episodes, args.compass_policies)
+    data = measure(args.episodes)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     tmp = args.out.with_suffix(".tmp")
     tmp.write_text(json.dumps(data, indent=None, separators=(",", ":")) + "\n")

@@ -83,9 +83,28 @@ class Report:
             lines.append(f"| {c.stage} | {c.item} | {_cut(c.published)} | {_cut(c.reproduced)} | {c.tolerance} | "
                          f"{'reproduced' if c.ok else '**moved**'} |")  # fmt: skip
         (self.out / "report.md").write_text("\n".join(lines) + "\n")
+        (self.out / "timing.md").write_text(self.timing(stages, moved))
         payload = {"stages": list(stages), "seconds": self.clock, "checks": [asdict(c) for c in self.checks]}
         (self.out / "report.json").write_text(json.dumps(payload, indent=1) + "\n")
         return self.out / "report.md"
+
+
+    def timing(self, stages, moved) -> str:
+        """How long the stages took, where, with how many checks: the reproducing page's table."""
+        import os
+        import platform
+
+        lines = ["| stage | wall clock | checks | moved |", "|---|---|---|---|"]
+        for stage in stages:
+            mine = [c for c in self.checks if c.stage == stage]
+            lines.append(f"| {stage} | {_duration(self.clock.get(stage, 0.0))} | {len(mine)} | {sum(not c.ok for c in mine)} |")
+        return ("\n".join(lines) + f"\n\nThe last `make reproduce` ({', '.join(stages)}): {_duration(time.time() - self.started)} in all, "
+                f"{len(moved)} of {len(self.checks)} checks moved, on {os.cpu_count()} CPU cores ({platform.machine()}, "
+                f"Python {platform.python_version()}), from `python tools/reproduce.py`.\n")  # fmt: skip
+
+
+def _duration(seconds: float) -> str:
+    return f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min" if seconds >= 60 else f"{seconds:.0f} s"
 
 
 def _cut(text: str, width: int = 80) -> str:
@@ -121,8 +140,7 @@ def populations(report: Report) -> None:
     old = json.loads(tool.OUT.read_text())
     say("[populations] re-measuring tests/data/episode_populations.json")
     nominal = next(iter(old.values()))["conditions"]["nominal"]
-    compass = old.get("gaitgym/CompassGait-v0", {}).get("conditions", {}).get("nominal", {})
-    new = tool.measure(len(next(iter(nominal.values()))), len(next(iter(compass.values()))) if compass else 0, len(compass))
+    new = tool.measure(len(next(iter(nominal.values()))))
     moved = tool.differences(old, new)
     for env_id, entry in old.items():
         for condition, per_policy in entry["conditions"].items():

@@ -4,7 +4,9 @@ learned-vs-classical table (there and in the README), the output of ``gaitgym li
 --continuation`` into the CompassGait page, the last runs of ``tools/pelvis_findings.py`` (where
 present in ``results/PelvisSwingAssist-v0/``) into the pelvis page, and the last runs of ``benchmarks/env_step.py``,
 ``benchmarks/vec_env.py``, ``benchmarks/cold_start.py``, ``benchmarks/training_time.py`` and ``benchmarks/policy_inference.py``
-(``results/benchmarks/``, where present) into the benchmarks and deployment pages: each between its markers, in whichever file holds them.
+(``results/benchmarks/``, where present) into the benchmarks and deployment pages, and the last
+``make reproduce``'s clock (``results/reproduce/timing.md``) into the reproducing page: each
+between its markers, in whichever file holds them.
 
 make demo && python tools/update_readme_results.py            # rewrite the generated sections
 make demo && python tools/update_readme_results.py --check    # only say which rows no longer reproduce
@@ -36,6 +38,8 @@ LEARNED = "<!-- learned:start -->", "<!-- learned:end -->"
 THRESHOLD = "<!-- threshold:start -->", "<!-- threshold:end -->"
 _BENCHMARK_NAMES = ("env_step", "vec_env", "cold_start", "policy_inference", "training_time")
 BENCHMARKS = {n: (f"<!-- {n}:start -->", f"<!-- {n}:end -->") for n in _BENCHMARK_NAMES}
+# how long the last `make reproduce` took, stage by stage (tools/reproduce.py writes it): a timing, not checked
+REPRODUCE_TIMING = ("<!-- reproduce-timing:start -->", "<!-- reproduce-timing:end -->")
 # per checked section: the relative tolerance of a reproduced number (above one unit of its last printed
 # digit).  The comparison tables are means over seeded episodes of deterministic controllers and
 # policies: another CPU moves them by last bits that the contact dynamics grow, far below 1 %.
@@ -310,6 +314,9 @@ def generated() -> dict[tuple[str, str], str] | None:
             print(f"no {report.relative_to(ROOT)}: the docs keep the last {name} table (python benchmarks/{name}.py)", file=sys.stderr)
     out[CYCLES] = limit_cycles()
     out.update(pelvis_tables())
+    timing = ROOT / "results" / "reproduce" / "timing.md"
+    if timing.is_file():
+        out[REPRODUCE_TIMING] = timing.read_text().strip()
     return out
 
 

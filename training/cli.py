@@ -327,7 +327,10 @@ def _robustness(args, policies, kwargs, env_id=None) -> int:
 
 
 def _cmd_demo(args) -> int:
-    """Compare every registered env's baselines (and shipped trained policies) on default settings."""
+    """Compare every registered env's baselines (and shipped trained policies) at nominal settings
+    and on its robustness suite, then say what ran and how long it took (``<out>/demo.md``)."""
+    import time
+
     from gaitgym.envs import ALL_ENV_IDS
     from gaitgym.extras import has
     from gaitgym.policies import baseline_names, pretrained_path
@@ -336,15 +339,54 @@ def _cmd_demo(args) -> int:
     if not learned:
         print("the shipped trained policies need gaitgym's [train] extra (torch, Stable-Baselines3): scoring the baselines only; "
               "pip install 'gaitgym[train]' to score them too", file=sys.stderr)  # fmt: skip
+    start, cpu = time.time(), time.process_time()
+    rows, total = [], 0
     for n, env_id in enumerate(ALL_ENV_IDS, 1):
         policies = baseline_names(env_id) + (["pretrained"] if learned and pretrained_path(env_id) else [])
-        print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies x {len(args.seeds)} seeds", file=sys.stderr, flush=True)
+        ran = _demo_episodes(env_id, len(policies), args)
+        print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies, {ran['words']}", file=sys.stderr, flush=True)
+        at, at_cpu = time.time(), time.process_time()
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
         if not args.no_robustness:
             args.suite = True
             _robustness(args, policies, {}, env_id)
+        total += ran["episodes"]
+        rows.append(f"| {env_id} | {len(policies)} | {ran['nominal']} | {ran['suite']} | {ran['episodes']} | "
+                    f"{time.time() - at:.0f} | {time.process_time() - at_cpu:.0f} |")  # fmt: skip
+    summary = (
+        f"# gaitgym demo\n\n`gaitgym {' '.join(args.argv)}`: every env's baselines{' and shipped policy' if learned else ''} "
+        f"scored by one loop on the same seeds, at nominal settings{'' if args.no_robustness else ' and on its robustness suite'}.\n\n"
+        "| env | policies | episodes per policy at nominal | per suite condition | episodes | wall clock (s) | CPU (s) |\n"
+        "|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n\n"
+        f"{total} episodes in {time.time() - start:.0f} s wall clock, {time.process_time() - cpu:.0f} s of CPU (this process and "
+        "its physics threads).  Intervals are printed where their episodes allow one that holds 95 % (10 episodes; a randomized "
+        f"condition {RANDOMIZED_EPISODES} draws: `gaitgym compare --suite` scores that many).\n"
+    )  # fmt: skip
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    (Path(args.out) / "demo.md").write_text(summary)
+    print(summary)
     print(f"tables and plots written under {args.out}/")
     return 0
+
+
+def _demo_episodes(env_id: str, policies: int, args) -> dict:
+    """How many episodes the demo scores for an env: at nominal, per varied value of its suite and
+    in its randomized condition (in words for the progress line, as numbers for the summary)."""
+    import gymnasium as gym
+
+    from gaitgym.training.robustness import field_unit_and_nominal, mismatched_values, randomized_seeds
+
+    per = len(args.seeds) * args.episodes
+    u = gym.make(env_id).unwrapped
+    suite = {} if args.no_robustness else u.robustness_suite
+    varied = 0
+    for field, values in suite.get("vary", {}).items():
+        _, at = field_unit_and_nominal(u.config, field)
+        varied += len(mismatched_values(values, at if at is not None else getattr(u, "nominal_value", lambda f: None)(field))[0])
+    draws = len(randomized_seeds(args.seeds, args.episodes, args.draws)) * args.episodes if suite.get("randomize") else 0
+    words = f"{per} episodes at nominal" + (f", {varied} varied values x {per}, {draws} randomized draws" if suite else "")
+    return {"nominal": per, "suite": f"{per} x {varied} varied values, {draws} randomized draws" if suite else "none",
+            "episodes": policies * (per * (1 + varied) + draws), "words": words}
 
 
 def _cmd_compile(args) -> int:
@@ -802,8 +844,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--single", action="store_true", help="only the single envs' kernels, not the batched envs'")
     p.set_defaults(func=_cmd_compile)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env, nominal and on its robustness suite")
-    p.add_argument("--seeds", nargs="+", type=seed_int, default=[0, 1, 2], help="evaluation seeds (non-negative)")
+    p.add_argument("--seeds", nargs="+", type=seed_int, default=list(range(10)),
+                   help="evaluation seeds (non-negative; 10, the fewest episodes that get an interval)")  # fmt: skip
     p.add_argument("--episodes", type=positive_int, default=1, help="episodes per seed")
+    p.add_argument("--draws", type=positive_int, default=10, help="episodes of each randomized condition (fewer than "
+                   f"{RANDOMIZED_EPISODES} give its mean but no interval: gaitgym compare --suite scores {RANDOMIZED_EPISODES})")
     p.add_argument("--no-robustness", action="store_true", help="skip the robustness suites")
     p.add_argument("--out", default="results", help="output folder")
     p.set_defaults(func=_cmd_demo)

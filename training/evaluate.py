@@ -269,24 +269,26 @@ def format_cell(r: Summary) -> str:
     return f"{_fmt(r.mean)} [{_fmt(r.ci_low)}, {_fmt(r.ci_high)}]"
 
 
-def interval_note(n: int) -> str:
-    """What a table's ``mean [low, high]`` cells are, at ``n`` episodes per cell."""
-    if n < MIN_EPISODES:
-        return (f"the mean over the n = {n} episodes (no interval: fewer than {MIN_EPISODES} episodes allow none that holds "
+def interval_note(n: int, min_n: int = MIN_EPISODES) -> str:
+    """What a table's ``mean [low, high]`` cells are, at ``n`` episodes per cell (``min_n``: the
+    fewest that get an interval; a randomized condition's, :data:`~gaitgym.training.intervals.RANDOMIZED_EPISODES`)."""
+    if n < min_n:
+        return (f"the mean over the n = {n} episodes (no interval: fewer than {min_n} episodes allow none that holds "
                 f"{LEVEL * 100:.0f} % on the envs' skewed episodes)")  # fmt: skip
     return f"mean [{LEVEL * 100:.0f} % bootstrap-t interval of the mean over the n = {n} episodes, within the metric's range]"
 
 
-def summarize(results: list[EpisodeResult], units: dict[str, str], bounds: dict[str, tuple[float, float]] | None = None) -> list[Summary]:
+def summarize(results: list[EpisodeResult], units: dict[str, str], bounds: dict[str, tuple[float, float]] | None = None,
+              min_n: int = MIN_EPISODES) -> list[Summary]:  # fmt: skip
     """Per policy and metric: the mean over its episodes and its interval (:func:`mean_interval`,
-    cut to ``bounds[metric]`` where given: :func:`metric_bounds`)."""
+    cut to ``bounds[metric]`` where given: :func:`metric_bounds`; none over fewer than ``min_n``)."""
     rows = []
     bounds = bounds or {}
     for policy in dict.fromkeys(r.policy for r in results):
         mine = [r for r in results if r.policy == policy]
         for metric in mine[0].metrics:
             values = [r.metrics[metric] for r in mine]
-            low, high = mean_interval(values, bounds=bounds.get(metric, (-math.inf, math.inf)))
+            low, high = mean_interval(values, bounds=bounds.get(metric, (-math.inf, math.inf)), min_n=min_n)
             rows.append(Summary(policy, metric, units.get(metric, ""), float(np.nanmean(values)), low, high, len(values)))
     return rows
 

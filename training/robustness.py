@@ -34,7 +34,7 @@ from gaitgym.training.evaluate import (
     metric_units,
     summarize,
 )
-from gaitgym.training.intervals import RANDOMIZED_EPISODES, mean_interval
+from gaitgym.training.intervals import MIN_EPISODES, RANDOMIZED_EPISODES, mean_interval
 from gaitgym.training.safety import count_events, events_cell, events_of, events_table
 
 __all__ = [
@@ -83,7 +83,7 @@ def randomized(env_id, policies, spec: dict, seeds, episodes=1, env_kwargs=None,
     return evaluate(env_id, policies, seeds, episodes, _merge(env_kwargs, spec), record=False, progress=progress, trust=trust)
 
 
-def paired_table(results: list[EpisodeResult], metric: str, unit: str = "") -> str:
+def paired_table(results: list[EpisodeResult], metric: str, unit: str = "", min_n: int = RANDOMIZED_EPISODES) -> str:
     """Each policy against the condition's best (lowest mean) on the same episodes: the mean of the
     per-episode differences [interval], and in how many episodes it did worse -- the comparison
     that one hard draw shared by every policy cannot move."""
@@ -100,10 +100,10 @@ def paired_table(results: list[EpisodeResult], metric: str, unit: str = "") -> s
             continue
         d = np.array([values[k] - by[best][k] for k in keys if k in values], dtype=float)
         n = len(d)
-        low, high = mean_interval(d)
+        low, high = mean_interval(d, min_n=min_n)
         cell = _fmt(float(np.nanmean(d))) + ("" if np.isnan(low) else f" [{_fmt(low)}, {_fmt(high)}]")
         lines.append(f"| {policy} | {cell} | {int(np.sum(d > 0))}/{len(d)} |")
-    return (f"{metric}, paired on the same episodes: each policy minus the best ({best}), {interval_note(n)}; "
+    return (f"{metric}, paired on the same episodes: each policy minus the best ({best}), {interval_note(n, min_n)}; "
             f"the episodes in which it was worse:\n\n" + "\n".join(lines))
 
 
@@ -122,7 +122,7 @@ def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
     for policy in _policies(columns):
         cells = [_cell(next((r for r in rows if r.policy == policy and r.metric == metric), None)) for _, rows in columns]
         lines.append(f"| {policy} | " + " | ".join(cells) + " |")
-    return f"{metric} ({unit}), mean [95 % CI]:\n\n" + "\n".join(lines)
+    return f"{metric} ({unit}), mean [95 % interval] (a mean alone: too few episodes in that condition for one):\n\n" + "\n".join(lines)
 
 
 def _episodes(results: list[EpisodeResult], policy: str, metric: str) -> np.ndarray:
@@ -191,8 +191,9 @@ def plot_vary(field: str, per_value: list[tuple[float, list[Summary]]], metric: 
     return save_figure(fig, path)
 
 
-def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str, bounds=None) -> list[Summary]:
-    rows = summarize(results, units, bounds)
+def _write(folder: Path, stem: str, results: list[EpisodeResult], units: dict, events, header: str, bounds=None,
+           min_n: int = MIN_EPISODES) -> list[Summary]:  # fmt: skip
+    rows = summarize(results, units, bounds, min_n)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / f"{stem}.md").write_text(f"{header}\n\n{markdown_table(rows)}\n\n{events_table(results, events)}\n")
     with (folder / f"{stem}.csv").open("w", newline="") as f:
@@ -249,7 +250,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     drawn_seeds = randomized_seeds(seeds, episodes, draws) if randomize_spec else seeds
     n_drawn = len(drawn_seeds) * episodes
     drawn = (f"; the randomized condition seeds {drawn_seeds[0]}-{drawn_seeds[-1]} x {episodes} episode(s) (n = {n_drawn} draws: "
-             f"{interval_note(n_drawn)})") if randomize_spec else ""  # fmt: skip
+             f"{interval_note(n_drawn, RANDOMIZED_EPISODES)})") if randomize_spec else ""  # fmt: skip
     sections = [f"# {env_id}: robustness", f"Policies scored where the simulated device is not the nominal model the controllers "
                 f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: {interval_note(n)}, the median and worst "
                 f"episode, and the safety events{drawn}."]  # fmt: skip
@@ -273,7 +274,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     if randomize_spec:
         res = randomized(env_id, policies, randomize_spec, drawn_seeds, episodes, env_kwargs, trust, progress)
         header = f"# {env_id}: randomized episodes, randomize = {randomize_spec}"
-        rows = _write(folder / "robustness", "randomized", res, units, events, header, bounds)
+        rows = _write(folder / "robustness", "randomized", res, units, events, header, bounds, RANDOMIZED_EPISODES)
         spec = ", ".join(f"`{k}` {v}" for k, v in randomize_spec.items())
         sections.append(f"## Randomized episodes ({spec})\n\n"
                         + _condition_tables([("nominal", nominal_rows, nominal), ("randomized", rows, res)], metric, events)
