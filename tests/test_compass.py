@@ -109,8 +109,6 @@ def test_limit_cycle_command_reports_both_passive_gaits(capsys):
     assert "| 0.19338 |" in short and "| no |" in short
 
 
-@pytest.mark.slow
-@pytest.mark.timeout(600)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_continuation_follows_both_gaits_until_the_long_one_loses_stability():
     """Over the slope: the long-period gait loses stability near gamma = 0.015 (Garcia: 0.0151),
     the short-period gait is unstable all along."""
@@ -124,8 +122,6 @@ def test_continuation_follows_both_gaits_until_the_long_one_loses_stability():
     assert not any(c.stable for _, c in short_branch)
 
 
-@pytest.mark.slow
-@pytest.mark.timeout(150)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_passive_gait_loses_stability_by_period_doubling():
     """Continuation in slope: an eigenvalue leaves through -1 near gamma = 0.015 (Garcia et al.: 0.0151)."""
     z = passive_slope_cycle().z
@@ -143,8 +139,6 @@ def test_flat_hipswing_walker_has_a_stable_limit_cycle(flat):
     np.testing.assert_allclose(flat.z, START["flat_hip"], atol=1e-6)
 
 
-@pytest.mark.slow
-@pytest.mark.timeout(120)  # about 3x its time on 2 busy cores: a test that grows past it fails
 def test_flat_hipswing_gait_attracts_perturbed_steps(flat):
     _, converged = basin_samples(FLAT_HIP, flat, n=4, radius=0.03, steps=12, controller=FLAT_HIPSWING)
     assert converged.all()
@@ -205,6 +199,28 @@ def test_the_compiled_stance_is_solve_ivps_integration_step_for_step(params):
         np.testing.assert_allclose(out, xs[-1], atol=1e-9)
         seen.add(reason)
     assert seen == {"time", "strike", "fall"}
+
+
+@pytest.mark.parametrize("params, controller", [(PASSIVE_SLOPE, None), (FLAT_HIP, FLAT_HIPSWING)], ids=["slope", "flat"])
+def test_the_compiled_stride_is_the_step_the_python_path_takes(params, controller):
+    """``CompassWalker.stride`` (compiled: the analyses' thousands of strides) against ``step``
+    (solve_ivp, Hipswing's two segments as Python laws) from perturbed post-impact states, falls
+    included: the same outcome, the next post-impact state, duration and length within 1e-12 --
+    the fixed points are solved to 1e-13 and their Jacobians by differences of 1e-5."""
+    walker = CompassWalker(params)
+    theta, w1, w2 = START["passive_slope" if controller is None else "flat_hip"]
+    rng, outcomes = np.random.default_rng(0), set()
+    for _ in range(8):
+        z = np.array([theta, w1, w2]) * (1 + rng.uniform(-0.15, 0.15, 3))
+        x = np.array([-z[0], z[0], z[1], z[2]])
+        python, compiled = walker.step(x, controller), walker.stride(x, controller)
+        assert python.fell == compiled.fell
+        outcomes.add(python.fell)
+        if not python.fell:
+            np.testing.assert_allclose(compiled.end, python.end, atol=1e-12)
+            assert compiled.duration == pytest.approx(python.duration, abs=1e-12)
+            assert compiled.length == pytest.approx(python.length, abs=1e-12)
+    assert False in outcomes
 
 
 def test_env_flags_a_diverged_state_and_returns_the_last_finite_observation():

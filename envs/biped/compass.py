@@ -238,6 +238,34 @@ class CompassWalker:
         length = 2.0 * (self.p.l - self.p.r) * float(np.sin(state[0]))  # between the feet at heel strike
         return Step(t_all, x_all, tau, self.heel_strike(state), float(t), length, False)
 
+    def stride(self, x0, controller=None, max_time: float = 20.0, max_step: float = 0.01) -> Step:
+        """:meth:`step` without its trajectory: the post-impact state of the next step (``end``, None
+        after a fall), its duration and length, in compiled code (``stance.py``) where the torque law
+        is the passive walker's or a :class:`HipSwing` (affine in the state), else by :meth:`step`.
+        The limit-cycle analyses call it thousands of times."""
+        from gaitgym.envs.biped.stance import UNTIL, integrate_stance, parameter_row
+
+        if controller is None:
+            segments = [((0.0, 0.0, 0.0), np.nan)]
+        elif isinstance(controller, HipSwing):
+            c = controller
+            segments = [((c.P * c.q3ref, -c.P, -c.D), c.q3ref), ((0.0, 0.0, 0.0), np.nan)]
+        else:
+            return self.step(x0, controller, max_time, max_step)
+        row, out, work = parameter_row(self.p), np.empty(4), np.empty(2)
+        t, state = 0.0, np.asarray(x0, float)
+        for i, (law, until) in enumerate(segments):
+            last = i == len(segments) - 1
+            t, reason = integrate_stance(row, state, np.array(law), t, max_time, 1e-10, max_step, np.nan if last else until, out, work)
+            state = out.copy()
+            if reason != UNTIL:
+                break
+        empty = np.empty((0, 4))
+        if reason != 1:  # (stance.STRIKE) a fall, the step's time limit, or a failed integration
+            return Step(np.empty(0), empty, np.empty(0), None, float(t), 0.0, True)
+        length = 2.0 * (self.p.l - self.p.r) * float(np.sin(state[0]))
+        return Step(np.empty(0), empty, np.empty(0), self.heel_strike(state), float(t), length, False)
+
 
 @dataclass(frozen=True)
 class HipSwing:

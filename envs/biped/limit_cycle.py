@@ -57,7 +57,7 @@ def _state(z) -> np.ndarray:
 
 def stride(walker: CompassWalker, z, controller=None) -> np.ndarray | None:
     """f(z): the next post-impact state, or None if the walker falls."""
-    step = walker.step(_state(z), controller)
+    step = walker.stride(_state(z), controller)
     if step.end is None:
         return None
     return np.array([step.end[1], step.end[2], step.end[3]])
@@ -114,7 +114,7 @@ def find_limit_cycle(params: CompassParameters, guess, controller=None) -> Limit
     """Period-1 fixed point near ``guess`` with its eigenvalues, step length and period."""
     z, residual = fixed_point(params, guess, controller)
     walker = CompassWalker(params)
-    step = walker.step(_state(z), controller)
+    step = walker.stride(_state(z), controller)
     eig = np.linalg.eigvals(stride_jacobian(walker, z, controller))
     return LimitCycle(z, eig, step.length, step.duration, residual)
 

@@ -31,13 +31,14 @@ import numpy as np
 
 from gaitgym.envs.core.kernels import kernel
 
-__all__ = ["PARAMS", "STRIKE", "FALL", "TIME", "FAILED", "integrate_at_torque", "parameter_row"]
+__all__ = ["FAILED", "FALL", "PARAMS", "STRIKE", "TIME", "UNTIL", "integrate_at_torque", "integrate_stance", "parameter_row"]
 
 # a walker's parameters as one float64 row, in this order
 PARAMS = ("M", "m", "I", "l", "c", "r", "g", "gamma")
 _M, _m, _I, _L, _C, _R, _G, _GAMMA = range(len(PARAMS))
 # why an integration stopped (CompassWalker.integrate's reasons)
-TIME, STRIKE, FALL, FAILED = 0, 1, 2, 3
+TIME, STRIKE, FALL, UNTIL, FAILED = 0, 1, 2, 3, 4
+_REASON = np.array([STRIKE, FALL, UNTIL])  # by event: 0 the heel strike, 1 the fall, 2 the Hipswing segment's end
 FALL_HEIGHT = 0.3  # of the leg length: the hip below it is a fall (CompassWalker._events)
 SCUFF_WINDOW = 0.05  # time swung through a mid-stance scuff, watching only for a fall
 
@@ -72,8 +73,16 @@ def parameter_row(params) -> np.ndarray:
 
 
 @kernel(inner=True)
-def _derivative(p, x, torque, f):
+def _torque(law, x):
+    """The hip torque of an affine law ``law = (a, b, c)``: a + b (theta1 - theta2) + c (theta1' - theta2')
+    (a constant torque: (T, 0, 0); the source's Hipswing: (P q3ref, -P, -D))."""
+    return law[0] + law[1] * (x[0] - x[1]) + law[2] * (x[2] - x[3])
+
+
+@kernel(inner=True)
+def _derivative(p, x, law, f):
     """f = (theta1', theta2', theta1'', theta2''): CompassWalker.accelerations, scalar by scalar."""
+    torque = _torque(law, x)
     s1, c1, s2, c2 = np.sin(x[0]), np.cos(x[0]), np.sin(x[1]), np.cos(x[1])
     lr, c = p[_L] - p[_R], p[_C]
     gx, gy = p[_G] * np.sin(p[_GAMMA]), -p[_G] * np.cos(p[_GAMMA])
@@ -101,11 +110,14 @@ def _derivative(p, x, torque, f):
 
 
 @kernel(inner=True)
-def _event(p, x, which):
-    """The heel strike's (which 0: theta1 + theta2) or the fall's (1: hip height - 0.3 l) function."""
+def _event(p, x, which, q3ref):
+    """The heel strike's (which 0: theta1 + theta2, rising), the fall's (1: hip height - 0.3 l,
+    falling) or the Hipswing segment's end (2: theta1 - theta2 - q3ref, rising) function."""
     if which == 0:
         return x[0] + x[1]
-    return p[_R] + (p[_L] - p[_R]) * np.cos(x[0]) - FALL_HEIGHT * p[_L]
+    if which == 1:
+        return p[_R] + (p[_L] - p[_R]) * np.cos(x[0]) - FALL_HEIGHT * p[_L]
+    return x[0] - x[1] - q3ref
 
 
 @kernel(inner=True)
@@ -127,19 +139,19 @@ def _dense(t_old, h, y_old, q, t, out):
 
 
 @kernel(inner=True)
-def _event_at(p, t_old, h, y_old, q, t, which, tmp):
+def _event_at(p, t_old, h, y_old, q, t, which, q3ref, tmp):
     _dense(t_old, h, y_old, q, t, tmp)
-    return _event(p, tmp, which)
+    return _event(p, tmp, which, q3ref)
 
 
 @kernel(inner=True)
-def _root(p, t_old, h, y_old, q, xa, xb, which, tmp):
+def _root(p, t_old, h, y_old, q, xa, xb, which, q3ref, tmp):
     """Brent's method on the dense output (SciPy's brentq, xtol = rtol = 4 eps, 100 iterations)."""
     xtol = rtol = 4.0 * _EPS
     xpre, xcur = xa, xb
     xblk, fblk, spre, scur = 0.0, 0.0, 0.0, 0.0
-    fpre = _event_at(p, t_old, h, y_old, q, xpre, which, tmp)
-    fcur = _event_at(p, t_old, h, y_old, q, xcur, which, tmp)
+    fpre = _event_at(p, t_old, h, y_old, q, xpre, which, q3ref, tmp)
+    fcur = _event_at(p, t_old, h, y_old, q, xcur, which, q3ref, tmp)
     if fpre == 0.0:
         return xpre
     if fcur == 0.0:
@@ -173,26 +185,28 @@ def _root(p, t_old, h, y_old, q, xa, xb, which, tmp):
             xcur += scur
         else:
             xcur += delta if sbis > 0 else -delta
-        fcur = _event_at(p, t_old, h, y_old, q, xcur, which, tmp)
+        fcur = _event_at(p, t_old, h, y_old, q, xcur, which, q3ref, tmp)
     return xcur
 
 
 @kernel(inner=True)
-def _solve(p, y, torque, t0, t1, rtol, max_step, watch_strike, out, state):
-    """One ``solve_ivp(RK45)`` call from (t0, y) to t1 with the terminal events watched (the fall
-    always, the heel strike where ``watch_strike``); ``state[0]`` accumulates the hip's work on the
-    nodes.  Writes the end state into ``out``; returns (t_end, TIME | STRIKE | FALL | FAILED)."""
+def _solve(p, y, law, t0, t1, rtol, max_step, watch, q3ref, out, state):
+    """One ``solve_ivp(RK45)`` call from (t0, y) to t1 with the terminal events of ``watch`` (a
+    bit mask: 1 the heel strike, 2 the fall, 4 the Hipswing segment's end at ``q3ref``);
+    ``state[0]`` accumulates the hip's work on the nodes.  Writes the end state into ``out``;
+    returns (t_end, TIME | STRIKE | FALL | UNTIL | FAILED)."""
     atol = rtol * 1e-2
     k = np.empty((7, 4))
     q = np.empty((4, 4))
     scratch = np.empty((7, 4))  # rows: f, f_new, y_old, y_new, tmp, scale, err
     f, f_new, y_old, y_new, tmp, scale, err = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4], scratch[5], scratch[6]
+    g, g_new, roots = np.empty(3), np.empty(3), np.empty(3)
     for i in range(4):
         out[i] = y[i]
     t = t0
     if t1 == t0:
         return t, TIME
-    _derivative(p, out, torque, f)
+    _derivative(p, out, law, f)
     # the initial step (select_initial_step)
     for i in range(4):
         scale[i] = atol + abs(out[i]) * rtol
@@ -201,13 +215,14 @@ def _solve(p, y, torque, t0, t1, rtol, max_step, watch_strike, out, state):
     h0 = min(h0, abs(t1 - t0))
     for i in range(4):
         tmp[i] = out[i] + h0 * f[i]
-    _derivative(p, tmp, torque, f_new)
+    _derivative(p, tmp, law, f_new)
     for i in range(4):
         err[i] = f_new[i] - f[i]
     d2 = _rms(err, scale) / h0
     h1 = max(1e-6, h0 * 1e-3) if (d1 <= 1e-15 and d2 <= 1e-15) else (0.01 / max(d1, d2)) ** (1.0 / 5.0)
     h_abs = min(100.0 * h0, h1, abs(t1 - t0), max_step)
-    g0, g1 = _event(p, out, 0), _event(p, out, 1)
+    for e in range(3):
+        g[e] = _event(p, out, e, q3ref)
     while True:
         # one accepted step (RungeKutta._step_impl)
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
@@ -232,7 +247,7 @@ def _solve(p, y, torque, t0, t1, rtol, max_step, watch_strike, out, state):
                     for j in range(s):
                         acc += k[j, i] * _A_[s, j]
                     tmp[i] = out[i] + acc * h
-                _derivative(p, tmp, torque, f_new)
+                _derivative(p, tmp, law, f_new)
                 for i in range(4):
                     k[s, i] = f_new[i]
             for i in range(4):
@@ -240,7 +255,7 @@ def _solve(p, y, torque, t0, t1, rtol, max_step, watch_strike, out, state):
                 for j in range(6):
                     acc += k[j, i] * _B_[j]
                 y_new[i] = out[i] + h * acc
-            _derivative(p, y_new, torque, f_new)
+            _derivative(p, y_new, law, f_new)
             for i in range(4):
                 k[6, i] = f_new[i]
                 scale[i] = atol + max(abs(out[i]), abs(y_new[i])) * rtol
@@ -266,40 +281,51 @@ def _solve(p, y, torque, t0, t1, rtol, max_step, watch_strike, out, state):
         t = t_new
         finished = t - t1 >= 0
         # the terminal events of the step (find_active_events, handle_events): the earliest root
-        n0, n1 = _event(p, out, 0), _event(p, out, 1)
-        strike = watch_strike and g0 <= 0.0 and n0 >= 0.0  # rising
-        fall = g1 >= 0.0 and n1 <= 0.0  # falling
+        active = False
+        for e in range(3):
+            g_new[e] = _event(p, out, e, q3ref)
+            watched = (watch >> e) & 1
+            if e == 1:  # falling
+                crossed = g[e] >= 0.0 and g_new[e] <= 0.0
+            else:  # rising
+                crossed = g[e] <= 0.0 and g_new[e] >= 0.0
+            roots[e] = np.inf
+            if watched and crossed:
+                if not active:
+                    for i in range(4):
+                        for c in range(4):
+                            acc = 0.0
+                            for j in range(7):
+                                acc += k[j, i] * _P_[j, c]
+                            q[i, c] = acc
+                    active = True
+                roots[e] = _root(p, t_old, t - t_old, y_old, q, t_old, t, e, q3ref, tmp)
         reason = TIME
         t_node = t
-        if strike or fall:
-            for i in range(4):
-                for c in range(4):
-                    acc = 0.0
-                    for j in range(7):
-                        acc += k[j, i] * _P_[j, c]
-                    q[i, c] = acc
-            h = t - t_old
-            t_strike = _root(p, t_old, h, y_old, q, t_old, t, 0, tmp) if strike else np.inf
-            t_fall = _root(p, t_old, h, y_old, q, t_old, t, 1, tmp) if fall else np.inf
-            if t_strike <= t_fall:
-                t_node, reason = t_strike, STRIKE
-            else:
-                t_node, reason = t_fall, FALL
-            _dense(t_old, h, y_old, q, t_node, out)
-        state[0] += abs(torque * (out[2] - out[3])) * (t_node - state[1])
+        if active:
+            first = 0
+            for e in range(1, 3):
+                if roots[e] < roots[first]:
+                    first = e
+            t_node, reason = roots[first], _REASON[first]
+            _dense(t_old, t - t_old, y_old, q, t_node, out)
+        state[0] += abs(_torque(law, out) * (out[2] - out[3])) * (t_node - state[1])
         state[1] = t_node
         if reason != TIME:
             return t_node, reason
         if finished:
             return t, TIME
-        g0, g1 = n0, n1
+        for e in range(3):
+            g[e] = g_new[e]
 
 
 @kernel
-def integrate_at_torque(p, x0, torque, t0, t1, rtol, max_step, out, state):
-    """Single stance at a constant hip torque from (t0, x0) to t1 or the first event:
-    ``CompassWalker.integrate`` with ``law = torque``.  Writes the end state into ``out`` and
-    ``state`` = (the hip's work on the nodes, the last node's time); returns (t_end, reason)."""
+def integrate_stance(p, x0, law, t0, t1, rtol, max_step, q3ref, out, state):
+    """Single stance under the affine hip-torque ``law`` (:func:`_torque`) from (t0, x0) to t1 or
+    the first event -- ``CompassWalker.integrate`` with that law, and with the Hipswing segment's
+    end (theta1 - theta2 rising through ``q3ref``) watched unless ``q3ref`` is NaN.  Writes the end
+    state into ``out`` and ``state`` = (the hip's work on the nodes, the last node's time);
+    returns (t_end, reason)."""
     state[0], state[1] = 0.0, t0
     y = np.empty(4)
     for i in range(4):
@@ -307,18 +333,24 @@ def integrate_at_torque(p, x0, torque, t0, t1, rtol, max_step, out, state):
         out[i] = x0[i]
         if not np.isfinite(x0[i]):
             return t0, FAILED
+    watch = 3 if np.isnan(q3ref) else 7
     t = t0
     while True:
-        t, reason = _solve(p, y, torque, t, t1, rtol, max_step, True, out, state)
+        t, reason = _solve(p, y, law, t, t1, rtol, max_step, watch, q3ref, out, state)
         if reason != STRIKE or out[0] > 0.0:
             return t, reason
         # legs crossed while the stance leg is still behind vertical: swing through the scuff
         for i in range(4):
             y[i] = out[i]
-        t, reason = _solve(p, y, torque, t, min(t + SCUFF_WINDOW, t1), rtol, max_step, False, out, state)
+        t, reason = _solve(p, y, law, t, min(t + SCUFF_WINDOW, t1), rtol, max_step, 2, q3ref, out, state)
         if reason == FALL or reason == FAILED:
             return t, reason
         if t >= t1:
             return t, TIME
         for i in range(4):
             y[i] = out[i]
+
+
+def integrate_at_torque(p, x0, torque, t0, t1, rtol, max_step, out, state):
+    """:func:`integrate_stance` at a constant hip torque (an env's tick): the same arguments, the torque for the law."""
+    return integrate_stance(p, x0, np.array([float(torque), 0.0, 0.0]), t0, t1, rtol, max_step, np.nan, out, state)
