@@ -36,11 +36,13 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest $(PYTEST_RUN) $(PYTEST_ARGS)
 
-# (the kernels compiled once for that CPU before the workers start, so that none waits for another's)
+# (the kernels compiled once for that CPU before the workers start, so that none waits for another's; the
+# pelvis plans solved anew where a test needs one, into a cache of that CPU's own)
 test-generic-cpu: $(STAMP)
 	rm -rf $(GENERIC_CPU_CACHE)
-	NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=$(GENERIC_CPU_CACHE) NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" \
-		sh -c '$(BIN)/gaitgym compile >/dev/null && $(BIN)/python -m pytest -p no:cacheprovider $(PYTEST_RUN) $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)'
+	NUMBA_CPU_NAME=generic NUMBA_CACHE_DIR=$(GENERIC_CPU_CACHE) GAITGYM_CACHE_DIR=$(GENERIC_CPU_CACHE)/gaitgym \
+		NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" \
+		sh -c '$(BIN)/gaitgym compile --no-plans >/dev/null && $(BIN)/python -m pytest -p no:cacheprovider $(PYTEST_RUN) $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)'
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -m slow $(PYTEST_RUN) $(PYTEST_ARGS)

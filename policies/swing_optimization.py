@@ -26,7 +26,13 @@ met to 1e-3, then the lowest objective).  Those three reach the lowest objective
 starts (0 ... 0.4 rad) reach in each of the twelve problems of ``tools/pelvis_findings.py
 --starts`` (three variants, two swing durations, both passive models), where the former two
 (0, 0.3 rad) missed it in seven: from a single start, SLSQP ends tens to hundreds of millimetres
-off in a third of them.  :func:`optimize_swing` caches solutions per (configuration, options).
+off in a third of them.  :func:`optimize_swing` caches solutions per (configuration, options), in
+the process and on disk (:func:`plan_cache`: a solve costs half a minute to a minute of CPU, the
+same solve on the same code and physics gives the same plan): as plain arrays and JSON, never a
+pickle, keyed by the configuration, the options and a fingerprint of what a plan depends on (this
+module's and the pelvis env's sources, its MJCF, the versions of MuJoCo, NumPy and SciPy); a
+file that does not load as such a plan is ignored and solved again.  ``gaitgym compile`` solves
+the baselines' nominal plans ahead.
 
 How local: ``start_perturbation`` multiplies the start guesses by ``1 + e``, ``e`` uniform in
 +-start_perturbation from ``perturbation_seed`` -- at 1e-12 a change of the size another CPU's
@@ -37,7 +43,13 @@ optimum does not move, ``optimal_no_ground`` jumps between optima tens of millim
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import json
+import os
+import zipfile
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -47,7 +59,7 @@ from gaitgym.envs.core.batch import BatchedSimulation
 from gaitgym.envs.pelvis.env import PelvisSwingAssistEnv
 from gaitgym.envs.pelvis.task import CLEARANCE_WINDOW
 
-__all__ = ["SwingPlan", "optimize_swing", "rollout"]
+__all__ = ["SwingPlan", "optimize_swing", "plan_cache", "rollout"]
 
 _CACHE: dict = {}
 TAU_SCALE = 100.0  # N m: effort normalization of the objective
@@ -140,6 +152,10 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
     key = (config, tuple(sorted(options.items())))
     if key in _CACHE:
         return _CACHE[key]
+    stored = _load(key)
+    if stored is not None:
+        _CACHE[key] = stored
+        return stored
     n = 2 * knots
     sim = BatchedSimulation(PelvisSwingAssistEnv, n + 1, {"config": config})
     task = sim.task
@@ -223,4 +239,79 @@ def optimize_swing(config, knots: int = 10, swivel_bounded: bool = True, ground:
         options=options,
     )
     _CACHE[key] = plan
+    _store(key, plan)
     return plan
+
+
+_ARRAYS = ("moments", "angles", "rates")
+
+
+def plan_cache() -> Path | None:
+    """Where solved plans are kept: ``$GAITGYM_CACHE_DIR/swing_plans``, else the user's cache
+    directory's ``gaitgym/swing_plans`` (``$XDG_CACHE_HOME`` or ``~/.cache``); None where it
+    cannot be written (plans are then solved in every process)."""
+    root = os.environ.get("GAITGYM_CACHE_DIR") or Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "gaitgym"
+    folder = Path(root) / "swing_plans"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return folder if os.access(folder, os.W_OK) else None
+
+
+@functools.cache
+def _fingerprint() -> str:
+    """What a plan depends on beyond its key: the code that solves it, the env and model it runs, the solvers' versions."""
+    import mujoco
+    import scipy
+
+    from gaitgym.assets import asset_path
+
+    here = Path(__file__).resolve()
+    sources = [here, *sorted((here.parents[1] / "envs" / "pelvis").glob("*.py")), *sorted((here.parents[1] / "envs" / "core").glob("*.py"))]
+    digest = hashlib.sha256()
+    for path in sources:
+        if path.is_file():
+            digest.update(path.read_bytes())
+    for xml in sorted(Path(asset_path("pelvis", "pelvis_swing.xml")).parent.glob("*.xml")):
+        digest.update(xml.read_bytes())
+    digest.update(f"{mujoco.__version__} {np.__version__} {scipy.__version__}".encode())
+    return digest.hexdigest()
+
+
+def _path(key) -> Path | None:
+    folder = plan_cache()
+    if folder is None:
+        return None
+    return folder / (hashlib.sha256((repr(key) + _fingerprint()).encode()).hexdigest()[:32] + ".npz")
+
+
+def _load(key) -> SwingPlan | None:
+    path = _path(key)
+    if path is None or not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            scalars = json.loads(str(data["scalars"]))
+            if scalars.pop("key") != repr(key):  # (a hash collision, or another key's file)
+                return None
+            scalars["options"] = {k: tuple(v) if isinstance(v, list) else v for k, v in scalars["options"].items()}
+            return SwingPlan(**{name: np.array(data[name]) for name in _ARRAYS}, **scalars)
+    except (OSError, ValueError, KeyError, TypeError, zipfile.BadZipFile, EOFError):  # torn or foreign: solve again
+        return None
+
+
+def _store(key, plan: SwingPlan) -> None:
+    path = _path(key)
+    if path is None:
+        return
+    scalars = {name: getattr(plan, name) for name in SwingPlan.__dataclass_fields__ if name not in _ARRAYS}
+    scalars["options"] = {k: list(v) if isinstance(v, tuple) else v for k, v in plan.options.items()}
+    scalars["key"] = repr(key)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    try:
+        with tmp.open("wb") as f:
+            np.savez(f, scalars=np.array(json.dumps(scalars)), **{name: getattr(plan, name) for name in _ARRAYS})
+        os.replace(tmp, path)  # atomic: a reader sees the whole file or none
+    except OSError:
+        tmp.unlink(missing_ok=True)

@@ -1,5 +1,7 @@
 """gaitgym/PelvisSwingAssist-v0: passive leg moments, model geometry, prescribed stance hip, baselines."""
 
+import os
+
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -788,3 +790,40 @@ def test_the_findings_table_calls_a_finding_only_where_every_seed_agrees():
         assert ground.rstrip(" |").endswith(verdict if verdict != "no consistent" else "no consistent difference"), ground
         swivel = [line for line in text.splitlines() if line.startswith("| 0.45 s | linearized | swivel")][0]
         assert swivel.endswith("| -10.0 [-10.0, -10.0] | holds |") and "4 of 4" in swivel
+
+
+def test_a_solved_plan_is_kept_on_disk_as_plain_data_and_a_bad_file_is_solved_again(tmp_path, monkeypatch):
+    """optimize_swing's disk cache: a plan goes out as arrays and JSON and comes back equal; a torn
+    file, another key's file and a file that would need unpickling all load as no plan (solved
+    again), and nothing is cached where the folder cannot be written."""
+    import pickle
+
+    from gaitgym.policies import swing_optimization as so
+
+    monkeypatch.setenv("GAITGYM_CACHE_DIR", str(tmp_path))
+    rng = np.random.default_rng(0)
+    plan = so.SwingPlan(moments=rng.normal(size=(90, 2)), angles=rng.normal(size=(91, 7)), rates=rng.normal(size=(91, 7)), effort=2.3e4,
+                        tilt_effort=1.2e4, final_position_error=0.027, final_joint_error=0.01, min_clearance=float("inf"),
+                        peak_swivel=0.52, objective=5.19, success=True, message="Optimization terminated successfully",
+                        iterations=42, options={"knots": 10, "starts": (0.0, 0.2, 0.4)})  # fmt: skip
+    key = (SwingConfig(), (("knots", 10),))
+    so._store(key, plan)
+    loaded = so._load(key)
+    for name in ("moments", "angles", "rates"):
+        np.testing.assert_array_equal(getattr(loaded, name), getattr(plan, name))
+    assert loaded.options == plan.options and loaded.min_clearance == plan.min_clearance and loaded.message == plan.message
+    path = so._path(key)
+    assert path.parent == tmp_path / "swing_plans" and so._load((SwingConfig(swing_duration=0.6), (("knots", 10),))) is None
+    path.write_bytes(path.read_bytes()[:100])  # torn
+    assert so._load(key) is None
+    np.savez(path, scalars=np.array([pickle.dumps(plan)], dtype=object))  # would need unpickling
+    assert so._load(key) is None
+    other = so._path((SwingConfig(swing_duration=0.6), (("knots", 10),)))
+    so._store((SwingConfig(swing_duration=0.6), (("knots", 10),)), plan)
+    path.write_bytes(other.read_bytes())  # another key's plan under this key's name
+    assert so._load(key) is None
+    (tmp_path / "swing_plans").chmod(0o500)
+    try:
+        assert so.plan_cache() is None or os.geteuid() == 0  # (root writes anywhere)
+    finally:
+        (tmp_path / "swing_plans").chmod(0o700)

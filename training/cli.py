@@ -391,7 +391,9 @@ def _demo_episodes(env_id: str, policies: int, args) -> dict:
 
 def _cmd_compile(args) -> int:
     """Compile and cache the kernels a first run of each env would (its single env and, unless
-    ``--single``, its batched env of one and of two envs): what ``make install`` runs, so that no later process waits."""
+    ``--single``, its batched env of one and of two envs), and, unless ``--no-plans``, solve the
+    pelvis optimization baselines' plans into their cache: what ``make install`` runs, so that no
+    later process waits."""
     import time
 
     import gymnasium as gym
@@ -413,7 +415,27 @@ def _cmd_compile(args) -> int:
             vec.step(vec.action_space.sample())
             vec.close()
         print(f"{env_id}: kernels cached ({time.process_time() - start:.1f} s CPU)")
+    if args.plans and "gaitgym/PelvisSwingAssist-v0" in (args.env or ALL_ENV_IDS):
+        start = time.process_time()
+        _solve_swing_plans()
+        seconds = time.process_time() - start
+        print(f"gaitgym/PelvisSwingAssist-v0: the optimization baselines' swing plans solved and cached ({seconds:.0f} s CPU)")
     return 0
+
+
+def _solve_swing_plans() -> None:
+    """The pelvis optimization baselines' plans at both swing durations of the env's suite, solved
+    once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no evaluation waits for SLSQP."""
+    import gymnasium as gym
+
+    from gaitgym.policies import baseline_names, make_policy
+
+    for duration in (0.45, 0.6):
+        env = gym.make("gaitgym/PelvisSwingAssist-v0", swing_duration=duration)
+        for name in baseline_names("gaitgym/PelvisSwingAssist-v0"):
+            if name.startswith("optimal"):
+                make_policy(name, env, "gaitgym/PelvisSwingAssist-v0")
+        env.close()
 
 
 def _cmd_train(args) -> int:
@@ -842,6 +864,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("compile", help="compile and cache the envs' kernels now (else a first run compiles them, a few s per env)")
     p.add_argument("--env", nargs="+", type=env_id_arg, help="env ids (default: all)")
     p.add_argument("--single", action="store_true", help="only the single envs' kernels, not the batched envs'")
+    p.add_argument("--no-plans", dest="plans", action="store_false",
+                   help="do not solve the pelvis optimization baselines' swing plans into their cache (a few minutes of CPU)")  # fmt: skip
     p.set_defaults(func=_cmd_compile)
     p = sub.add_parser("demo", help="compare baselines (and shipped policies) on every env, nominal and on its robustness suite")
     p.add_argument("--seeds", nargs="+", type=seed_int, default=list(range(10)),
