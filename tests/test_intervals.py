@@ -124,6 +124,19 @@ def test_an_interval_stays_in_the_range_its_quantity_can_take():
     assert high[0] <= 1.5
 
 
+def test_a_cluster_of_near_equal_episodes_does_not_stretch_the_interval_to_the_whole_range():
+    """Twenty deterministic walker episodes, 18 on one limit cycle (alike to 1e-8) and 2 on another
+    (CompassGait-v0's tuned hip swing, step length in leg lengths): a resample of the 18 alone has a
+    t of 1e5, which stretched the interval to the metric's whole range (0 to 10.8 leg lengths).  Cut
+    to the episodes' own range it spans the two cycles: it still holds the mean, and it holds any
+    mixture of the two cycles a population could have."""
+    rng = np.random.default_rng(3)
+    values = np.r_[0.3231244 + 1e-8 * rng.standard_normal(18), 0.3250636 + 1e-9 * rng.standard_normal(2)]
+    low, high = mean_interval(values, bounds=(0.0, 10.8))
+    assert values.min() <= low < values.mean() < high <= values.max()
+    assert high - low < 1e-2 * values.mean()
+
+
 def test_too_few_episodes_give_no_interval_and_the_table_says_so():
     assert all(math.isnan(x) for x in mean_interval([2.0, 3.0, 1.0]))  # n = 3 < MIN_EPISODES
     assert mean_interval([2.0] * MIN_EPISODES) == (2.0, 2.0)  # deterministic episodes: no spread observed

@@ -6,8 +6,12 @@ resampled with it, so a right-skewed sample -- a few hard episodes above many ea
 randomized suite -- widens the interval upwards, where the t-interval stays symmetric and reaches
 below zero.  The interval is then cut to the range the quantity can take (an error, a force, a
 cost are never negative: :attr:`gaitgym.envs.core.metrics.EpisodeMetric.bounds`), which cannot
-lower its coverage since the mean lies in that range.  ``RESAMPLES`` resamples from a fixed seed:
-the same episodes give the same interval.
+lower its coverage since the mean lies in that range, and to the range of the episodes themselves:
+where episodes cluster (a deterministic walker's steps, 18 alike to 1e-8 and 2 on another limit
+cycle), a resample of one cluster has a t of 1e5 and the interval would reach the quantity's
+whole range; a mean lies beyond all n of its episodes only when all n fall on one side of it,
+which the coverage measured below counts in (it costs none of them their level).  ``RESAMPLES``
+resamples from a fixed seed: the same episodes give the same interval.
 
 Coverage, measured by simulation (``tests/test_intervals.py``) on normal and skewed draws and on
 the envs' own episode distributions (``tests/data/episode_populations.json``, re-measured by
@@ -79,6 +83,7 @@ def bootstrap_t(samples: np.ndarray, tail: float = TAIL, bounds=(-math.inf, math
         high[rows] = np.where(defined, mean[rows] - q_low * se[rows], math.inf)
     flat = se <= _ROUNDING * np.abs(mean)  # every episode alike (deterministic episodes): the mean itself
     low[flat], high[flat] = mean[flat], mean[flat]
+    low, high = np.maximum(low, x.min(axis=1)), np.minimum(high, x.max(axis=1))  # (module docstring: the episodes' range)
     return np.clip(low, bounds[0], bounds[1]), np.clip(high, bounds[0], bounds[1])
 
 
