@@ -341,10 +341,11 @@ def _cmd_demo(args) -> int:
               "pip install 'gaitgym[train]' to score them too", file=sys.stderr)  # fmt: skip
     start, cpu = time.time(), time.process_time()
     rows, total = [], 0
-    for n, env_id in enumerate(ALL_ENV_IDS, 1):
+    envs = [e.split(":", 1)[-1] for e in args.env] if args.env else list(ALL_ENV_IDS)
+    for n, env_id in enumerate(envs, 1):
         policies = baseline_names(env_id) + (["pretrained"] if learned and pretrained_path(env_id) else [])
         ran = _demo_episodes(env_id, len(policies), args)
-        print(f"[{n}/{len(ALL_ENV_IDS)}] {env_id}: {len(policies)} policies, {ran['words']}", file=sys.stderr, flush=True)
+        print(f"[{n}/{len(envs)}] {env_id}: {len(policies)} policies, {ran['words']}", file=sys.stderr, flush=True)
         at, at_cpu = time.time(), time.process_time()
         print(_compare(env_id, policies, args.seeds, args.episodes, {}, Path(args.out), True, "compare"))
         if not args.no_robustness:
@@ -874,6 +875,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--draws", type=positive_int, default=10, help="episodes of each randomized condition (fewer than "
                    f"{RANDOMIZED_EPISODES} give its mean but no interval: gaitgym compare --suite scores {RANDOMIZED_EPISODES})")
     p.add_argument("--no-robustness", action="store_true", help="skip the robustness suites")
+    p.add_argument("--env", nargs="+", type=env_id_arg, help="these envs only (default: every registered gaitgym env)")
     p.add_argument("--out", default="results", help="output folder")
     p.set_defaults(func=_cmd_demo)
     for command in sub.choices.values():  # every subcommand's help shows its defaults
