@@ -7,7 +7,7 @@ import gaitgym  # noqa: F401
 from gaitgym.envs.core.metrics import SafetyEvent
 from gaitgym.policies import make_policy
 from gaitgym.training.evaluate import EpisodeResult, run_episode
-from gaitgym.training.robustness import events_by_condition, mismatched_values, run_suite, spread_table
+from gaitgym.training.robustness import events_by_condition, mismatched_values, paired_table, run_suite, spread_table
 from gaitgym.training.safety import DIVERGED, count_events, events_of, events_table
 
 SLIP = SafetyEvent("belt_slip", "max_foot_slip", 0.1, "slid")
@@ -87,3 +87,19 @@ def test_the_shipped_suites_hold_no_nominal_value():
             _, at = field_unit_and_nominal(u.config, name)
             at = at if at is not None else getattr(u, "nominal_value", lambda f: None)(name)
             assert mismatched_values(values, at)[1] == [], (env_id, name)
+
+
+def test_the_paired_table_measures_each_policy_against_the_best_that_had_no_safety_event():
+    """Three walkers on the same four draws: ``zero`` spends nothing and falls in one draw, so the
+    reference is ``tuned`` (the lowest cost without a fall); each difference is the paired mean
+    (``slow`` costs 0.01 more on every draw) and counts the draws it did worse in."""
+    fall = SafetyEvent("fall", "fell", 0.5, "the walker fell")
+    cost = {"zero": [0.0] * 4, "tuned": [0.030, 0.031, 0.029, 0.050], "slow": [0.040, 0.041, 0.039, 0.060]}
+    results = [EpisodeResult(p, seed, 0, {"cost": c, "fell": float(p == "zero" and seed == 3)})
+               for p, costs in cost.items() for seed, c in enumerate(costs)]  # fmt: skip
+    table = paired_table(results, "cost", "1", min_n=4, events=(fall,))
+    assert "minus the best without a safety event (tuned)" in table
+    assert "| slow | 0.01 [0.01, 0.01] | 4/4 |" in table
+    assert "| zero | -0.035 [" in table and "| 0/4 |" in table
+    assert "minus the best (zero)" in paired_table(results, "cost", "1", min_n=4)  # (no events named: the lowest mean)
+    assert "(each had a safety event)" in paired_table([r for r in results if r.policy == "zero"] * 1, "cost", "1", 4, (fall,))

@@ -83,15 +83,19 @@ def randomized(env_id, policies, spec: dict, seeds, episodes=1, env_kwargs=None,
     return evaluate(env_id, policies, seeds, episodes, _merge(env_kwargs, spec), record=False, progress=progress, trust=trust)
 
 
-def paired_table(results: list[EpisodeResult], metric: str, unit: str = "", min_n: int = RANDOMIZED_EPISODES) -> str:
-    """Each policy against the condition's best (lowest mean) on the same episodes: the mean of the
-    per-episode differences [interval], and in how many episodes it did worse -- the comparison
-    that one hard draw shared by every policy cannot move."""
+def paired_table(results: list[EpisodeResult], metric: str, unit: str = "", min_n: int = RANDOMIZED_EPISODES, events=()) -> str:
+    """Each policy against the condition's best on the same episodes: the mean of the per-episode
+    differences [interval], and in how many episodes it did worse -- the comparison that one hard
+    draw shared by every policy cannot move.  The best is the lowest mean among the policies none
+    of whose episodes had a safety event (of ``events``): a walker that falls, or a zero torque,
+    scores a cost it did not earn (the lowest mean of all where every policy had one)."""
     by: dict[str, dict[tuple, float]] = {}
     for r in results:
         by.setdefault(r.policy, {})[(r.seed, r.episode)] = r.metrics[metric]
     means = {p: float(np.nanmean(list(v.values()))) for p, v in by.items()}
-    best = min(means, key=lambda p: (np.isnan(means[p]), means[p]))
+    counts = count_events(results, events)
+    clean = [p for p in by if not any(k for k, _ in counts.get(p, {}).values())]
+    best = min(clean or by, key=lambda p: (np.isnan(means[p]), means[p]))
     keys = list(by[best])
     lines = [f"| policy | minus {best} ({unit}) | worse in |".replace(" ()", ""), "|---|---|---|"]
     n = 0
@@ -103,7 +107,8 @@ def paired_table(results: list[EpisodeResult], metric: str, unit: str = "", min_
         low, high = mean_interval(d, min_n=min_n)
         cell = _fmt(float(np.nanmean(d))) + ("" if np.isnan(low) else f" [{_fmt(low)}, {_fmt(high)}]")
         lines.append(f"| {policy} | {cell} | {int(np.sum(d > 0))}/{len(d)} |")
-    return (f"{metric}, paired on the same episodes: each policy minus the best ({best}), {interval_note(n, min_n)}; "
+    which = "the best" if not events else "the best without a safety event" if clean else "the best (each had a safety event)"
+    return (f"{metric}, paired on the same episodes: each policy minus {which} ({best}), {interval_note(n, min_n)}; "
             f"the episodes in which it was worse:\n\n" + "\n".join(lines))
 
 
@@ -122,7 +127,9 @@ def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
     for policy in _policies(columns):
         cells = [_cell(next((r for r in rows if r.policy == policy and r.metric == metric), None)) for _, rows in columns]
         lines.append(f"| {policy} | " + " | ".join(cells) + " |")
-    return f"{metric} ({unit}), mean [95 % interval] (a mean alone: too few episodes in that condition for one):\n\n" + "\n".join(lines)
+    alone = any(c and "[" not in c for line in lines[2:] for c in line.strip("| ").split(" | ")[1:])
+    note = "; a mean alone where its condition had too few episodes for one" if alone else ""
+    return f"{metric} ({unit}), mean [95 % interval]{note}:\n\n" + "\n".join(lines)
 
 
 def _episodes(results: list[EpisodeResult], policy: str, metric: str) -> np.ndarray:
@@ -278,7 +285,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
         spec = ", ".join(f"`{k}` {v}" for k, v in randomize_spec.items())
         sections.append(f"## Randomized episodes ({spec})\n\n"
                         + _condition_tables([("nominal", nominal_rows, nominal), ("randomized", rows, res)], metric, events)
-                        + "\n\n" + paired_table(res, metric, units.get(metric, "")))  # fmt: skip
+                        + "\n\n" + paired_table(res, metric, units.get(metric, ""), events=events))  # fmt: skip
         conditions.append(("randomized", rows, res))
     folder.mkdir(parents=True, exist_ok=True)
     if conditions:
