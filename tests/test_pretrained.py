@@ -7,6 +7,7 @@ card, its suites and its training runs."""
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -15,6 +16,7 @@ from gaitgym.training.evaluate import evaluate
 
 CARDS = sorted(PRETRAINED_DIR.glob("*/card.yaml"))
 CHECKED_SEEDS = 2  # evaluation seeds per card re-scored here; make reproduce re-scores them all
+DRAWS_TRIED = 4  # randomized draws scored to find CHECKED_SEEDS whose result does not hang on the batch layout
 # per episode: deterministic policies on seeded episodes reproduce to the last bit on one CPU (native
 # and generic x86-64 builds alike, measured); another CPU's last bits, grown by contact over an
 # episode, stay far below this
@@ -28,16 +30,65 @@ def test_every_shipped_policy_has_a_card_and_is_small():
     assert CARDS, "no pretrained policy is shipped"
 
 
-@pytest.mark.parametrize("card_path", CARDS, ids=lambda p: Path(p).parent.name)
-def test_pretrained_policy_reproduces_its_model_card(card_path):
+def _recorded(card_path):
     card = yaml.safe_load(card_path.read_text())
-    ev = card["evaluation"]
-    results = evaluate(card["env_id"], ["pretrained"], ev["seeds"], ev["episodes_per_seed"], record=False)
-    for metric, stated in card["evaluation"]["metrics"].items():
-        values = [r.metrics[metric] for r in results]
-        mean = sum(values) / len(values)
-        slack = 1e-6 * max(1.0, abs(stated["mean"]))
-        assert stated["ci_low"] - slack <= mean <= stated["ci_high"] + slack, (metric, mean, stated)
+    return card, json.loads((card_path.parent / card["evaluation"]["per_episode"]).read_text())
+
+
+def _agrees(scored: float, recorded) -> bool:
+    if recorded is None:  # a metric the episode left undefined (NaN)
+        return not np.isfinite(scored)
+    return bool(np.isclose(scored, recorded, rtol=EPISODE_REL, atol=1e-12))
+
+
+def _index(entry: dict) -> dict:
+    return {(s, e): i for i, (s, e) in enumerate(zip(entry["seeds"], entry["episodes"]))}
+
+
+@pytest.mark.parametrize("card_path", CARDS, ids=lambda p: Path(p).parent.name)
+def test_a_card_reproduces_episode_for_episode_on_a_few_of_its_seeds(card_path):
+    """The shipped policy and its residual base (or the card's best baseline) on the card's first
+    seeds at nominal settings, every metric of every episode; and the shipped policy's first draws
+    of the randomized suite condition: as the card's record has them."""
+    card, record = _recorded(card_path)
+    nominal = record["nominal"]
+    policies = ["pretrained", card.get("residual_base") or card["primary_metric"]["best_baseline"]]
+    seeds = list(dict.fromkeys(nominal["seeds"]))[:CHECKED_SEEDS]
+    results = evaluate(card["env_id"], policies, seeds, card["evaluation"]["episodes_per_seed"], record=False)
+    at = _index(nominal)
+    assert len(results) == len(policies) * len(seeds) * card["evaluation"]["episodes_per_seed"]
+    for r in results:
+        stated = nominal["policies"][r.policy]
+        for metric, value in r.metrics.items():
+            assert _agrees(value, stated[metric][at[(r.seed, r.episode)]]), (r.policy, r.seed, r.episode, metric, value)
+    drawn = record.get("randomized")
+    if drawn:  # (an env whose suite has a randomized condition: all of them)
+        _check_draws(card, drawn)
+
+
+def _check_draws(card: dict, drawn: dict) -> None:
+    """The shipped policy's first randomized draws against the card's record.  A draw where a
+    policy loses the gait is chaotic: its result moves by a percent with the batch's layout (the
+    ankle's policy on its first draw: 8.51 deg alone, 8.43 in a batch of 2, 8.44 in the card's batch
+    of 200), as it would with the last bits of another CPU; so the draws compared are the first
+    CHECKED_SEEDS whose result one episode at a time and in one batch agree within EPISODE_REL."""
+    import gymnasium as gym
+
+    spec = gym.make(card["env_id"]).unwrapped.robustness_suite["randomize"]
+    metric, at, seeds = card["primary_metric"]["name"], _index(drawn), drawn["seeds"][:DRAWS_TRIED]
+    batch = evaluate(card["env_id"], ["pretrained"], seeds, 1, {"randomize": spec}, record=False)
+    alone = evaluate(card["env_id"], ["pretrained"], seeds, 1, {"randomize": spec}, record=False, batched=False)
+    stable = [b for b, a in zip(batch, alone) if _agrees(b.metrics[metric], a.metrics[metric])][:CHECKED_SEEDS]
+    assert len(stable) == CHECKED_SEEDS, f"fewer than {CHECKED_SEEDS} of the first {DRAWS_TRIED} randomized draws are not chaotic"
+    for r in stable:
+        assert _agrees(r.metrics[metric], drawn["policies"]["pretrained"][metric][at[(r.seed, r.episode)]]), (r.seed, r.metrics)
+
+
+def test_a_card_check_fails_on_an_episode_that_moved():
+    """The check can fail: one recorded episode nudged by ten times the tolerance is not reproduced."""
+    card, record = _recorded(CARDS[0])
+    value = record["nominal"]["policies"]["pretrained"][card["primary_metric"]["name"]][0]
+    assert _agrees(value, value) and not _agrees(value * (1 + 10 * EPISODE_REL), value)
 
 
 @pytest.fixture(scope="module")

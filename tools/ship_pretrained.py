@@ -45,7 +45,7 @@ import yaml
 
 from gaitgym.policies import PRETRAINED_DIR, baseline_names, competing_baselines
 from gaitgym.policies.normalization import zip_statistics
-from gaitgym.training.aggregate import model_choice, model_file
+from gaitgym.training.aggregate import interval_words, model_choice, model_file
 from gaitgym.training.contenders import SPEED_WINDOW, contenders
 from gaitgym.training.evaluate import evaluate, interval_note, markdown_table, metric_bounds, metric_units, summarize
 from gaitgym.training.intervals import RANDOMIZED_EPISODES
@@ -599,8 +599,8 @@ def _seeds_line(agg: dict | None, p: dict) -> str:
     which = f"each run's checkpoint at {model} steps" if isinstance(model, int) else f"their {model} models"
     return (f"Over {n} training seeds of the same recipe ({which}, `training_seeds.md`, `performance_profile.png`; "
             f"`{agg['command']}`): IQM {i['value']:.4g} {p['unit']} [{i['low']:.4g}, {i['high']:.4g}], normalized by "
-            f"{ref['policy']} ({ref['value']:.4g}) {z['value']:.3g} [{z['low']:.3g}, {z['high']:.3g}] (95 % stratified bootstrap over "
-            f"the {n} runs); {agg['better_than_reference']} of {n} runs beat it.  Per seed: "
+            f"{ref['policy']} ({ref['value']:.4g}) {z['value']:.3g} [{z['low']:.3g}, {z['high']:.3g}] ({interval_words(n, i, z)}); "
+            f"{agg['better_than_reference']} of {n} runs beat it.  Per seed: "
             + ", ".join(f"{r['seed']}: {r['mean']:.4g}" for r in agg["runs"]) + ".\n\n")  # fmt: skip
 
 

@@ -137,27 +137,27 @@ evaluation:
   deterministic: true
   metrics:
     mean_speed:
-      mean: 0.16090162411429357
-      ci_low: 0.16065379152525153
-      ci_high: 0.1611494567033356
+      mean: 0.16090162408917588
+      ci_low: 0.1606097595896636
+      ci_high: 0.16119344346197073
       unit: l sqrt(g/l)
       n: 20
     step_length:
-      mean: 0.3933757679070441
-      ci_low: 0.3933697454022144
-      ci_high: 0.39338179041187377
+      mean: 0.39337576722553347
+      ci_low: 0.3933692223442863
+      ci_high: 0.39338342691751177
       unit: l
       n: 20
     step_period:
-      mean: 3.0844552129027933
-      ci_low: 3.0773321885752103
-      ci_high: 3.0915782372303764
+      mean: 3.0844552129647025
+      ci_low: 3.076151491950098
+      ci_high: 3.0921624076626575
       unit: sqrt(l/g)
       n: 20
     distance:
-      mean: 9.804435206913116
-      ci_low: 9.801429684047646
-      ci_high: 9.807440729778586
+      mean: 9.804435205382468
+      ci_low: 9.800027705769736
+      ci_high: 9.807279711343503
       unit: l
       n: 20
     heel_strikes:
@@ -167,15 +167,15 @@ evaluation:
       unit: '1'
       n: 20
     cost_of_transport:
-      mean: 0.03286048211084218
-      ci_low: 0.03279382824512431
-      ci_high: 0.03292713597656005
+      mean: 0.03286048204281189
+      ci_low: 0.03278799996704249
+      ci_high: 0.032930392663622514
       unit: '1'
       n: 20
     rms_torque:
-      mean: 0.055630253006615414
-      ci_low: 0.055455726467991184
-      ci_high: 0.055804779545239644
+      mean: 0.055630252958196555
+      ci_low: 0.05541372834913231
+      ci_high: 0.05582764788594184
       unit: M g l
       n: 20
     stalled:
@@ -185,15 +185,15 @@ evaluation:
       unit: '1'
       n: 20
     return:
-      mean: 334.4681677167405
-      ci_low: 334.207397202309
-      ci_high: 334.728938231172
+      mean: 334.46816769165605
+      ci_low: 334.17014210440675
+      ci_high: 334.7449833677432
       unit: '1'
       n: 20
     steps:
       mean: 1218.7
-      ci_low: 1216.7080067876223
-      ci_high: 1220.6919932123778
+      ci_low: 1216.3274725822628
+      ci_high: 1220.9888064897862
       unit: '1'
       n: 20
     unstable:
@@ -208,14 +208,56 @@ evaluation:
       ci_high: 0.0
       unit: '1'
       n: 20
+  safety_events:
+    zero:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
+    hipswing:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
+    hipswing_tuned:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
+    pretrained:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
+  per_episode: episodes.json
 primary_metric:
   name: cost_of_transport
   unit: '1'
   best_baseline: hipswing_tuned
-  best_baseline_value: 0.030081047662802618
-  pretrained: 0.03286048211084218
-  ratio_to_best_baseline: 1.0923981930149504
-  speed_ratio_to_best_baseline: 0.976999207028412
+  best_baseline_value: 0.030081047629193197
+  pretrained: 0.03286048204281189
+  ratio_to_best_baseline: 1.0923981919739156
+  speed_ratio_to_best_baseline: 0.9769992068758956
   checkpoints:
   - - 0
     - 0.044665189550806596
@@ -249,27 +291,27 @@ robustness:
       leg_mass = 0.6: 0.0
       randomized: 0.0
     hipswing:
-      nominal: 0.044663643527753066
-      leg_mass = 0.4: 0.05024790152111749
-      leg_mass = 0.6: 0.04042733794060594
-      randomized: 0.04455227208251568
+      nominal: 0.04466364349033838
+      leg_mass = 0.4: 0.05024790157677701
+      leg_mass = 0.6: 0.040427337892395436
+      randomized: 0.04511337127532448
     hipswing_tuned:
-      nominal: 0.030081047662802618
-      leg_mass = 0.4: 0.03331389642306575
-      leg_mass = 0.6: 0.027318525169448115
-      randomized: 0.03030632570540041
+      nominal: 0.030081047629193197
+      leg_mass = 0.4: 0.03331389647903461
+      leg_mass = 0.6: 0.02731852514256137
+      randomized: 0.030920022953004493
     pretrained:
-      nominal: 0.03286048211084218
-      leg_mass = 0.4: 0.03961977626522321
-      leg_mass = 0.6: 0.03158091636067574
-      randomized: 0.03174350238047862
+      nominal: 0.03286048204281189
+      leg_mass = 0.4: 0.03961977627311334
+      leg_mass = 0.6: 0.031580916338358876
+      randomized: 0.03445849223976691
   suite_mean:
     zero: 0.0
-    hipswing: 0.04507583718141304
-    hipswing_tuned: 0.030312915765971424
-    pretrained: 0.03431473166879253
+    hipswing: 0.04526287024816564
+    hipswing_tuned: 0.030517481524866826
+    pretrained: 0.03521972828374637
   best_baseline: hipswing_tuned
-  ratio_to_best_baseline: 1.1320168582170327
+  ratio_to_best_baseline: 1.1540837095304857
 rescored:
   seeds:
   - 0
@@ -302,37 +344,89 @@ over_training_seeds:
   runs:
   - seed: 0
     run: CompassGait-v0__ppo__0__20261220T061530Z
-    mean: 0.03286048211084218
-    speed: 0.16090162411429357
+    mean: 0.03286048204281189
+    speed: 0.16090162408917588
+    events:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
   - seed: 1
     run: CompassGait-v0__ppo__1__20261220T061530Z
-    mean: 0.037739972215747083
-    speed: 0.16010107121239991
+    mean: 0.03773997223127545
+    speed: 0.16010107120988457
+    events:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
   - seed: 2
     run: CompassGait-v0__ppo__2__20261220T064056Z
-    mean: 0.04301330699109469
-    speed: 0.15674476006073462
+    mean: 0.04301330698758092
+    speed: 0.15674476003929344
+    events:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
   - seed: 3
     run: CompassGait-v0__ppo__3__20261220T064109Z
-    mean: 0.0316024978864974
-    speed: 0.14961106939013427
+    mean: 0.03160249786922485
+    speed: 0.1496110693856208
+    events:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
   - seed: 4
     run: CompassGait-v0__ppo__4__20261220T070813Z
-    mean: 0.031547106124880285
-    speed: 0.14698730405590482
+    mean: 0.03154710612164262
+    speed: 0.1469873040466267
+    events:
+      fall:
+      - 0
+      - 20
+      stall:
+      - 0
+      - 20
+      diverged:
+      - 0
+      - 20
   reference:
     policy: hipswing_tuned
-    value: 0.030081047662802618
+    value: 0.030081047629193197
   iqm:
-    value: 0.034067650737695555
-    low: 0.03156557004541932
-    high: 0.041255528732645486
+    value: 0.034067650714437396
+    low: 0.03157675433766596
+    high: 0.04122864193908102
+    coverage: 0.9075
   iqm_normalized:
-    value: 0.8881114775920395
-    low: 0.7319154416894323
-    high: 0.952970853754628
-  mean: 0.03535267306581233
-  median: 0.03286048211084218
+    value: 0.8881114772955744
+    low: 0.7323765158408609
+    high: 0.9526339189804898
+    coverage: 0.9075
+  mean: 0.03535267305050714
+  median: 0.03286048204281189
   better_than_reference: 0
   command: gaitgym aggregate --env gaitgym/CompassGait-v0 --runs training_runs/CompassGait-v0/CompassGait-v0__ppo__0__20261220T061530Z
     training_runs/CompassGait-v0/CompassGait-v0__ppo__1__20261220T061530Z training_runs/CompassGait-v0/CompassGait-v0__ppo__2__20261220T064056Z
