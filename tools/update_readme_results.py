@@ -99,7 +99,7 @@ def learned_vs_classical() -> str:
         if agg:  # the recipe over its training seeds, on the card's evaluation seeds (tools/ship_pretrained.py --training-runs)
             i = agg["iqm"]
             per_seed = ", ".join(f"{r['seed']}: {r['mean']:.3g}" for r in agg["runs"])
-            seeds = f"IQM {i['value']:.3g} [{i['low']:.3g}, {i['high']:.3g}] over {per_seed}"
+            seeds = f"IQM {i['value']:.3g} [{i['low']:.3g}, {i['high']:.3g}]{_covers(i)} over {per_seed}"
         speed = p.get("speed_ratio_to_best_baseline")
         apart = speed is not None and not matched_speed(speed, 1.0)  # (a card shipped before the rule of training/contenders.py)
         ratio = f"{p['ratio_to_best_baseline']:.2f}" + (f" (at {speed:.2f}x its speed: not matched)" if apart else "")
@@ -151,6 +151,11 @@ def time_to_threshold(envs=None) -> str:
     return "\n".join(lines)
 
 
+def _covers(interval: dict) -> str:
+    """`` (covers 0.92)``: an IQM interval's measured coverage (gaitgym.training.aggregate.iqm_coverage), where the card has it."""
+    return f" (covers {interval['coverage']:.2f})" if interval.get("coverage") is not None else ""
+
+
 def _events(counts: dict | None) -> str:
     """:func:`~gaitgym.training.safety.events_cell` of a card's counts (a card shipped before they
     were recorded says where they are)."""
@@ -178,7 +183,7 @@ def card_summary(card: dict) -> str:
     if agg:
         n, ref, norm = len(agg["runs"]), agg["reference"]["policy"], agg["iqm_normalized"]
         line += (f" over {n} training seeds {agg['better_than_reference']} of {n} runs beat `{ref}` (normalized IQM "
-                 f"{norm['value']:.2f} [{norm['low']:.2f}, {norm['high']:.2f}]);")  # fmt: skip
+                 f"{norm['value']:.2f} [{norm['low']:.2f}, {norm['high']:.2f}]{_covers(norm)});")  # fmt: skip
         if all("events" in run for run in agg["runs"]):
             hit = [f"{run['seed']} ({_events(run['events'])})" for run in agg["runs"] if any(k for k, _ in run["events"].values())]
             line += f" safety events in the runs of seed {', '.join(hit)};" if hit else " no run has a safety event;"

@@ -280,7 +280,7 @@ _ANGLES = ("l", "u1", "u2", "u3", "w1", "w2")
 
 
 # Written element by element on scalars (no array temporaries, no LAPACK): Numba compiles these in
-# about a second, where array expressions and np.linalg.solve took ~15 s on a first run (issue 24).
+# about a second, where array expressions and np.linalg.solve took ~15 s on a first run.
 
 
 @kernel(inline=True)

@@ -2,7 +2,7 @@
 
 A task's per-step arithmetic -- observation, reward terms, metrics, termination -- touches a few
 dozen numbers per env.  In NumPy each operation is a ufunc call with a ~1 us floor, which made the
-Python layer cost more than the physics (issue 18).  A task may instead write that arithmetic as
+Python layer cost more than the physics.  A task may instead write that arithmetic as
 :func:`kernel` functions that loop over the rows of ``(N, k)`` arrays: the single env passes its
 ``(k,)`` MjData views as one-row ``(1, k)`` views (:func:`rows`), the batched env its bound
 ``(N, k)`` fields, so both run the same compiled code.
