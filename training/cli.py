@@ -417,26 +417,35 @@ def _cmd_compile(args) -> int:
             vec.close()
         print(f"{env_id}: kernels cached ({time.process_time() - start:.1f} s CPU)")
     if args.plans and "gaitgym/PelvisSwingAssist-v0" in (args.env or ALL_ENV_IDS):
-        start = time.process_time()
+        start = time.time()
         _solve_swing_plans()
-        seconds = time.process_time() - start
-        print(f"gaitgym/PelvisSwingAssist-v0: the optimization baselines' swing plans solved and cached ({seconds:.0f} s CPU)")
+        print(f"gaitgym/PelvisSwingAssist-v0: the optimization baselines' swing plans solved and cached ({time.time() - start:.0f} s)")
     return 0
 
 
 def _solve_swing_plans() -> None:
     """The pelvis optimization baselines' plans at both swing durations of the env's suite, solved
-    once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no evaluation waits for SLSQP."""
+    once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no evaluation waits
+    for SLSQP: one plan per process, on every core (each is written atomically under its own key)."""
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+
+    from gaitgym.policies import baseline_names
+
+    plans = [(d, n) for d in (0.45, 0.6) for n in baseline_names("gaitgym/PelvisSwingAssist-v0") if n.startswith("optimal")]
+    with ProcessPoolExecutor(max_workers=min(len(plans), os.cpu_count() or 1)) as pool:
+        list(pool.map(_solve_swing_plan, *zip(*plans)))
+
+
+def _solve_swing_plan(duration: float, name: str) -> None:
     import gymnasium as gym
 
-    from gaitgym.policies import baseline_names, make_policy
+    import gaitgym  # noqa: F401 (the envs registered in a worker process)
+    from gaitgym.policies import make_policy
 
-    for duration in (0.45, 0.6):
-        env = gym.make("gaitgym/PelvisSwingAssist-v0", swing_duration=duration)
-        for name in baseline_names("gaitgym/PelvisSwingAssist-v0"):
-            if name.startswith("optimal"):
-                make_policy(name, env, "gaitgym/PelvisSwingAssist-v0")
-        env.close()
+    env = gym.make("gaitgym/PelvisSwingAssist-v0", swing_duration=duration)
+    make_policy(name, env, "gaitgym/PelvisSwingAssist-v0")
+    env.close()
 
 
 def _cmd_train(args) -> int:
