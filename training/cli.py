@@ -426,25 +426,26 @@ def _cmd_compile(args) -> int:
 def _solve_swing_plans() -> None:
     """The pelvis optimization baselines' plans at both swing durations of the env's suite, solved
     once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no evaluation waits
-    for SLSQP: one plan per process, on every core (each is written atomically under its own key)."""
+    for SLSQP: a duration per process (its baselines one after another: those that share a plan find
+    it cached), each plan written atomically under its own key."""
     import os
     from concurrent.futures import ProcessPoolExecutor
 
-    from gaitgym.policies import baseline_names
-
-    plans = [(d, n) for d in (0.45, 0.6) for n in baseline_names("gaitgym/PelvisSwingAssist-v0") if n.startswith("optimal")]
-    with ProcessPoolExecutor(max_workers=min(len(plans), os.cpu_count() or 1)) as pool:
-        list(pool.map(_solve_swing_plan, *zip(*plans)))
+    durations = (0.45, 0.6)
+    with ProcessPoolExecutor(max_workers=min(len(durations), os.cpu_count() or 1)) as pool:
+        list(pool.map(_solve_swing_plans_at, durations))
 
 
-def _solve_swing_plan(duration: float, name: str) -> None:
+def _solve_swing_plans_at(duration: float) -> None:
     import gymnasium as gym
 
     import gaitgym  # noqa: F401 (the envs registered in a worker process)
-    from gaitgym.policies import make_policy
+    from gaitgym.policies import baseline_names, make_policy
 
     env = gym.make("gaitgym/PelvisSwingAssist-v0", swing_duration=duration)
-    make_policy(name, env, "gaitgym/PelvisSwingAssist-v0")
+    for name in baseline_names("gaitgym/PelvisSwingAssist-v0"):
+        if name.startswith("optimal"):
+            make_policy(name, env, "gaitgym/PelvisSwingAssist-v0")
     env.close()
 
 
