@@ -44,10 +44,8 @@ test-generic-cpu: $(STAMP)
 		NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" \
 		sh -c '$(BIN)/gaitgym compile --no-plans >/dev/null && $(BIN)/python -m pytest -p no:cacheprovider $(PYTEST_RUN) $(CPU_SENSITIVE_TESTS) $(PYTEST_ARGS)'
 
-# (test by test across the workers, not file by file: most slow tests are one file's, each its own
-# training run in its own folder, and a file per worker left one core idle)
 test-slow: $(STAMP)
-	$(BIN)/python -m pytest -m slow $(subst --dist loadfile,--dist load,$(PYTEST_RUN)) $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -m slow $(PYTEST_RUN) $(PYTEST_ARGS)
 
 # re-derive every published number (the cards, their suites and training runs, the README and docs
 # tables, the pelvis findings, the card retrains): hours; a report of what moved, exit 1 if anything did
