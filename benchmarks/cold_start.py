@@ -7,7 +7,7 @@ temporary directory, so nothing a previous run or the checkout's ``__pycache__``
 reused; the CPU time is the child's user + system time (``os.wait4``), which a busy neighbour on a
 shared machine changes far less than wall time.  The batched env (``gymnasium.make_vec``) is
 measured the same way, from its own empty cache.  Each figure is the median of ``--repeats``
-runs, each from a cache of its own.  The target of issue 24 is <= 5 s of CPU for a single env's
+runs, each from a cache of its own.  The target is <= 5 s of CPU for a single env's
 cold start.
 
     python benchmarks/cold_start.py [--env ID ...] [--no-vec] [--repeats K]

@@ -1,4 +1,4 @@
-"""How closely two implementations of one quantity must agree (issue 24).
+"""How closely two implementations of one quantity must agree.
 
 Exact equality holds only where the same code runs twice on the same inputs (seeded determinism,
 pickling, save/load, resume).  Where two code paths compute one quantity -- a Numba kernel and its
