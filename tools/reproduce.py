@@ -206,9 +206,9 @@ def _episodes(report: Report, name: str, record: dict, again: dict) -> None:
                 if len(new) != len(values):
                     moved.append((metric, "count", len(values), len(new)))
             first = moved[0] if moved else None
-            again = f"{len(moved)} moved (first: {first})" if moved else "all reproduced"
+            verdict = f"{len(moved)} moved (first: {first})" if moved else "all reproduced"
             item = f"{name}: {condition} {policy}, every episode"
-            report.add("cards", item, f"{total} values", again, f"per episode rel {EPISODE_REL:g}", not moved)
+            report.add("cards", item, f"{total} values", verdict, f"per episode rel {EPISODE_REL:g}", not moved)
 
 
 def _training_runs(report: Report, name: str, card: dict, record: dict | None) -> None:
