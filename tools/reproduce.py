@@ -242,7 +242,14 @@ def _training_runs(report: Report, name: str, card: dict, record: dict | None) -
 
 
 def _gaitgym(*args: str) -> int:
-    return subprocess.call([sys.executable, "-m", "gaitgym", *args], cwd=ROOT)
+    """``gaitgym ARGS`` in a child process that ends with this one (interrupted or terminated)."""
+    child = subprocess.Popen([sys.executable, "-m", "gaitgym", *args], cwd=ROOT)
+    try:
+        return child.wait()
+    finally:
+        if child.poll() is None:
+            child.terminate()
+            child.wait()
 
 
 def tables(report: Report) -> None:
@@ -349,5 +356,12 @@ def main(argv=None) -> int:
     return 1 if moved else 0
 
 
+def _interrupted(signum, frame):
+    raise KeyboardInterrupt(f"signal {signum}")  # (not a stage's failure: it ends the run, and its child with it)
+
+
 if __name__ == "__main__":
+    import signal
+
+    signal.signal(signal.SIGTERM, _interrupted)
     sys.exit(main())
