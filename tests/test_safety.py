@@ -102,4 +102,4 @@ def test_the_paired_table_measures_each_policy_against_the_best_that_had_no_safe
     assert "| slow | 0.01 [0.01, 0.01] | 4/4 |" in table
     assert "| zero | -0.035 [" in table and "| 0/4 |" in table
     assert "minus the best (zero)" in paired_table(results, "cost", "1", min_n=4)  # (no events named: the lowest mean)
-    assert "(each had a safety event)" in paired_table([r for r in results if r.policy == "zero"] * 1, "cost", "1", 4, (fall,))
+    assert "(each had a safety event)" in paired_table([r for r in results if r.policy == "zero"], "cost", "1", 4, (fall,))

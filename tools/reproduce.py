@@ -125,8 +125,9 @@ def _tool(name: str):
 
 def close(a, b, rel: float = NUMBER_REL) -> bool:
     """``a`` and ``b`` agree within ``rel`` (both undefined, NaN or None, agree)."""
-    if a is None or b is None or (isinstance(a, float) and math.isnan(a)) or (isinstance(b, float) and math.isnan(b)):
-        return (a is None or (isinstance(a, float) and math.isnan(a))) == (b is None or (isinstance(b, float) and math.isnan(b)))
+    undefined = [x is None or (isinstance(x, float) and math.isnan(x)) for x in (a, b)]
+    if any(undefined):
+        return all(undefined)
     if isinstance(a, str) or isinstance(b, str):
         return a == b
     return math.isclose(float(a), float(b), rel_tol=rel, abs_tol=1e-12)

@@ -127,7 +127,7 @@ def primary_table(columns: list[tuple[str, list[Summary]]], metric: str) -> str:
     for policy in _policies(columns):
         cells = [_cell(next((r for r in rows if r.policy == policy and r.metric == metric), None)) for _, rows in columns]
         lines.append(f"| {policy} | " + " | ".join(cells) + " |")
-    alone = any(c and "[" not in c for line in lines[2:] for c in line.strip("| ").split(" | ")[1:])
+    alone = any(np.isnan(r.ci_low) for _, rows in columns for r in rows if r.metric == metric)
     note = "; a mean alone where its condition had too few episodes for one" if alone else ""
     return f"{metric} ({unit}), mean [95 % interval]{note}:\n\n" + "\n".join(lines)
 
