@@ -424,14 +424,18 @@ def _cmd_compile(args) -> int:
 
 
 def _solve_swing_plans() -> None:
-    """The pelvis optimization baselines' plans at both swing durations of the env's suite, solved
-    once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no evaluation waits
-    for SLSQP: a duration per process (its baselines one after another: those that share a plan find
-    it cached), each plan written atomically under its own key."""
+    """The pelvis optimization baselines' plans at the nominal swing duration and at those its suite
+    draws, solved once into the on-disk cache (``gaitgym.policies.swing_optimization``) so that no
+    evaluation waits for SLSQP: a duration per process (its baselines one after another: those that
+    share a plan find it cached), each plan written atomically under its own key."""
     import os
     from concurrent.futures import ProcessPoolExecutor
 
-    durations = (0.45, 0.6)
+    import gymnasium as gym
+
+    u = gym.make("gaitgym/PelvisSwingAssist-v0").unwrapped
+    drawn = u.robustness_suite.get("randomize", {}).get("swing_duration", {}).get("choice", [])
+    durations = list(dict.fromkeys([u.config.swing_duration, *drawn]))
     with ProcessPoolExecutor(max_workers=min(len(durations), os.cpu_count() or 1)) as pool:
         list(pool.map(_solve_swing_plans_at, durations))
 
