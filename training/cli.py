@@ -375,15 +375,13 @@ def _demo_episodes(env_id: str, policies: int, args) -> dict:
     in its randomized condition (in words for the progress line, as numbers for the summary)."""
     import gymnasium as gym
 
-    from gaitgym.training.robustness import field_unit_and_nominal, mismatched_values, randomized_seeds
+    from gaitgym.training.robustness import randomized_seeds, suite_values
 
     per = len(args.seeds) * args.episodes
-    u = gym.make(env_id).unwrapped
-    suite = {} if args.no_robustness else u.robustness_suite
-    varied = 0
-    for field, values in suite.get("vary", {}).items():
-        _, at = field_unit_and_nominal(u.config, field)
-        varied += len(mismatched_values(values, at if at is not None else getattr(u, "nominal_value", lambda f: None)(field))[0])
+    env = gym.make(env_id)
+    suite = {} if args.no_robustness else env.unwrapped.robustness_suite
+    varied = sum(len(suite_values(env, field, values)[2]) for field, values in suite.get("vary", {}).items())
+    env.close()
     draws = len(randomized_seeds(args.seeds, args.episodes, args.draws)) * args.episodes if suite.get("randomize") else 0
     words = f"{per} episodes at nominal" + (f", {varied} varied values x {per}, {draws} randomized draws" if suite else "")
     return {"nominal": per, "suite": f"{per} x {varied} varied values, {draws} randomized draws" if suite else "none",

@@ -221,6 +221,15 @@ def mismatched_values(values, nominal: float | None) -> tuple[list[float], list[
     return [v for v in values if v not in same], same
 
 
+def suite_values(env, field: str, values) -> tuple[str, float | None, list[float], list[float]]:
+    """A varied field of ``env``'s suite: (its unit, its nominal value -- the config's, else the
+    env's ``nominal_value`` -- the values that mismatch it, those equal to it)."""
+    u = env.unwrapped
+    unit, at = field_unit_and_nominal(u.config, field)
+    at = at if at is not None else getattr(u, "nominal_value", lambda f: None)(field)
+    return (unit, at, *mismatched_values(values, at))
+
+
 def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = Path("results"), trust=False, progress=None,
               vary_spec: dict | None = None, randomize_spec: dict | None = None,
               nominal: list[EpisodeResult] | None = None, draws: int = RANDOMIZED_EPISODES,
@@ -247,7 +256,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
     vary_spec = suite.get("vary", {}) if vary_spec is None else vary_spec
     randomize_spec = suite.get("randomize") if randomize_spec is None else randomize_spec
     metric, units, events, bounds = u.primary_metric, metric_units(env), events_of(env), metric_bounds(env)
-    nominal_config, nominal_of = u.config, getattr(u, "nominal_value", lambda field: None)
+    varied = {field: suite_values(env, field, given) for field, given in vary_spec.items()}
     env.close()
     folder = Path(out) / env_id.split("/")[-1]
     if nominal is None:
@@ -262,10 +271,7 @@ def run_suite(env_id, policies, seeds, episodes=1, env_kwargs=None, out: Path = 
                 f"read; {len(seeds)} seeds x {episodes} episode(s) per condition: {interval_note(n)}, the median and worst "
                 f"episode, and the safety events{drawn}."]  # fmt: skip
     conditions: list[tuple[str, list[Summary], list[EpisodeResult]]] = []  # every mismatched condition
-    for field, given in vary_spec.items():
-        unit, at = field_unit_and_nominal(nominal_config, field)
-        at = at if at is not None else nominal_of(field)
-        values, dropped = mismatched_values(given, at)
+    for field, (unit, at, values, dropped) in varied.items():
         per_value = []
         for value, res in vary(env_id, policies, field, values, seeds, episodes, env_kwargs, trust, progress):
             header = f"# {env_id}: {field} = {value:g} (controllers read the nominal model)"
