@@ -57,7 +57,7 @@ def bootstrap_t(samples: np.ndarray, tail: float = TAIL, bounds=(-math.inf, math
 
     Every row is resampled with the same ``resamples`` index draws (rows are independent samples,
     so sharing the draws biases none of them).  A resample without spread has no t and is left
-    out; a row where most resamples lack spread (a few distinct values) gets the whole range."""
+    out; a row where most resamples lack spread (a few distinct values) gets the range of its values."""
     x = np.asarray(samples, dtype=float)
     if x.ndim != 2 or x.shape[1] < 2:
         raise ValueError(f"bootstrap_t needs rows of >= 2 values, got shape {x.shape}")
@@ -68,7 +68,6 @@ def bootstrap_t(samples: np.ndarray, tail: float = TAIL, bounds=(-math.inf, math
     mean = x.mean(axis=1)
     se = x.std(axis=1, ddof=1) / math.sqrt(n)
     low, high = np.empty(len(x)), np.empty(len(x))
-    alpha = tail
     for rows in np.array_split(np.arange(len(x)), max(1, len(x) * resamples * n // 20_000_000)):
         xb = x[rows][:, idx]  # (rows, resamples, n)
         mb, sb = xb.mean(axis=2), xb.std(axis=2, ddof=1) / math.sqrt(n)
@@ -77,7 +76,7 @@ def bootstrap_t(samples: np.ndarray, tail: float = TAIL, bounds=(-math.inf, math
             t = np.where(sb > _ROUNDING * np.abs(mb), (mb - mean[rows, None]) / sb, np.nan)
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)  # (a row whose every resample lacks spread: NaN, handled below)
-            q_low, q_high = np.nanquantile(t, [alpha, 1.0 - alpha], axis=1)
+            q_low, q_high = np.nanquantile(t, [tail, 1.0 - tail], axis=1)
         defined = np.mean(np.isfinite(t), axis=1) >= 0.5  # most resamples without spread: too few distinct values to say
         low[rows] = np.where(defined, mean[rows] - q_high * se[rows], -math.inf)
         high[rows] = np.where(defined, mean[rows] - q_low * se[rows], math.inf)
